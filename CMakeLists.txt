@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.16)
+project(granmix VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# The OpenMP+Serial Kokkos made by .ci/setup is found by default; any other with -DKokkos_ROOT=...
+list(APPEND CMAKE_PREFIX_PATH "$ENV{GRANMIX_DEPS}/kokkos" "/opt/granmix-deps/kokkos")
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(GRANMIX_ENABLE_TESTS "Build the GoogleTest suite" ON)
+option(GRANMIX_ENABLE_PERF "Build the benchmarks in perf/" ON)
+option(GRANMIX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GranmixKokkos)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+
+add_library(granmix_warnings INTERFACE)
+target_compile_options(granmix_warnings INTERFACE -Wall -Wextra)
+if(GRANMIX_SANITIZE)
+  target_compile_options(granmix_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(granmix_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps)
+if(GRANMIX_ENABLE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GRANMIX_ENABLE_PERF)
+  add_subdirectory(perf)
+endif()

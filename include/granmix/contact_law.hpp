@@ -1,0 +1,95 @@
+#pragma once
+//! The paper's contact laws as pure inline functions, separate from any neighbor loop.
+//!
+//! Normal force (paper eqs. 2-3, with NOTES.md item 1 for Hertz):
+//!   Hooke: F_n = k_n r_ij h n - m_ij gamma_n v_n
+//!   Hertz: F_n = k_n h sqrt(r_ij h) n - m_ij gamma_n v_n   (dimensionally consistent form)
+//! Tangential force (paper eq. 4, NOTES.md item 5): trial F_t = -gamma_t m_ij v_t - k_t sqrt(r_ij h) delta_t,
+//! capped at mu |F_n|; at the cap delta_t is rescaled so the spring matches the capped force.
+//! k_n = (4/3) E / (2 (1 - nu)),  k_t = (8/3) G / (2 - nu)  (G is its own input, NOTES.md item 4).
+//!
+//! Every expression is written so that swapping i and j (n -> -n, v_rel -> -v_rel,
+//! delta -> -delta) negates the results exactly in IEEE arithmetic: a full neighbor list then
+//! keeps two exactly opposite copies of each contact's history.
+#include <granmix/types.hpp>
+
+namespace granmix {
+
+//! Material constants of one contact kind (particle-particle or particle-wall).
+struct ContactParams {
+  real kn = 0;       //!< normal stiffness coefficient [Pa]
+  real kt = 0;       //!< tangential stiffness coefficient [Pa]
+  real gamma_n = 0;  //!< normal dissipation [1/s]
+  real gamma_t = 0;  //!< tangential dissipation [1/s]
+  real mu = 0;       //!< Coulomb friction coefficient
+
+  //! Stiffness coefficients from the paper's formulas.
+  static ContactParams from_material(real youngs, real poisson, real shear, real gamma_n, real gamma_t, real mu) {
+    ContactParams p;
+    p.kn = (4.0 / 3.0) * youngs / (2.0 * (1.0 - poisson));
+    p.kt = (8.0 / 3.0) * shear / (2.0 - poisson);
+    p.gamma_n = gamma_n;
+    p.gamma_t = gamma_t;
+    p.mu = mu;
+    return p;
+  }
+};
+
+//! Linear (Hooke) elastic normal force magnitude k_n r h.
+struct HookeNormal {
+  static constexpr const char* name = "hooke";
+  KOKKOS_INLINE_FUNCTION static real elastic(real kn, real r_eff, real h) { return kn * r_eff * h; }
+};
+
+//! Hertz elastic normal force magnitude k_n h sqrt(r h).
+struct HertzNormal {
+  static constexpr const char* name = "hertz";
+  KOKKOS_INLINE_FUNCTION static real elastic(real kn, real r_eff, real h) {
+    return kn * h * Kokkos::Experimental::sqrt(r_eff * h);
+  }
+};
+
+//! Result of one contact evaluation, seen from particle i.
+struct ContactForce {
+  Vec3 force;       //!< total contact force on i
+  Vec3 tangential;  //!< tangential part (the only part with a torque about i's centre)
+};
+
+//! Evaluates one touching contact (h > 0) and advances its tangential displacement `delta`
+//! (in/out) by one step of length dt.
+//! n: unit normal pointing toward i; v_rel: velocity of i relative to its partner at the contact point.
+template <class Normal>
+KOKKOS_INLINE_FUNCTION ContactForce evaluate_contact(const ContactParams& p, real h, const Vec3& n, real r_eff,
+                                                     real m_eff, const Vec3& v_rel, Vec3& delta, real dt) {
+  const real vn = dot(v_rel, n);
+  const Vec3 vt = v_rel - vn * n;
+
+  // Keep the history in the current tangent plane, preserving its length.
+  const real delta_len2 = norm2(delta);
+  Vec3 d = delta - dot(delta, n) * n;
+  const real proj_len2 = norm2(d);
+  if (proj_len2 > 0 && proj_len2 != delta_len2) {
+    d = Kokkos::Experimental::sqrt(delta_len2 / proj_len2) * d;
+  }
+  d = d + dt * vt;
+
+  const real fn = Normal::elastic(p.kn, r_eff, h) - m_eff * p.gamma_n * vn;
+  const real kt_eff = p.kt * Kokkos::Experimental::sqrt(r_eff * h);
+  const Vec3 damp_t = (p.gamma_t * m_eff) * vt;
+  Vec3 ft = -(damp_t + kt_eff * d);
+
+  const real ft2 = norm2(ft);
+  const real cap = p.mu * Kokkos::Experimental::fabs(fn);
+  if (ft2 > cap * cap) {
+    // Sliding: scale the trial force onto the Coulomb cone; make the spring consistent with it.
+    ft = (cap / Kokkos::Experimental::sqrt(ft2)) * ft;
+    d = (-1.0 / kt_eff) * (ft + damp_t);
+  }
+  delta = d;
+  return {fn * n + ft, ft};
+}
+
+//! Reduced (effective) radius and mass of a pair; commutative, so exact under i <-> j.
+KOKKOS_INLINE_FUNCTION real reduced(real a, real b) { return a * b / (a + b); }
+
+}  // namespace granmix

@@ -1,0 +1,97 @@
+#pragma once
+//! Structure-of-arrays particle store. Every whole-system operation (resize, permute,
+//! copy to host, checkpoint) walks the single field list in for_each_field, so adding a
+//! field is one line there.
+#include <granmix/types.hpp>
+
+#include <string>
+
+namespace granmix {
+
+//! Slots of per-particle wall history: the six box planes, then the stirrer bar.
+constexpr int kPlaneSlots = 6;
+constexpr int kBarSlot = kPlaneSlots;
+constexpr int kWallSlots = kPlaneSlots + 1;
+
+template <class MemSpace>
+using WallHistoryView = Kokkos::View<real* [kWallSlots][3], Kokkos::LayoutLeft, MemSpace>;
+
+template <class MemSpace>
+struct ParticleStore {
+  using memory_space = MemSpace;
+
+  // Gear-6 translational state: position and its first five time derivatives (unscaled).
+  VecView<MemSpace> x, v, d2x, d3x, d4x, d5x;
+  // Gear-6 rotational state: angular velocity and its first five time derivatives.
+  VecView<MemSpace> w, d1w, d2w, d3w, d4w, d5w;
+  ScalarView<MemSpace> radius, mass, inertia;
+  GidView<MemSpace> gid;
+  WallHistoryView<MemSpace> wall_history;  //!< tangential displacement per wall slot
+
+  //! Calls f(name, view) for every field, in a fixed order.
+  template <class F>
+  void for_each_field(F&& f) {
+    f("x", x);
+    f("v", v);
+    f("d2x", d2x);
+    f("d3x", d3x);
+    f("d4x", d4x);
+    f("d5x", d5x);
+    f("w", w);
+    f("d1w", d1w);
+    f("d2w", d2w);
+    f("d3w", d3w);
+    f("d4w", d4w);
+    f("d5w", d5w);
+    f("radius", radius);
+    f("mass", mass);
+    f("inertia", inertia);
+    f("gid", gid);
+    f("wall_history", wall_history);
+  }
+  template <class F>
+  void for_each_field(F&& f) const {
+    const_cast<ParticleStore*>(this)->for_each_field(f);
+  }
+
+  ParticleStore() = default;
+  explicit ParticleStore(int n) { resize(n); }
+
+  int size() const { return static_cast<int>(x.extent(0)); }
+
+  //! Resizes every field, keeping the leading min(old, new) entries.
+  void resize(int n) {
+    for_each_field([n](const std::string& name, auto& view) {
+      using V = std::decay_t<decltype(view)>;
+      if (view.data() == nullptr && view.extent(0) == 0) {
+        view = V(Kokkos::view_alloc(std::string("granmix::particles::") + name), n);
+      } else {
+        Kokkos::resize(view, n);
+      }
+    });
+  }
+};
+
+//! Deep copy of a store into another memory space (a new allocation, never an alias).
+template <class DstSpace, class SrcSpace>
+ParticleStore<DstSpace> copy_store(const ParticleStore<SrcSpace>& src) {
+  ParticleStore<DstSpace> dst(src.size());
+  auto dst_fields = [&dst](auto&& g) { dst.for_each_field(g); };
+  // Pair the two field lists up by walking them in the same order.
+  int index = 0;
+  src.for_each_field([&](const std::string&, const auto& sview) {
+    int k = 0;
+    dst_fields([&](const std::string&, auto& dview) {
+      using S = std::decay_t<decltype(sview)>;
+      using D = std::decay_t<decltype(dview)>;
+      if constexpr (std::is_same_v<typename S::data_type, typename D::data_type>) {
+        if (k == index) Kokkos::deep_copy(dview, sview);
+      }
+      ++k;
+    });
+    ++index;
+  });
+  return dst;
+}
+
+}  // namespace granmix

@@ -1,0 +1,122 @@
+#pragma once
+//! The host-side engine driver: owns the device state and runs the step loop
+//!   predict (+ skin check) -> [bin -> sort -> neighbor list -> remap history] -> forces -> correct.
+//! Contact law and the presence of the bar are compile-time parameters of the step loop; the
+//! runtime choice is dispatched once per advance() call, outside the loop.
+#include <granmix/force_params.hpp>
+#include <granmix/gear.hpp>
+#include <granmix/neighbor_list.hpp>
+#include <granmix/particles.hpp>
+#include <granmix/walls.hpp>
+#include <granmix/cell_list.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace granmix {
+
+enum class NormalLaw { hooke, hertz };
+//! Which c0 the translational Gear corrector uses (see gear.hpp).
+enum class GearVariant { velocity_forces, position_forces };
+
+struct EngineConfig {
+  real dt = 1e-5;
+  Vec3 gravity{0, -10, 0};
+  ContactParams particle;
+  ContactParams wall;
+  NormalLaw law = NormalLaw::hooke;
+  GearVariant gear = GearVariant::velocity_forces;
+  PlaneWalls planes;
+  bool has_bar = false;
+  BarMotion bar;
+  Vec3 grid_lo{0, 0, 0}, grid_hi{1, 1, 1};  //!< binning region; particles outside share border cells
+  real skin = 1e-3;                          //!< Verlet skin [m]; the list is rebuilt at skin/2 displacement
+  bool rebuild_every_step = false;           //!< for tests: ignore the skin criterion
+  bool sort_on_rebuild = true;               //!< reorder storage by cell at each rebuild
+};
+
+//! Host copy of the particle-particle history, one row per (particle, partner) slot in contact.
+struct PairHistory {
+  std::vector<gid_t> owner, partner;
+  std::vector<real> delta;  //!< 3 per row
+};
+
+//! Device error found by check_errors(), with the flag bits.
+struct EngineError : std::runtime_error {
+  int flags;
+  EngineError(const std::string& what, int f) : std::runtime_error(what), flags(f) {}
+};
+
+template <class ExecSpace>
+class Simulation {
+ public:
+  using mem = typename ExecSpace::memory_space;
+  using HostStore = ParticleStore<Kokkos::HostSpace>;
+
+  Simulation(const EngineConfig& config, const HostStore& initial);
+
+  //! Runs n steps. Throws EngineError if a kernel raised a device error flag.
+  void advance(std::int64_t n);
+
+  std::int64_t step_count() const { return step_; }
+  real time() const { return static_cast<real>(step_) * config_.dt; }
+  //! Restarts the clock at t = 0 (after settling) and starts or stops the bar.
+  void reset_clock(std::int64_t step = 0) { step_ = step; }
+  void set_bar_moving(bool moving) { bar_moving_ = moving; }
+  bool bar_moving() const { return bar_moving_; }
+  BarState bar_state(real t) const { return config_.bar.at(t, bar_moving_); }
+
+  const EngineConfig& config() const { return config_; }
+  //! Changes dt (the derivatives are unscaled, so the state stays valid).
+  void set_dt(real dt);
+
+  //! Deep copy of the whole state to the host, in storage order.
+  HostStore host_state() const;
+  //! Device state (storage order changes at rebuilds).
+  const ParticleStore<mem>& device_state() const { return state_; }
+
+  PairHistory export_history() const;
+  //! Sets the history of contacts listed in h (by owner and partner gid); others keep theirs.
+  void import_history(const PairHistory& h);
+
+  //! Largest overlap over reduced radius among particle pairs and walls, at the current state.
+  real max_overlap_ratio() const;
+
+  std::int64_t rebuild_count() const { return rebuilds_; }
+  int neighbor_capacity() const { return list_.capacity; }
+
+  //! Forces the next step to rebuild the neighbor list (e.g. after a state change).
+  void rebuild_now();
+
+ private:
+  template <class Normal, bool WithBar>
+  void advance_impl(std::int64_t n);
+  template <class Normal, bool WithBar>
+  void evaluate_forces(real t, real history_dt);
+  void rebuild();
+  void prime();
+  void check_errors();
+  ForceParams force_params(real t, real history_dt) const;
+
+  EngineConfig config_;
+  ExecSpace space_;
+  ParticleStore<mem> state_;
+  NeighborList<mem> list_, spare_;
+  CellList<mem> cells_;
+  VecView<mem> force_, torque_, x_at_build_;
+  Kokkos::View<int*, mem> old_row_;
+  Kokkos::View<int, mem> error_;
+  GearFactors gear_;
+  real rmax_ = 0;
+  std::int64_t step_ = 0;
+  std::int64_t rebuilds_ = 0;
+  bool bar_moving_ = false;
+};
+
+//! Mass and moment of inertia of solid spheres from radius and density (fills mass, inertia).
+void set_sphere_properties(ParticleStore<Kokkos::HostSpace>& s, real density);
+
+}  // namespace granmix

@@ -1,0 +1,54 @@
+#pragma once
+//! Basic types shared by every granmix kernel: the small 3-vector, index types and View aliases.
+#include <Kokkos_Core.hpp>
+
+#include <cstdint>
+
+namespace granmix {
+
+using real = double;
+using gid_t = std::int64_t;
+
+//! A 3-vector of plain doubles for kernel-local arithmetic (never stored in Views).
+struct Vec3 {
+  real x, y, z;
+};
+
+KOKKOS_INLINE_FUNCTION Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+KOKKOS_INLINE_FUNCTION Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+KOKKOS_INLINE_FUNCTION Vec3 operator-(const Vec3& a) { return {-a.x, -a.y, -a.z}; }
+KOKKOS_INLINE_FUNCTION Vec3 operator*(real s, const Vec3& a) { return {s * a.x, s * a.y, s * a.z}; }
+KOKKOS_INLINE_FUNCTION real dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+KOKKOS_INLINE_FUNCTION Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+KOKKOS_INLINE_FUNCTION real norm2(const Vec3& a) { return dot(a, a); }
+
+//! Per-particle vector field: one column per component (structure of arrays).
+template <class MemSpace>
+using VecView = Kokkos::View<real* [3], Kokkos::LayoutLeft, MemSpace>;
+template <class MemSpace>
+using ScalarView = Kokkos::View<real*, MemSpace>;
+template <class MemSpace>
+using GidView = Kokkos::View<gid_t*, MemSpace>;
+
+template <class V>
+KOKKOS_INLINE_FUNCTION Vec3 load(const V& v, int i) {
+  return {v(i, 0), v(i, 1), v(i, 2)};
+}
+template <class V>
+KOKKOS_INLINE_FUNCTION void store(const V& v, int i, const Vec3& a) {
+  v(i, 0) = a.x;
+  v(i, 1) = a.y;
+  v(i, 2) = a.z;
+}
+
+//! Error bits a kernel raises in the device flag View; the host reads them once per check.
+enum ErrorFlag : int {
+  kErrorNone = 0,
+  kErrorNeighborOverflow = 1,  //!< a neighbor row exceeded its capacity (rebuild retries)
+  kErrorNonFinite = 2,         //!< NaN or Inf in a force or state
+  kErrorOutsideGrid = 4,       //!< a particle left the binning grid
+};
+
+}  // namespace granmix

@@ -1,0 +1,92 @@
+#pragma once
+//! Rigid boundaries: the box's plane walls and the stirrer bar (a moving axis-aligned box).
+#include <granmix/types.hpp>
+
+namespace granmix {
+
+//! Up to six axis-aligned planes of a box. Plane k bounds axis k/2 from below (even k,
+//! "x-", "y-", "z-") or above (odd k, "x+", "y+", "z+"); the normal points into the box.
+struct PlaneWalls {
+  real position[6] = {0, 0, 0, 0, 0, 0};
+  bool active[6] = {false, false, false, false, false, false};
+
+  KOKKOS_INLINE_FUNCTION static int axis(int k) { return k / 2; }
+  KOKKOS_INLINE_FUNCTION static real inward(int k) { return (k % 2 == 0) ? 1.0 : -1.0; }
+  //! Signed distance of a point from plane k, positive inside the box.
+  KOKKOS_INLINE_FUNCTION real distance(int k, const Vec3& p) const {
+    const real c = axis(k) == 0 ? p.x : (axis(k) == 1 ? p.y : p.z);
+    return inward(k) * (c - position[k]);
+  }
+  KOKKOS_INLINE_FUNCTION static Vec3 normal(int k) {
+    const real s = inward(k);
+    return axis(k) == 0 ? Vec3{s, 0, 0} : (axis(k) == 1 ? Vec3{0, s, 0} : Vec3{0, 0, s});
+  }
+};
+
+//! Closest-point query result against a convex body.
+struct BodyContact {
+  Vec3 normal;     //!< unit vector from the body toward the sphere centre
+  real distance;   //!< signed distance of the centre from the body surface (negative inside)
+};
+
+//! An axis-aligned box body (the stirrer bar) at one instant: bounds and rigid velocity.
+struct BarState {
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};
+  Vec3 velocity{0, 0, 0};
+
+  //! Closest point on the box to p: faces, edges and corners alike (clamping), or, for p
+  //! inside, the face of least penetration.
+  KOKKOS_INLINE_FUNCTION BodyContact closest(const Vec3& p) const {
+    const Vec3 q{Kokkos::Experimental::fmin(Kokkos::Experimental::fmax(p.x, lo.x), hi.x),
+                 Kokkos::Experimental::fmin(Kokkos::Experimental::fmax(p.y, lo.y), hi.y),
+                 Kokkos::Experimental::fmin(Kokkos::Experimental::fmax(p.z, lo.z), hi.z)};
+    const Vec3 d = p - q;
+    const real d2 = norm2(d);
+    if (d2 > 0) {
+      const real len = Kokkos::Experimental::sqrt(d2);
+      return {(1.0 / len) * d, len};
+    }
+    // Inside: the nearest face gives the way out.
+    const real gaps[6] = {p.x - lo.x, hi.x - p.x, p.y - lo.y, hi.y - p.y, p.z - lo.z, hi.z - p.z};
+    int best = 0;
+    for (int k = 1; k < 6; ++k)
+      if (gaps[k] < gaps[best]) best = k;
+    const real s = (best % 2 == 0) ? -1.0 : 1.0;
+    const int a = best / 2;
+    const Vec3 n = a == 0 ? Vec3{s, 0, 0} : (a == 1 ? Vec3{0, s, 0} : Vec3{0, 0, s});
+    return {n, -gaps[best]};
+  }
+};
+
+//! Prescribed motion of the bar: its left face moves as a triangle wave along x,
+//! from start_x to start_x + stroke in half a period and back.
+struct BarMotion {
+  Vec3 size{0, 0, 0};   //!< extent along x, y, z
+  Vec3 origin{0, 0, 0}; //!< lower corner at t = 0 (the leftmost position)
+  real stroke = 0;      //!< travel along x [m]
+  real period = 1;      //!< full back-and-forth period [s]
+
+  BarState at(real t, bool moving) const {
+    BarState s;
+    real offset = 0, speed = 0;
+    if (moving && stroke > 0) {
+      const real half = 0.5 * period;
+      const real cycles = t / period;
+      const real phase = (cycles - static_cast<real>(static_cast<long long>(cycles))) * period;
+      const real u = stroke / half;
+      if (phase < half) {
+        offset = u * phase;
+        speed = u;
+      } else {
+        offset = stroke - u * (phase - half);
+        speed = -u;
+      }
+    }
+    s.lo = {origin.x + offset, origin.y, origin.z};
+    s.hi = {origin.x + offset + size.x, origin.y + size.y, origin.z + size.z};
+    s.velocity = {speed, 0, 0};
+    return s;
+  }
+};
+
+}  // namespace granmix

@@ -1,0 +1,220 @@
+// The engine driver and its explicit instantiations for every enabled backend.
+#include <granmix/simulation.hpp>
+
+#include "../kernels/bin_particles.hpp"
+#include "../kernels/build_neighbors.hpp"
+#include "../kernels/compute_forces.hpp"
+#include "../kernels/gear_correct.hpp"
+#include "../kernels/gear_predict.hpp"
+#include "../kernels/max_overlap.hpp"
+#include "../kernels/permute_particles.hpp"
+#include "../kernels/remap_history.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace granmix {
+
+void set_sphere_properties(ParticleStore<Kokkos::HostSpace>& s, real density) {
+  const real pi = 3.14159265358979323846;
+  for (int i = 0; i < s.size(); ++i) {
+    const real r = s.radius(i);
+    s.mass(i) = density * (4.0 / 3.0) * pi * r * r * r;
+    s.inertia(i) = 0.4 * s.mass(i) * r * r;
+  }
+}
+
+template <class ExecSpace>
+Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostStore& initial) : config_(config) {
+  if (!(config.dt > 0)) throw std::invalid_argument("granmix::Simulation: dt must be positive");
+  if (!(config.skin >= 0)) throw std::invalid_argument("granmix::Simulation: skin must be non-negative");
+  const int n = initial.size();
+  for (int i = 0; i < n; ++i) {
+    if (!(initial.radius(i) > 0) || !(initial.mass(i) > 0) || !(initial.inertia(i) > 0))
+      throw std::invalid_argument("granmix::Simulation: radius, mass and inertia must be positive");
+    rmax_ = std::max(rmax_, initial.radius(i));
+  }
+  state_ = copy_store<mem>(initial);
+  force_ = VecView<mem>("granmix::force", n);
+  torque_ = VecView<mem>("granmix::torque", n);
+  x_at_build_ = VecView<mem>("granmix::x_at_build", n);
+  old_row_ = Kokkos::View<int*, mem>("granmix::old_row", n);
+  error_ = Kokkos::View<int, mem>("granmix::error");
+  list_.skin = spare_.skin = config.skin;
+  set_dt(config.dt);
+  rebuild();
+  prime();
+}
+
+template <class ExecSpace>
+void Simulation<ExecSpace>::set_dt(real dt) {
+  config_.dt = dt;
+  const GearSecondOrder6 second =
+      config_.gear == GearVariant::velocity_forces ? GearSecondOrder6::velocity_forces() : GearSecondOrder6::position_forces();
+  gear_ = GearFactors::make(dt, second, GearFirstOrder6::standard());
+}
+
+template <class ExecSpace>
+ForceParams Simulation<ExecSpace>::force_params(real t, real history_dt) const {
+  ForceParams p;
+  p.particle = config_.particle;
+  p.wall = config_.wall;
+  p.gravity = config_.gravity;
+  p.dt = history_dt;
+  p.planes = config_.planes;
+  p.bar = bar_state(t);
+  return p;
+}
+
+template <class ExecSpace>
+template <class Normal, bool WithBar>
+void Simulation<ExecSpace>::evaluate_forces(real t, real history_dt) {
+  compute_forces<ExecSpace, Normal, WithBar>(space_, state_, list_, force_, torque_, force_params(t, history_dt));
+}
+
+template <class ExecSpace>
+void Simulation<ExecSpace>::prime() {
+  // Accelerations consistent with the initial state, without advancing the history (dt = 0).
+  const real t = time();
+  if (config_.law == NormalLaw::hooke) {
+    if (config_.has_bar) evaluate_forces<HookeNormal, true>(t, 0.0);
+    else evaluate_forces<HookeNormal, false>(t, 0.0);
+  } else {
+    if (config_.has_bar) evaluate_forces<HertzNormal, true>(t, 0.0);
+    else evaluate_forces<HertzNormal, false>(t, 0.0);
+  }
+  const auto s = state_;
+  const auto f = force_, tq = torque_;
+  Kokkos::parallel_for(
+      "granmix::Simulation::prime", Kokkos::RangePolicy<ExecSpace>(space_, 0, s.size()), KOKKOS_LAMBDA(const int i) {
+        for (int d = 0; d < 3; ++d) {
+          s.d2x(i, d) = f(i, d) / s.mass(i);
+          s.d1w(i, d) = tq(i, d) / s.inertia(i);
+        }
+      });
+  space_.fence();
+}
+
+template <class ExecSpace>
+void Simulation<ExecSpace>::rebuild() {
+  const int n = state_.size();
+  const CellGrid grid = CellGrid::covering(config_.grid_lo, config_.grid_hi, 2 * rmax_ + config_.skin);
+  bin_particles(space_, cells_, grid, state_.x, n);
+  if (config_.sort_on_rebuild) {
+    // Storage in cell order; cells_.particles is the permutation (new <- old).
+    Kokkos::deep_copy(space_, old_row_, Kokkos::subview(cells_.particles, std::make_pair(0, n)));
+    permute_particles(space_, state_, old_row_);
+    bin_particles(space_, cells_, grid, state_.x, n);
+  } else {
+    const auto row = old_row_;
+    Kokkos::parallel_for(
+        "granmix::Simulation::identity", Kokkos::RangePolicy<ExecSpace>(space_, 0, n), KOKKOS_LAMBDA(const int i) { row(i) = i; });
+  }
+  build_neighbors(space_, spare_, cells_, state_.x, state_.radius, state_.gid, n);
+  remap_history(space_, list_, spare_, old_row_, n);
+  std::swap(list_, spare_);
+  Kokkos::deep_copy(space_, x_at_build_, state_.x);
+  ++rebuilds_;
+}
+
+template <class ExecSpace>
+void Simulation<ExecSpace>::rebuild_now() {
+  rebuild();
+}
+
+template <class ExecSpace>
+template <class Normal, bool WithBar>
+void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
+  const real trigger = 0.25 * config_.skin * config_.skin;  // (skin / 2)^2
+  for (std::int64_t k = 0; k < n; ++k) {
+    const real max_disp2 = gear_predict(space_, state_, x_at_build_, gear_);
+    if (config_.rebuild_every_step || max_disp2 > trigger) rebuild();
+    evaluate_forces<Normal, WithBar>(static_cast<real>(step_ + 1) * config_.dt, config_.dt);
+    gear_correct(space_, state_, force_, torque_, error_, gear_);
+    ++step_;
+  }
+  space_.fence();
+}
+
+template <class ExecSpace>
+void Simulation<ExecSpace>::advance(std::int64_t n) {
+  if (config_.law == NormalLaw::hooke) {
+    if (config_.has_bar) advance_impl<HookeNormal, true>(n);
+    else advance_impl<HookeNormal, false>(n);
+  } else {
+    if (config_.has_bar) advance_impl<HertzNormal, true>(n);
+    else advance_impl<HertzNormal, false>(n);
+  }
+  check_errors();
+}
+
+template <class ExecSpace>
+void Simulation<ExecSpace>::check_errors() {
+  int flags = 0;
+  Kokkos::deep_copy(flags, error_);
+  if (flags == kErrorNone) return;
+  std::ostringstream msg;
+  msg << "granmix::Simulation: device error at step " << step_ << " (t = " << time() << " s):";
+  if (flags & kErrorNonFinite) msg << " non-finite position or velocity (NaN/Inf);";
+  if (flags & kErrorNeighborOverflow) msg << " neighbor list overflow;";
+  Kokkos::deep_copy(error_, 0);
+  throw EngineError(msg.str(), flags);
+}
+
+template <class ExecSpace>
+typename Simulation<ExecSpace>::HostStore Simulation<ExecSpace>::host_state() const {
+  space_.fence();
+  return copy_store<Kokkos::HostSpace>(state_);
+}
+
+template <class ExecSpace>
+PairHistory Simulation<ExecSpace>::export_history() const {
+  auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.count);
+  auto pgid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.partner_gid);
+  auto hist = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.history);
+  auto gid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), state_.gid);
+  PairHistory h;
+  for (int i = 0; i < state_.size(); ++i) {
+    for (int k = 0; k < count(i); ++k) {
+      if (hist(i, k, 0) == 0 && hist(i, k, 1) == 0 && hist(i, k, 2) == 0) continue;
+      h.owner.push_back(gid(i));
+      h.partner.push_back(pgid(i, k));
+      for (int d = 0; d < 3; ++d) h.delta.push_back(hist(i, k, d));
+    }
+  }
+  return h;
+}
+
+template <class ExecSpace>
+void Simulation<ExecSpace>::import_history(const PairHistory& h) {
+  auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.count);
+  auto pgid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.partner_gid);
+  auto hist = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.history);
+  auto gid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), state_.gid);
+  std::map<gid_t, int> row_of;
+  for (int i = 0; i < state_.size(); ++i) row_of[gid(i)] = i;
+  for (std::size_t r = 0; r < h.owner.size(); ++r) {
+    const auto it = row_of.find(h.owner[r]);
+    if (it == row_of.end()) throw std::invalid_argument("granmix::import_history: unknown particle id");
+    const int i = it->second;
+    int k = 0;
+    while (k < count(i) && pgid(i, k) != h.partner[r]) ++k;
+    if (k == count(i)) throw std::invalid_argument("granmix::import_history: contact partner not in the neighbor list");
+    for (int d = 0; d < 3; ++d) hist(i, k, d) = h.delta[3 * r + d];
+  }
+  Kokkos::deep_copy(list_.history, hist);
+}
+
+template <class ExecSpace>
+real Simulation<ExecSpace>::max_overlap_ratio() const {
+  return granmix::max_overlap_ratio(space_, state_, list_, config_.planes, config_.has_bar, bar_state(time()));
+}
+
+template class Simulation<Kokkos::Serial>;
+#ifdef KOKKOS_ENABLE_OPENMP
+template class Simulation<Kokkos::OpenMP>;
+#endif
+
+}  // namespace granmix

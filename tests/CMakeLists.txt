@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Kernel tests: one body per file, compiled once; the executable runs on the backend chosen
+# at run time (--backend=serial|openmp), and CTest runs it on Serial and on OpenMP at 1 and 2
+# threads (see granmix_add_backend_tests).
+add_executable(granmix_kernel_tests
+  unit_test_main.cpp
+)
+target_link_libraries(granmix_kernel_tests PRIVATE granmix_core GTest::gtest granmix_warnings)
+
+function(granmix_add_backend_tests exe)
+  add_test(NAME ${exe}.serial COMMAND ${exe} --backend=serial)
+  set_tests_properties(${exe}.serial PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+  if(GRANMIX_HAVE_OPENMP)
+    foreach(t 1 2)
+      add_test(NAME ${exe}.openmp${t} COMMAND ${exe} --backend=openmp --kokkos-threads=${t})
+      set_tests_properties(${exe}.openmp${t} PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+    endforeach()
+  endif()
+endfunction()
+
+foreach(part scene io app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
