@@ -19,7 +19,7 @@ struct BuildNeighbors {
   Kokkos::View<int*, mem> cell_of, cell_start, particles;
   Kokkos::View<int*, mem> count;
   Kokkos::View<int**, mem> partner;
-  Kokkos::View<gid_t**, mem> partner_gid;
+  Kokkos::View<GlobalId**, mem> partner_gid;
   real skin;
   int capacity;
 
@@ -68,7 +68,7 @@ struct BuildNeighbors {
     });
     // Insertion sort by partner gid (rows are short).
     for (int a = 1; a < n; ++a) {
-      const gid_t key = partner_gid(i, a);
+      const GlobalId key = partner_gid(i, a);
       const int pj = partner(i, a);
       int b = a - 1;
       while (b >= 0 && partner_gid(i, b) > key) {
@@ -104,7 +104,7 @@ void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::me
     const int cap = max_count > list.capacity ? max_count : list.capacity;
     list.capacity = cap;
     list.partner = Kokkos::View<int**, mem>("granmix::neighbors::partner", n, cap > 0 ? cap : 1);
-    list.partner_gid = Kokkos::View<gid_t**, mem>("granmix::neighbors::partner_gid", n, cap > 0 ? cap : 1);
+    list.partner_gid = Kokkos::View<GlobalId**, mem>("granmix::neighbors::partner_gid", n, cap > 0 ? cap : 1);
     list.history = Kokkos::View<real** [3], mem>("granmix::neighbors::history", n, cap > 0 ? cap : 1);
     k.partner = list.partner;
     k.partner_gid = list.partner_gid;

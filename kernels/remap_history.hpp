@@ -12,18 +12,18 @@ struct RemapHistory {
   using mem = typename ExecSpace::memory_space;
   Kokkos::View<const int*, mem> old_row;  //!< row of particle i in the old list (its old index)
   Kokkos::View<const int*, mem> old_count;
-  Kokkos::View<const gid_t**, mem> old_gid;
+  Kokkos::View<const GlobalId**, mem> old_gid;
   Kokkos::View<const real** [3], mem> old_history;
   Kokkos::View<const int*, mem> new_count;
-  Kokkos::View<const gid_t**, mem> new_gid;
+  Kokkos::View<const GlobalId**, mem> new_gid;
   Kokkos::View<real** [3], mem> new_history;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     const int o = old_row(i);
-    const int no = o >= 0 ? old_count(o) : 0;
+    const int no = (o >= 0 && o < static_cast<int>(old_count.extent(0))) ? old_count(o) : 0;  // first build: no old rows
     int a = 0;
     for (int k = 0; k < new_count(i); ++k) {
-      const gid_t g = new_gid(i, k);
+      const GlobalId g = new_gid(i, k);
       while (a < no && old_gid(o, a) < g) ++a;
       const bool found = a < no && old_gid(o, a) == g;
       for (int d = 0; d < 3; ++d) new_history(i, k, d) = found ? old_history(o, a, d) : 0.0;

@@ -193,7 +193,7 @@ void Simulation<ExecSpace>::import_history(const PairHistory& h) {
   auto pgid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.partner_gid);
   auto hist = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.history);
   auto gid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), state_.gid);
-  std::map<gid_t, int> row_of;
+  std::map<GlobalId, int> row_of;
   for (int i = 0; i < state_.size(); ++i) row_of[gid(i)] = i;
   for (std::size_t r = 0; r < h.owner.size(); ++r) {
     const auto it = row_of.find(h.owner[r]);

@@ -6,6 +6,12 @@ include(GoogleTest)
 # threads (see granmix_add_backend_tests).
 add_executable(granmix_kernel_tests
   unit_test_main.cpp
+  test_contact_law.cpp
+  test_bar_geometry.cpp
+  test_impacts.cpp
+  test_neighbors.cpp
+  test_gear.cpp
+  test_determinism.cpp
 )
 target_link_libraries(granmix_kernel_tests PRIVATE granmix_core GTest::gtest granmix_warnings)
 
@@ -19,6 +25,7 @@ function(granmix_add_backend_tests exe)
     endforeach()
   endif()
 endfunction()
+granmix_add_backend_tests(granmix_kernel_tests)
 
 foreach(part scene io app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

@@ -5,7 +5,7 @@
 //!   Hooke: F_n = k_n r_ij h n - m_ij gamma_n v_n
 //!   Hertz: F_n = k_n h sqrt(r_ij h) n - m_ij gamma_n v_n   (dimensionally consistent form)
 //! Tangential force (paper eq. 4, NOTES.md item 5): trial F_t = -gamma_t m_ij v_t - k_t sqrt(r_ij h) delta_t,
-//! capped at mu |F_n|; at the cap delta_t is rescaled so the spring matches the capped force.
+//! capped at mu |F_n|; at the cap delta_t is rescaled so that the spring alone gives the capped force.
 //! k_n = (4/3) E / (2 (1 - nu)),  k_t = (8/3) G / (2 - nu)  (G is its own input, NOTES.md item 4).
 //!
 //! Every expression is written so that swapping i and j (n -> -n, v_rel -> -v_rel,
@@ -81,9 +81,12 @@ KOKKOS_INLINE_FUNCTION ContactForce evaluate_contact(const ContactParams& p, rea
   const real ft2 = norm2(ft);
   const real cap = p.mu * Kokkos::Experimental::fabs(fn);
   if (ft2 > cap * cap) {
-    // Sliding: scale the trial force onto the Coulomb cone; make the spring consistent with it.
+    // Sliding: scale the trial force onto the Coulomb cone and let the spring alone carry
+    // the capped force. (Subtracting the dashpot part as well would pre-load the spring
+    // against the slip when damping dominates, and flip the friction force once k_t sqrt(r h)
+    // grows during loading.)
     ft = (cap / Kokkos::Experimental::sqrt(ft2)) * ft;
-    d = (-1.0 / kt_eff) * (ft + damp_t);
+    d = (-1.0 / kt_eff) * ft;
   }
   delta = d;
   return {fn * n + ft, ft};

@@ -15,7 +15,7 @@ template <class MemSpace>
 struct NeighborList {
   Kokkos::View<int*, MemSpace> count;              //!< partners per particle
   Kokkos::View<int**, MemSpace> partner;           //!< local index of partner k of i
-  Kokkos::View<gid_t**, MemSpace> partner_gid;     //!< global id of partner k of i
+  Kokkos::View<GlobalId**, MemSpace> partner_gid;     //!< global id of partner k of i
   Kokkos::View<real** [3], MemSpace> history;      //!< tangential displacement per slot
   int capacity = 0;                                //!< row capacity (high-water mark)
   real skin = 0;                                   //!< added to r_i + r_j for the cutoff

@@ -40,7 +40,7 @@ struct EngineConfig {
 
 //! Host copy of the particle-particle history, one row per (particle, partner) slot in contact.
 struct PairHistory {
-  std::vector<gid_t> owner, partner;
+  std::vector<GlobalId> owner, partner;
   std::vector<real> delta;  //!< 3 per row
 };
 

@@ -7,7 +7,7 @@
 namespace granmix {
 
 using real = double;
-using gid_t = std::int64_t;
+using GlobalId = std::int64_t;
 
 //! A 3-vector of plain doubles for kernel-local arithmetic (never stored in Views).
 struct Vec3 {
@@ -30,7 +30,7 @@ using VecView = Kokkos::View<real* [3], Kokkos::LayoutLeft, MemSpace>;
 template <class MemSpace>
 using ScalarView = Kokkos::View<real*, MemSpace>;
 template <class MemSpace>
-using GidView = Kokkos::View<gid_t*, MemSpace>;
+using GidView = Kokkos::View<GlobalId*, MemSpace>;
 
 template <class V>
 KOKKOS_INLINE_FUNCTION Vec3 load(const V& v, int i) {

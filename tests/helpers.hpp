@@ -1,0 +1,111 @@
+#pragma once
+// Small builders shared by the kernel tests.
+#include <granmix/simulation.hpp>
+
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+namespace granmix::test {
+
+using HostStore = ParticleStore<Kokkos::HostSpace>;
+
+struct Ball {
+  Vec3 x, v, w;
+  real r;
+};
+
+inline HostStore make_store(const std::vector<Ball>& balls, real density) {
+  HostStore s(static_cast<int>(balls.size()));
+  for (int i = 0; i < s.size(); ++i) {
+    const Ball& b = balls[i];
+    store(s.x, i, b.x);
+    store(s.v, i, b.v);
+    store(s.w, i, b.w);
+    s.radius(i) = b.r;
+    s.gid(i) = i;
+  }
+  set_sphere_properties(s, density);
+  return s;
+}
+
+//! The paper's material (Table 1), with walls of the same material.
+inline EngineConfig paper_config() {
+  EngineConfig c;
+  c.particle = ContactParams::from_material(1e7, 0.2, 3e6, 100, 100, 0.5);
+  c.wall = c.particle;
+  c.dt = 1e-5;
+  c.gravity = {0, -10, 0};
+  c.grid_lo = {0, 0, 0};
+  c.grid_hi = {0.2, 0.4, 0.2};
+  return c;
+}
+
+inline void box_walls(EngineConfig& c, const Vec3& lo, const Vec3& hi, bool open_top = true) {
+  const real pos[6] = {lo.x, hi.x, lo.y, hi.y, lo.z, hi.z};
+  for (int k = 0; k < 6; ++k) {
+    c.planes.position[k] = pos[k];
+    c.planes.active[k] = !(open_top && k == 3);
+  }
+  c.grid_lo = lo;
+  c.grid_hi = hi;
+}
+
+//! A loose random polydisperse bed on a lattice of sites (no overlaps), deterministic per seed.
+inline std::vector<Ball> lattice_bed(int n, real rmin, real rmax, const Vec3& lo, const Vec3& hi, unsigned seed,
+                                     real jitter_speed = 0.0) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<real> u(0, 1);
+  const real pitch = 2 * rmax * 1.02;
+  const int nx = static_cast<int>((hi.x - lo.x) / pitch), nz = static_cast<int>((hi.z - lo.z) / pitch);
+  std::vector<Ball> balls;
+  for (int k = 0; static_cast<int>(balls.size()) < n; ++k) {
+    const int ix = k % nx, iz = (k / nx) % nz, iy = k / (nx * nz);
+    Ball b;
+    b.r = rmin + (rmax - rmin) * u(rng);
+    const real slack = 0.5 * pitch - b.r;
+    b.x = {lo.x + (ix + 0.5) * pitch + slack * (2 * u(rng) - 1), lo.y + (iy + 0.5) * pitch,
+           lo.z + (iz + 0.5) * pitch + slack * (2 * u(rng) - 1)};
+    if (b.x.y + rmax > hi.y) throw std::invalid_argument("lattice_bed: the particles do not fit below hi.y");
+    b.v = {jitter_speed * (2 * u(rng) - 1), jitter_speed * (2 * u(rng) - 1), jitter_speed * (2 * u(rng) - 1)};
+    b.w = {0, 0, 0};
+    balls.push_back(b);
+  }
+  return balls;
+}
+
+//! Lets a loose bed collapse under gravity on Serial, so that a test starts full of contacts.
+inline HostStore collapsed(const EngineConfig& c, const HostStore& loose, std::int64_t steps) {
+  Simulation<Kokkos::Serial> pre(c, loose);
+  pre.advance(steps);
+  return pre.host_state();
+}
+
+//! Host state sorted by gid, as flat vectors, for exact comparisons.
+struct Flat {
+  std::vector<real> x, v, w, d2x, d1w, wall;
+  bool operator==(const Flat& o) const {
+    return x == o.x && v == o.v && w == o.w && d2x == o.d2x && d1w == o.d1w && wall == o.wall;
+  }
+};
+
+inline Flat flatten(const HostStore& s) {
+  const int n = s.size();
+  std::vector<int> row(n);
+  for (int i = 0; i < n; ++i) row[s.gid(i)] = i;
+  Flat f;
+  for (int g = 0; g < n; ++g) {
+    const int i = row[g];
+    for (int d = 0; d < 3; ++d) {
+      f.x.push_back(s.x(i, d));
+      f.v.push_back(s.v(i, d));
+      f.w.push_back(s.w(i, d));
+      f.d2x.push_back(s.d2x(i, d));
+      f.d1w.push_back(s.d1w(i, d));
+      for (int k = 0; k < kWallSlots; ++k) f.wall.push_back(s.wall_history(i, k, d));
+    }
+  }
+  return f;
+}
+
+}  // namespace granmix::test

@@ -1,0 +1,118 @@
+// Gear-6 integrator: measured convergence order on a harmonic oscillator, energy of an
+// undamped frictionless bed.
+#include "backend.hpp"
+#include "helpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace granmix;
+using namespace granmix::test;
+
+namespace {
+const real kPi = 3.14159265358979323846;
+
+// A sphere resting on the floor under gravity: while it stays in contact, the Hooke law
+// makes its height an undamped harmonic oscillator, y = y_eq + A cos(omega t).
+template <class Space>
+real oscillator_error(GearVariant variant, int steps_per_period, real* omega_out = nullptr) {
+  const real r = 0.01, density = 700;
+  EngineConfig c = paper_config();
+  c.gear = variant;
+  c.wall.gamma_n = c.wall.gamma_t = 0;
+  c.planes.active[2] = true;
+  c.grid_lo = {-0.1, -0.1, -0.1};
+  c.grid_hi = {0.1, 0.1, 0.1};
+  const real m = density * 4.0 / 3.0 * kPi * r * r * r;
+  // Strong gravity gives a large amplitude, keeping round-off (ulp of y ~ r) far below the errors measured.
+  const real k = c.wall.kn * r, g = 1e4;
+  c.gravity = {0, -g, 0};
+  const real omega = std::sqrt(k / m), period = 2 * kPi / omega;
+  const real y_eq = r - m * g / k, amp = 0.5 * m * g / k;
+  c.dt = period / steps_per_period;
+  // Exact initial derivatives (y''' = y^(5) = 0 at the turning point, y'''' = A omega^4): the
+  // start-up values would otherwise add an error of their own and hide the method's order.
+  HostStore s = make_store({{{0, y_eq + amp, 0}, {0, 0, 0}, {0, 0, 0}, r}}, density);
+  s.d4x(0, 1) = amp * omega * omega * omega * omega;
+  Simulation<Space> sim(c, s);
+  const int periods = 3;
+  sim.advance(static_cast<std::int64_t>(periods) * steps_per_period);
+  const real t = sim.time();
+  const real y = sim.host_state().x(0, 1);
+  if (omega_out) *omega_out = omega;
+  return std::abs(y - (y_eq + amp * std::cos(omega * t))) / amp;
+}
+}  // namespace
+
+TEST(Gear, ConvergenceOrderOnHarmonicOscillator) {
+  // Gear's 6-value corrector for y'' = f(y) with c0 = 3/16 has local truncation error
+  // O(dt^6) and global error O(dt^5) on smooth problems (Gear 1971, ch. 9; Allen & Tildesley
+  // 1987, sec. 3.2 and app. E): the measured order must be 5. The c0 = 3/20 variant (for
+  // velocity-dependent forces) is not the order-matched value; on this oscillator its
+  // errors fall faster than dt^5 over the tested range, so it is held to "at least 4".
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    for (const GearVariant v : {GearVariant::position_forces, GearVariant::velocity_forces}) {
+      const real e1 = oscillator_error<Space>(v, 100), e2 = oscillator_error<Space>(v, 200), e3 = oscillator_error<Space>(v, 400);
+      const real p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
+      std::printf("Gear %s: errors %.3e %.3e %.3e, orders %.2f %.2f\n",
+                  v == GearVariant::position_forces ? "c0=3/16" : "c0=3/20", e1, e2, e3, p1, p2);
+      if (v == GearVariant::position_forces) {
+        EXPECT_NEAR(p1, 5.0, 0.3);
+        EXPECT_NEAR(p2, 5.0, 0.3);
+      } else {
+        EXPECT_GT(p1, 4.0);
+        EXPECT_GT(p2, 4.0);
+      }
+      EXPECT_LT(e3, 1e-8);
+    }
+  });
+}
+
+namespace {
+// Total mechanical energy: kinetic, rotational, gravitational and elastic (Hooke) of pairs and walls.
+real total_energy(const HostStore& s, const EngineConfig& c) {
+  real e = 0;
+  for (int i = 0; i < s.size(); ++i) {
+    e += 0.5 * s.mass(i) * norm2(load(s.v, i)) + 0.5 * s.inertia(i) * norm2(load(s.w, i));
+    e -= s.mass(i) * dot(c.gravity, load(s.x, i));
+    for (int k = 0; k < kPlaneSlots; ++k) {
+      if (!c.planes.active[k]) continue;
+      const real h = s.radius(i) - c.planes.distance(k, load(s.x, i));
+      if (h > 0) e += 0.5 * c.wall.kn * s.radius(i) * h * h;
+    }
+    for (int j = i + 1; j < s.size(); ++j) {
+      const real h = s.radius(i) + s.radius(j) - std::sqrt(norm2(load(s.x, i) - load(s.x, j)));
+      if (h > 0) e += 0.5 * c.particle.kn * reduced(s.radius(i), s.radius(j)) * h * h;
+    }
+  }
+  return e;
+}
+}  // namespace
+
+TEST(Gear, UndampedFrictionlessBedConservesEnergy) {
+  // 200 particles falling and colliding in a closed box for 1e5 steps (1 s) at the paper's
+  // dt = 1e-5, about t_c / 30 for the smallest pair. Bound: |E - E0| / E0 < 1e-3 at every
+  // check (measured 1.8e-4 with c0 = 3/20, 2.6e-4 with 3/16; 2.3e-5 at dt = 5e-6). The
+  // error comes from the collisions: the Hooke force has a kink at first touch, which costs a
+  // predictor-corrector its high order (Danby, Shrimpton & Palmer 2013).
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    EngineConfig c = paper_config();
+    for (ContactParams* p : {&c.particle, &c.wall}) {
+      p->gamma_n = p->gamma_t = 0;
+      p->mu = 0;
+    }
+    box_walls(c, {0, 0, 0}, {0.1, 0.3, 0.1}, false);
+    Simulation<Space> sim(c, make_store(lattice_bed(200, 0.005, 0.01, {0, 0, 0}, {0.1, 0.3, 0.1}, 9, 0.5), 700));
+    const real e0 = total_energy(sim.host_state(), c);
+    real worst = 0;
+    for (int chunk = 0; chunk < 100; ++chunk) {
+      sim.advance(1000);
+      worst = std::max(worst, std::abs(total_energy(sim.host_state(), c) / e0 - 1));
+    }
+    std::printf("Undamped bed: max |E/E0 - 1| over 1e5 steps = %.3e\n", worst);
+    EXPECT_LT(worst, 1e-3);
+  });
+}

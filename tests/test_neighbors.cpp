@@ -1,0 +1,185 @@
+// Binning and neighbor list against brute force; history across rebuilds and reordering.
+#include "../kernels/bin_particles.hpp"
+#include "../kernels/build_neighbors.hpp"
+#include "backend.hpp"
+#include "helpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+using namespace granmix;
+using namespace granmix::test;
+
+namespace {
+std::vector<Ball> random_cloud(int n, real rmin, real rmax, real box, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<real> u(0, 1);
+  std::vector<Ball> b(n);
+  for (auto& p : b) {
+    p.r = rmin + (rmax - rmin) * u(rng);
+    // Some particles outside the grid too: they must still find their neighbors.
+    p.x = {box * (1.2 * u(rng) - 0.1), box * (1.2 * u(rng) - 0.1), box * (1.2 * u(rng) - 0.1)};
+    p.v = p.w = {0, 0, 0};
+  }
+  return b;
+}
+}  // namespace
+
+TEST(Neighbors, EqualsBruteForcePairSet) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    using mem = typename Space::memory_space;
+    for (const real ratio : {3.0, 10.0}) {
+      for (unsigned seed = 1; seed <= 12; ++seed) {
+        const real rmax = 0.01, rmin = rmax / ratio, skin = 0.002, box = 0.15;
+        const HostStore h = make_store(random_cloud(600, rmin, rmax, box, seed), 700);
+        const ParticleStore<mem> s = copy_store<mem>(h);
+        CellList<mem> cells;
+        const CellGrid grid = CellGrid::covering({0, 0, 0}, {box, box, box}, 2 * rmax + skin);
+        bin_particles(space, cells, grid, s.x, s.size());
+        NeighborList<mem> list;
+        list.skin = skin;
+        build_neighbors(space, list, cells, s.x, s.radius, s.gid, s.size());
+        auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.count);
+        auto pgid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.partner_gid);
+        auto partner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.partner);
+
+        std::set<std::pair<GlobalId, GlobalId>> found, expected;
+        for (int i = 0; i < h.size(); ++i) {
+          for (int k = 0; k < count(i); ++k) {
+            found.insert({h.gid(i), pgid(i, k)});
+            ASSERT_EQ(h.gid(partner(i, k)), pgid(i, k));
+            if (k > 0) { ASSERT_LT(pgid(i, k - 1), pgid(i, k)) << "row not sorted by gid"; }
+          }
+          for (int j = 0; j < h.size(); ++j) {
+            if (j == i) continue;
+            const real cut = h.radius(i) + h.radius(j) + skin;
+            if (norm2(load(h.x, i) - load(h.x, j)) < cut * cut) expected.insert({h.gid(i), h.gid(j)});
+          }
+        }
+        ASSERT_GT(expected.size(), 100u);
+        ASSERT_EQ(found, expected) << "ratio " << ratio << " seed " << seed;
+      }
+    }
+  });
+}
+
+TEST(Neighbors, CellSlicesAreDeterministic) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    using mem = typename Space::memory_space;
+    const HostStore h = make_store(random_cloud(2000, 0.002, 0.006, 0.1, 5), 700);
+    const ParticleStore<mem> s = copy_store<mem>(h);
+    CellList<mem> cells;
+    const CellGrid grid = CellGrid::covering({0, 0, 0}, {0.1, 0.1, 0.1}, 0.013);
+    bin_particles(space, cells, grid, s.x, s.size());
+    auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cells.particles);
+    auto start = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cells.cell_start);
+    auto cell = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cells.cell_of);
+    for (int c = 0; c < grid.num_cells(); ++c)
+      for (int a = start(c); a < start(c + 1); ++a) {
+        ASSERT_EQ(cell(p(a)), c);
+        if (a > start(c)) { ASSERT_LT(p(a - 1), p(a)); }
+      }
+    ASSERT_EQ(start(grid.num_cells()), h.size());
+  });
+}
+
+namespace {
+// A bed that is dense and moving, so that contacts with history exist and the list is rebuilt.
+EngineConfig bed_config() {
+  EngineConfig c = paper_config();
+  box_walls(c, {0, 0, 0}, {0.1, 0.3, 0.1});
+  c.skin = 0.001;
+  return c;
+}
+// A collapsed, still moving polydisperse bed: many contacts with history.
+HostStore small_bed(unsigned seed, std::int64_t collapse_steps = 12000) {
+  return collapsed(bed_config(), make_store(lattice_bed(300, 0.004, 0.008, {0, 0, 0}, {0.1, 0.3, 0.1}, seed, 0.5), 700),
+                   collapse_steps);
+}
+template <class Space>
+Simulation<Space> moving_bed(const EngineConfig& c, const HostStore& bed) {
+  return Simulation<Space>(c, bed);
+}
+}  // namespace
+
+TEST(Neighbors, TrajectoryIndependentOfRebuildSchedule) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    EngineConfig c = bed_config();
+    auto lazy = moving_bed<Space>(c, small_bed(3));
+    c.rebuild_every_step = true;
+    auto eager = moving_bed<Space>(c, small_bed(3));
+    lazy.advance(3000);
+    eager.advance(3000);
+    EXPECT_LT(lazy.rebuild_count(), 3000 / 4);
+    EXPECT_EQ(eager.rebuild_count(), 3001);
+    EXPECT_TRUE(flatten(lazy.host_state()) == flatten(eager.host_state()));
+    EXPECT_GT(lazy.export_history().owner.size(), 50u);
+  });
+}
+
+TEST(Neighbors, TrajectoryIndependentOfStorageOrder) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    EngineConfig c = bed_config();
+    const HostStore shuffled = small_bed(4);
+    auto a = moving_bed<Space>(c, shuffled);
+    // The same particles stored in a shuffled order, and never re-sorted.
+    std::vector<int> order(shuffled.size());
+    for (int i = 0; i < static_cast<int>(order.size()); ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), std::mt19937(11));
+    HostStore permuted(shuffled.size());
+    for (int i = 0; i < shuffled.size(); ++i) {
+      const int o = order[i];
+      for (int d = 0; d < 3; ++d) {
+        permuted.x(i, d) = shuffled.x(o, d);
+        permuted.v(i, d) = shuffled.v(o, d);
+        permuted.w(i, d) = shuffled.w(o, d);
+        permuted.d2x(i, d) = shuffled.d2x(o, d);
+        permuted.d3x(i, d) = shuffled.d3x(o, d);
+        permuted.d4x(i, d) = shuffled.d4x(o, d);
+        permuted.d5x(i, d) = shuffled.d5x(o, d);
+        permuted.d1w(i, d) = shuffled.d1w(o, d);
+        permuted.d2w(i, d) = shuffled.d2w(o, d);
+        permuted.d3w(i, d) = shuffled.d3w(o, d);
+        permuted.d4w(i, d) = shuffled.d4w(o, d);
+        permuted.d5w(i, d) = shuffled.d5w(o, d);
+        for (int k = 0; k < kWallSlots; ++k) permuted.wall_history(i, k, d) = shuffled.wall_history(o, k, d);
+      }
+      permuted.radius(i) = shuffled.radius(o);
+      permuted.mass(i) = shuffled.mass(o);
+      permuted.inertia(i) = shuffled.inertia(o);
+      permuted.gid(i) = shuffled.gid(o);
+    }
+    c.sort_on_rebuild = false;
+    Simulation<Space> b(c, permuted);
+    a.advance(2000);
+    b.advance(2000);
+    EXPECT_TRUE(flatten(a.host_state()) == flatten(b.host_state()));
+  });
+}
+
+TEST(Neighbors, HistorySurvivesRebuildAndReorderingUnchanged) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    auto sim = moving_bed<Space>(bed_config(), small_bed(6, 30000));
+    sim.advance(3000);
+    auto sorted = [](const PairHistory& h) {
+      std::vector<std::tuple<GlobalId, GlobalId, real, real, real>> rows;
+      for (std::size_t r = 0; r < h.owner.size(); ++r)
+        rows.emplace_back(h.owner[r], h.partner[r], h.delta[3 * r], h.delta[3 * r + 1], h.delta[3 * r + 2]);
+      std::sort(rows.begin(), rows.end());
+      return rows;
+    };
+    const auto before = sorted(sim.export_history());
+    ASSERT_GT(before.size(), 50u);
+    sim.rebuild_now();  // re-bins, re-sorts storage by cell, rebuilds and remaps
+    const auto after = sorted(sim.export_history());
+    EXPECT_EQ(before, after);
+  });
+}
