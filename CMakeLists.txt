@@ -15,6 +15,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(GRANMIX_ENABLE_TESTS "Build the GoogleTest suite" ON)
 option(GRANMIX_ENABLE_PERF "Build the benchmarks in perf/" ON)
 option(GRANMIX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRANMIX_NATIVE "Tune for the build machine's CPU (-march=native): wider SIMD in the Gear kernels" ON)
 
 include(GranmixKokkos)
 include(CheckCXXSymbolExists)

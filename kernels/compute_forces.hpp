@@ -28,7 +28,9 @@ struct ComputeForces {
                                            const Vec3& vi, const Vec3& wi, const real ri, const real mi, Vec3& f,
                                            Vec3& t) const {
     if (h <= 0) {
-      for (int d = 0; d < 3; ++d) wall_history(i, slot, d) = 0.0;
+      // Erase on separation; skip the stores when already clear (the common case).
+      if (wall_history(i, slot, 0) != 0 || wall_history(i, slot, 1) != 0 || wall_history(i, slot, 2) != 0)
+        for (int d = 0; d < 3; ++d) wall_history(i, slot, d) = 0.0;
       return;
     }
     const Vec3 lever = -(ri - 0.5 * h) * n;
@@ -43,6 +45,9 @@ struct ComputeForces {
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    // Local copies of the parameters: history stores (doubles) could otherwise alias them.
+    const ContactParams pp = p.particle;
+    const real dt = p.dt;
     const Vec3 xi = load(x, i), vi = load(v, i), wi = load(w, i);
     const real ri = radius(i), mi = mass(i);
     Vec3 f = mi * p.gravity;
@@ -55,7 +60,8 @@ struct ComputeForces {
       const real dist2 = norm2(xij);
       const real sum_r = ri + rj;
       if (dist2 >= sum_r * sum_r) {
-        history(i, k, 0) = history(i, k, 1) = history(i, k, 2) = 0.0;
+        if (history(i, k, 0) != 0 || history(i, k, 1) != 0 || history(i, k, 2) != 0)
+          history(i, k, 0) = history(i, k, 1) = history(i, k, 2) = 0.0;
         continue;
       }
       const real dist = Kokkos::Experimental::sqrt(dist2);
@@ -66,7 +72,7 @@ struct ComputeForces {
       const Vec3 v_rel = (vi + cross(wi, lever_i)) - (load(v, j) + cross(load(w, j), lever_j));
       Vec3 delta{history(i, k, 0), history(i, k, 1), history(i, k, 2)};
       const ContactForce c =
-          evaluate_contact<Normal>(p.particle, h, n, reduced(ri, rj), reduced(mi, mass(j)), v_rel, delta, p.dt);
+          evaluate_contact<Normal>(pp, h, n, reduced(ri, rj), reduced(mi, mass(j)), v_rel, delta, dt);
       history(i, k, 0) = delta.x;
       history(i, k, 1) = delta.y;
       history(i, k, 2) = delta.z;
@@ -80,8 +86,12 @@ struct ComputeForces {
       wall_contact(i, s, ri - p.planes.distance(s, xi), PlaneWalls::normal(s), still, vi, wi, ri, mi, f, t);
     }
     if constexpr (WithBar) {
-      const BodyContact b = p.bar.closest(xi);
-      wall_contact(i, kBarSlot, ri - b.distance, b.normal, p.bar.velocity, vi, wi, ri, mi, f, t);
+      if (p.bar.may_touch(xi, ri)) {
+        const BodyContact b = p.bar.closest(xi);
+        wall_contact(i, kBarSlot, ri - b.distance, b.normal, p.bar.velocity, vi, wi, ri, mi, f, t);
+      } else {
+        wall_contact(i, kBarSlot, 0.0, Vec3{0, 0, 0}, p.bar.velocity, vi, wi, ri, mi, f, t);  // clears the slot
+      }
     }
     store(force, i, f);
     store(torque, i, t);

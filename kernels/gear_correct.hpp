@@ -1,42 +1,66 @@
 #pragma once
 //! Gear corrector: the difference between the accelerations from the forces at the predicted
-//! state and the predicted accelerations corrects every stored derivative.
-#include <granmix/gear.hpp>
-#include <granmix/particles.hpp>
+//! state and the predicted accelerations corrects every stored derivative. The fused variant
+//! also predicts the next step while the values are in registers (the same operations in the
+//! same order as a separate corrector and predictor, so results are identical; the state is
+//! read and written once per step instead of twice).
+#include "gear_predict.hpp"
 
 namespace granmix {
+
+//! x^(k) += gain[k] * delta for the six values of one column.
+KOKKOS_INLINE_FUNCTION void gear_correct_column(GearColumn& c, const real (&gain)[6], real delta) {
+  for (int k = 0; k < 6; ++k) c.q[k] += gain[k] * delta;
+}
+
+//! x - x is zero for finite x, NaN for NaN and Inf.
+KOKKOS_INLINE_FUNCTION bool is_finite(real x) { return x - x == 0; }
 
 template <class ExecSpace>
 struct GearCorrect {
   using mem = typename ExecSpace::memory_space;
   ParticleStore<mem> s;
-  VecView<mem> force, torque;
+  VecView<mem> force, torque, x_at_build;
   Kokkos::View<int, mem> error;
   GearFactors g;
+  int n;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
-    const real inv_m = 1.0 / s.mass(i), inv_i = 1.0 / s.inertia(i);
-    bool finite = true;
+  template <bool PredictNext>
+  KOKKOS_INLINE_FUNCTION real step(const int chunk) const {
+    const GearFactors gl = g;  // local: stores to double arrays could alias a member
+    const int begin = chunk * kGearChunk, end = begin + kGearChunk < n ? begin + kGearChunk : n;
+    real disp2[kGearChunk] = {};
+    int bad = 0;
     for (int d = 0; d < 3; ++d) {
-      const real da = force(i, d) * inv_m - s.d2x(i, d);
-      s.x(i, d) += g.gx[0] * da;
-      s.v(i, d) += g.gx[1] * da;
-      s.d2x(i, d) += g.gx[2] * da;
-      s.d3x(i, d) += g.gx[3] * da;
-      s.d4x(i, d) += g.gx[4] * da;
-      s.d5x(i, d) += g.gx[5] * da;
-
-      const real dw = torque(i, d) * inv_i - s.d1w(i, d);
-      s.w(i, d) += g.gw[0] * dw;
-      s.d1w(i, d) += g.gw[1] * dw;
-      s.d2w(i, d) += g.gw[2] * dw;
-      s.d3w(i, d) += g.gw[3] * dw;
-      s.d4w(i, d) += g.gw[4] * dw;
-      s.d5w(i, d) += g.gw[5] * dw;
-      // x - x is NaN for NaN and Inf alike.
-      finite = finite && (s.x(i, d) - s.x(i, d) == 0) && (s.v(i, d) - s.v(i, d) == 0) && (s.w(i, d) - s.w(i, d) == 0);
+#pragma GCC ivdep
+      for (int i = begin; i < end; ++i) {
+        GearColumn t = load_translation(s, i, d), r = load_rotation(s, i, d);
+        gear_correct_column(t, gl.gx, force(i, d) / s.mass(i) - t.q[2]);
+        gear_correct_column(r, gl.gw, torque(i, d) / s.inertia(i) - r.q[1]);
+        bad |= !(is_finite(t.q[0]) && is_finite(t.q[1]) && is_finite(r.q[0]));
+        if (PredictNext) {
+          gear_predict_column(t, gl);
+          gear_predict_column(r, gl);
+          const real u = t.q[0] - x_at_build(i, d);
+          disp2[i - begin] += u * u;
+        }
+        store_translation(s, i, d, t);
+        store_rotation(s, i, d, r);
+      }
     }
-    if (!finite) Kokkos::atomic_fetch_or(&error(), static_cast<int>(kErrorNonFinite));
+    if (bad) Kokkos::atomic_fetch_or(&error(), static_cast<int>(kErrorNonFinite));
+    real worst = 0;
+    for (int l = 0; l < kGearChunk; ++l)
+      if (disp2[l] > worst) worst = disp2[l];
+    return worst;
+  }
+
+  //! Correct only.
+  KOKKOS_INLINE_FUNCTION void operator()(const int chunk) const { step<false>(chunk); }
+  //! Correct this step, then predict the next one.
+  KOKKOS_INLINE_FUNCTION void operator()(const int chunk, real& max_disp2) const {
+    const real disp2 = step<true>(chunk);
+    if (disp2 > max_disp2) max_disp2 = disp2;
   }
 };
 
@@ -44,8 +68,22 @@ template <class ExecSpace>
 void gear_correct(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                   const VecView<typename ExecSpace::memory_space>& force, const VecView<typename ExecSpace::memory_space>& torque,
                   const Kokkos::View<int, typename ExecSpace::memory_space>& error, const GearFactors& g) {
-  Kokkos::parallel_for("granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, s.size()),
-                       GearCorrect<ExecSpace>{s, force, torque, error, g});
+  Kokkos::parallel_for("granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
+                       GearCorrect<ExecSpace>{s, force, torque, VecView<typename ExecSpace::memory_space>(), error, g, s.size()});
+}
+
+//! Corrects the current step and predicts the next; returns the largest squared displacement
+//! since x_at_build after the prediction.
+template <class ExecSpace>
+real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
+                          const VecView<typename ExecSpace::memory_space>& force,
+                          const VecView<typename ExecSpace::memory_space>& torque,
+                          const VecView<typename ExecSpace::memory_space>& x_at_build,
+                          const Kokkos::View<int, typename ExecSpace::memory_space>& error, const GearFactors& g) {
+  real max_disp2 = 0;
+  Kokkos::parallel_reduce("granmix::GearCorrectPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
+                          GearCorrect<ExecSpace>{s, force, torque, x_at_build, error, g, s.size()}, Kokkos::Max<real>(max_disp2));
+  return max_disp2;
 }
 
 }  // namespace granmix

@@ -127,12 +127,18 @@ void Simulation<ExecSpace>::rebuild_now() {
 template <class ExecSpace>
 template <class Normal, bool WithBar>
 void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
+  if (n <= 0) return;
   const real trigger = 0.25 * config_.skin * config_.skin;  // (skin / 2)^2
+  // Between calls the state is corrected; inside, each corrector pass also predicts the next step.
+  real max_disp2 = gear_predict(space_, state_, x_at_build_, gear_);
   for (std::int64_t k = 0; k < n; ++k) {
-    const real max_disp2 = gear_predict(space_, state_, x_at_build_, gear_);
     if (config_.rebuild_every_step || max_disp2 > trigger) rebuild();
     evaluate_forces<Normal, WithBar>(static_cast<real>(step_ + 1) * config_.dt, config_.dt);
-    gear_correct(space_, state_, force_, torque_, error_, gear_);
+    if (k + 1 < n) {
+      max_disp2 = gear_correct_predict(space_, state_, force_, torque_, x_at_build_, error_, gear_);
+    } else {
+      gear_correct(space_, state_, force_, torque_, error_, gear_);
+    }
     ++step_;
   }
   space_.fence();

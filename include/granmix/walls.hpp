@@ -34,12 +34,18 @@ struct BarState {
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
   Vec3 velocity{0, 0, 0};
 
+  // Plain comparisons: fmin/fmax are out-of-line library calls on the host.
+  KOKKOS_INLINE_FUNCTION static real clamp(real v, real a, real b) { return v < a ? a : (v > b ? b : v); }
+
+  //! Cheap bounding test: false means a sphere of radius r at p cannot touch the box.
+  KOKKOS_INLINE_FUNCTION bool may_touch(const Vec3& p, real r) const {
+    return p.x + r > lo.x && p.x - r < hi.x && p.y + r > lo.y && p.y - r < hi.y && p.z + r > lo.z && p.z - r < hi.z;
+  }
+
   //! Closest point on the box to p: faces, edges and corners alike (clamping), or, for p
   //! inside, the face of least penetration.
-  KOKKOS_INLINE_FUNCTION BodyContact closest(const Vec3& p) const {
-    const Vec3 q{Kokkos::Experimental::fmin(Kokkos::Experimental::fmax(p.x, lo.x), hi.x),
-                 Kokkos::Experimental::fmin(Kokkos::Experimental::fmax(p.y, lo.y), hi.y),
-                 Kokkos::Experimental::fmin(Kokkos::Experimental::fmax(p.z, lo.z), hi.z)};
+  KOKKOS_FORCEINLINE_FUNCTION BodyContact closest(const Vec3& p) const {
+    const Vec3 q{clamp(p.x, lo.x, hi.x), clamp(p.y, lo.y, hi.y), clamp(p.z, lo.z, hi.z)};
     const Vec3 d = p - q;
     const real d2 = norm2(d);
     if (d2 > 0) {

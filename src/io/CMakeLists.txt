@@ -1,0 +1,19 @@
+# granmix_io: HDF5 output (timeseries, particle snapshots, XDMF sidecar) and input.
+add_library(granmix_io STATIC
+  h5_util.cpp
+  output_file.cpp
+  reader.cpp
+  snapshot.cpp
+  snapshot_h5.cpp
+  xdmf.cpp
+)
+# Headers are included as <io/...>.
+target_include_directories(granmix_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(granmix_io PUBLIC granmix_core PRIVATE granmix_warnings)
+if(TARGET HDF5::HDF5)
+  target_link_libraries(granmix_io PUBLIC HDF5::HDF5)
+else()
+  target_include_directories(granmix_io SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(granmix_io PUBLIC ${HDF5_C_DEFINITIONS} ${HDF5_DEFINITIONS})
+  target_link_libraries(granmix_io PUBLIC ${HDF5_C_LIBRARIES})
+endif()

@@ -1,0 +1,60 @@
+#pragma once
+//! Bed preparation: the initial particle state of a scene, generated (seeded random
+//! non-overlapping insertion) or read from a CSV file. Kokkos must be initialized
+//! (the store holds host Views).
+#include "scene.hpp"
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <string>
+
+namespace granmix {
+
+using HostParticles = ParticleStore<Kokkos::HostSpace>;
+
+//! "Up" is opposite to gravity's largest component (ties: the first axis); +y without gravity.
+struct UpAxis {
+  int axis = 1;  //!< 0, 1, 2 for x, y, z
+  int sign = 1;  //!< +1: up is +axis, -1: up is -axis
+};
+UpAxis up_axis(const std::array<double, 3>& gravity);
+
+//! What the engine configuration needs to know about the bed actually used.
+struct BedExtent {
+  double rmin = 0, rmax = 0;  //!< smallest and largest radius [m]
+  //! Reach of the bed along "up", measured from the domain's bottom face (the face gravity
+  //! points to): the largest (height + radius) of a particle, and at least the domain's height.
+  double height = 0;
+  double vmax = 0;  //!< largest particle speed [m/s]
+};
+
+struct PreparedBed {
+  HostParticles particles;  //!< gid = 0..N-1 in row order, mass and inertia set, history zero
+  BedExtent extent;
+};
+
+//! The scene's initial bed: particles.file if given, else count particles drawn from the
+//! distribution and inserted at random, without overlaps (gap: 1% of the radii sum), in the
+//! domain box (bar excluded), filling it from the bottom up and continuing in a column of the
+//! same footprint above it when they do not fit loosely. Deterministic for a given seed.
+//! Throws InputError when the file is bad or the particles cannot be placed.
+PreparedBed make_initial_bed(const Scene& scene);
+
+//! Radius, reach and speed bounds of any bed (e.g. one restored from a checkpoint).
+BedExtent measure_bed(const Scene& scene, const HostParticles& particles);
+
+//! The scene's radii in draw order (gid order of a generated bed).
+std::vector<double> draw_radii(const ParticlesSpec& spec, std::mt19937_64& rng);
+//! Uniform in [0, 1) from the top 53 bits: the same on every compiler (unlike std::uniform_real_distribution).
+inline double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+//! Reads a CSV bed (header x,y,z,vx,vy,vz,wx,wy,wz,r, columns in any order); every particle
+//! must lie in the domain box and not inside the bar. mass/inertia from material.density.
+//! Throws InputError naming the file and line.
+HostParticles read_bed_csv(const std::string& path, const Scene& scene);
+//! Writes x,y,z,vx,vy,vz,wx,wy,wz,r rows in gid order, shortest exact decimal form.
+//! Throws std::runtime_error if the file cannot be written.
+void write_bed_csv(const std::string& path, const HostParticles& particles);
+
+}  // namespace granmix

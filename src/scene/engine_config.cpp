@@ -1,0 +1,80 @@
+// Scene + bed -> EngineConfig, including dt = "auto".
+#include "engine_config.hpp"
+
+#include "contact_time.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace granmix {
+
+namespace {
+
+ContactParams params(const SurfaceMaterial& m) {
+  return ContactParams::from_material(m.youngs_modulus, m.poisson_ratio, m.shear_modulus, m.damping_normal,
+                                      m.damping_tangential, m.friction);
+}
+
+void require_bed(const BedExtent& bed) {
+  if (!(bed.rmin > 0) || !(bed.rmax >= bed.rmin))
+    throw std::invalid_argument("granmix::make_engine_config: the bed extent has no valid radii");
+}
+
+}  // namespace
+
+double characteristic_speed(const Scene& s, const BedExtent& bed) {
+  const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] + s.gravity[2] * s.gravity[2]);
+  double v = std::max(1.0, std::sqrt(2 * g * bed.height));
+  v = std::max(v, 2 * bed.vmax);  // two particles flying at each other
+  if (s.stirrer) v = std::max(v, 2 * s.stirrer->stroke / s.stirrer->period);
+  return v;
+}
+
+double shortest_contact_time(const Scene& s, const BedExtent& bed) {
+  require_bed(bed);
+  const double m = contact_time::sphere_mass(s.material.density, bed.rmin);
+  const double v = characteristic_speed(s, bed);
+  auto time = [&](const ContactParams& p, double r_eff, double m_eff) {
+    return s.contact_normal == NormalLaw::hooke ? contact_time::hooke(p.kn, r_eff, m_eff, p.gamma_n)
+                                                : contact_time::hertz(p.kn, r_eff, m_eff, v);
+  };
+  double t = time(params(s.material), 0.5 * bed.rmin, 0.5 * m);
+  const bool any_wall = s.stirrer.has_value() || std::count(s.domain.walls.begin(), s.domain.walls.end(), true) > 0;
+  if (any_wall) t = std::min(t, time(params(s.wall_material), bed.rmin, m));
+  return t;
+}
+
+double resolve_dt(const Scene& s, const BedExtent& bed) {
+  return s.time.dt_auto ? s.time.dt_safety * shortest_contact_time(s, bed) : s.time.dt;
+}
+
+EngineConfig make_engine_config(const Scene& s, const BedExtent& bed) {
+  require_bed(bed);
+  EngineConfig c;
+  c.dt = resolve_dt(s, bed);
+  c.gravity = {s.gravity[0], s.gravity[1], s.gravity[2]};
+  c.particle = params(s.material);
+  c.wall = params(s.wall_material);
+  c.law = s.contact_normal;
+  for (int k = 0; k < 6; ++k) {
+    c.planes.position[k] = k % 2 == 0 ? s.domain.min[k / 2] : s.domain.max[k / 2];
+    c.planes.active[k] = s.domain.walls[k];
+  }
+  c.has_bar = s.stirrer.has_value();
+  if (s.stirrer) {
+    c.bar.size = {s.stirrer->size[0], s.stirrer->size[1], s.domain.max[2] - s.domain.min[2]};
+    c.bar.origin = {s.stirrer->start[0], s.stirrer->start[1], s.domain.min[2]};
+    c.bar.stroke = s.stirrer->stroke;
+    c.bar.period = s.stirrer->period;
+  }
+  std::array<double, 3> lo = s.domain.min, hi = s.domain.max;
+  const UpAxis up = up_axis(s.gravity);
+  if (up.sign > 0) hi[up.axis] = std::max(hi[up.axis], lo[up.axis] + bed.height);
+  else lo[up.axis] = std::min(lo[up.axis], hi[up.axis] - bed.height);
+  c.grid_lo = {lo[0], lo[1], lo[2]};
+  c.grid_hi = {hi[0], hi[1], hi[2]};
+  c.skin = s.integrator.skin;
+  return c;
+}
+
+}  // namespace granmix

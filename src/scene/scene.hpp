@@ -1,0 +1,140 @@
+#pragma once
+//! The scene file (TOML) as a plain struct, its parser/validator and its writer.
+//! Every key, unit, default and range is documented in apps/scenes/README.md; the struct
+//! mirrors the file's tables one to one. A parsed Scene is fully resolved: defaults are
+//! filled in, so to_toml() writes every key and parse_scene(to_toml(s)) == s.
+#include <granmix/simulation.hpp>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace granmix {
+
+//! A bad scene: the message names the key, the value given and what is allowed, e.g.
+//!   scene error: material.friction = -0.2: must be >= 0 (in paper.toml)
+//! key() is "table.key" (or "table", or "" for a TOML syntax error). The CLI maps it to exit 2.
+struct InputError : std::runtime_error {
+  InputError(std::string key, const std::string& message) : std::runtime_error(message), key_(std::move(key)) {}
+  const std::string& key() const noexcept { return key_; }
+
+ private:
+  std::string key_;
+};
+
+enum class Distribution { uniform, uniform_volume };
+//! Time integration scheme; an enum so that "verlet" can be added next to gear6.
+enum class IntegratorScheme { gear6 };
+
+//! Wall names in PlaneWalls slot order: slot k = 2*axis + (0 for "-", 1 for "+").
+constexpr std::array<const char*, 6> kWallNames = {"x-", "x+", "y-", "y+", "z-", "z+"};
+
+struct DomainSpec {
+  std::array<double, 3> min{0, 0, 0}, max{0, 0, 0};  //!< [m]
+  std::array<bool, 6> walls{};                       //!< by PlaneWalls slot
+};
+
+//! The stirrer bar: an axis-aligned box spanning the domain's full z extent.
+struct StirrerSpec {
+  std::array<double, 2> size{0, 0};   //!< x and y extent [m]
+  std::array<double, 2> start{0, 0};  //!< lower-left corner (x, y) at t = 0, the leftmost position [m]
+  double stroke = 0;                  //!< travel along +x [m]
+  double period = 1;                  //!< full back-and-forth period [s]
+};
+
+struct ParticlesSpec {
+  //! Generated bed (used when file is empty).
+  std::int64_t count = 0;
+  double radius_min = 0, radius_max = 0;  //!< [m]
+  Distribution distribution = Distribution::uniform;
+  std::uint64_t seed = 1;
+  //! CSV bed; when non-empty the generator fields above are unused and stay at their
+  //! defaults. A relative path in a scene file is resolved against that file's folder.
+  std::string file;
+};
+
+//! The contact material of the walls and the bar (wall_material) or of the particles.
+struct SurfaceMaterial {
+  double youngs_modulus = 0;      //!< E [Pa]
+  double poisson_ratio = 0;       //!< nu
+  double shear_modulus = 0;       //!< G [Pa], its own input (NOTES.md item 4)
+  double damping_normal = 0;      //!< gamma_n [1/s]
+  double damping_tangential = 0;  //!< gamma_t [1/s]
+  double friction = 0;            //!< mu
+};
+
+struct MaterialSpec : SurfaceMaterial {
+  double density = 0;  //!< [kg/m^3]
+};
+
+struct IntegratorSpec {
+  IntegratorScheme scheme = IntegratorScheme::gear6;
+  double skin = 1e-3;  //!< Verlet skin [m]
+};
+
+struct TimeSpec {
+  bool dt_auto = true;     //!< dt = "auto": dt = dt_safety * shortest contact time
+  double dt = 0;           //!< [s], meaningful when !dt_auto (0 otherwise)
+  double dt_safety = 0.05;
+  double duration = 1.0;   //!< simulated time after settling [s]
+  double settle = 0.0;     //!< settling time with the bar at rest [s]; 0 = start from the given state
+};
+
+struct OutputSpec {
+  std::string file = "granmix.h5";
+  double snapshot_interval = 1.0;      //!< [s]
+  double timeseries_interval = 0.01;   //!< [s]
+  double checkpoint_interval = 10.0;   //!< [s]
+};
+
+struct AnalysisSpec {
+  double rv = 0.03;                     //!< averaging radius R_V [m]
+  std::array<double, 2> window{0, 0};   //!< [t1, t2] for P_B [s]; default [0, duration]
+};
+
+struct Scene {
+  DomainSpec domain;
+  std::optional<StirrerSpec> stirrer;  //!< no [stirrer] table: no bar
+  ParticlesSpec particles;
+  MaterialSpec material;
+  SurfaceMaterial wall_material;  //!< each key defaults to material's
+  NormalLaw contact_normal = NormalLaw::hooke;
+  IntegratorSpec integrator;
+  TimeSpec time;
+  std::array<double, 3> gravity{0, -10, 0};  //!< [m/s^2]
+  OutputSpec output;
+  AnalysisSpec analysis;
+};
+
+bool operator==(const Scene& a, const Scene& b);
+inline bool operator!=(const Scene& a, const Scene& b) { return !(a == b); }
+
+//! Parses and validates a scene. Each override is "table.key=value", value in TOML syntax
+//! (a bare word is taken as a string: contact.normal=hertz); overrides are applied to the
+//! document before validation. origin names the text in messages (e.g. the file name).
+//! Throws InputError on any problem.
+Scene parse_scene(const std::string& toml_text, const std::vector<std::string>& overrides = {},
+                  const std::string& origin = "<scene>");
+
+//! Reads and parses a scene file; a relative particles.file given in the file (not by an
+//! override) is made relative to the file's folder. Throws InputError (also if unreadable).
+Scene load_scene_file(const std::string& path, const std::vector<std::string>& overrides = {});
+
+//! The built-in paper scene: apps/scenes/paper.toml, embedded at build time.
+Scene default_scene(const std::vector<std::string>& overrides = {});
+//! The exact text of apps/scenes/paper.toml as embedded.
+std::string_view paper_scene_text();
+
+//! The resolved scene as TOML (every key, full double precision).
+std::string to_toml(const Scene& s);
+
+//! Names used in the file, for messages and for the writer.
+const char* to_string(NormalLaw law);
+const char* to_string(Distribution d);
+const char* to_string(IntegratorScheme s);
+
+}  // namespace granmix
