@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 
 using namespace granmix;
@@ -180,5 +181,44 @@ TEST(Impact, SphereOnWallObliqueStickingRollsAway) {
     EXPECT_LT(std::abs(slip), 0.35 * vt);
     EXPECT_GT(after.v(0, 0), 0.0);
     EXPECT_LT(after.v(0, 0), vt);
+  });
+}
+
+TEST(Impact, ObliquePairConservesMomentumAndAngularMomentum) {
+  // Newton's third law for force and torque (through the conservation laws): in a frictional, oblique pair collision (no
+  // gravity, no walls) linear momentum and angular momentum about the origin (orbital plus
+  // spin) are conserved, since the pair forces are opposite and act at one contact point.
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    EngineConfig c = paper_config();
+    c.gravity = {0, 0, 0};
+    c.grid_lo = {-0.1, -0.1, -0.1};
+    c.grid_hi = {0.1, 0.1, 0.1};
+    const real r1 = 0.01, r2 = 0.006;
+    Simulation<Space> sim(c, make_store({{{-0.0111, 0.004, 0.001}, {0.6, -0.1, 0.05}, {3, -7, 11}, r1},
+                                         {{0.0061, -0.003, 0.0}, {-0.4, 0.2, 0.0}, {-20, 5, 2}, r2}},
+                                        700));
+    auto momenta = [](const HostStore& s, Vec3& p, Vec3& l) {
+      p = {0, 0, 0};
+      l = {0, 0, 0};
+      for (int i = 0; i < s.size(); ++i) {
+        p = p + s.mass(i) * load(s.v, i);
+        l = l + s.mass(i) * cross(load(s.x, i), load(s.v, i)) + s.inertia(i) * load(s.w, i);
+      }
+    };
+    Vec3 p0, l0, p1, l1;
+    momenta(sim.host_state(), p0, l0);
+    const ImpactRecord rec = run_impact(sim, pair_overlap, 20000);
+    ASSERT_GT(rec.last_contact_step - rec.first_contact_step, 10);
+    momenta(rec.after, p1, l1);
+    const real pscale = std::sqrt(norm2(p0)) + 1e-30, lscale = std::sqrt(norm2(l0));
+    EXPECT_LT(std::sqrt(norm2(p1 - p0)) / pscale, 1e-12);
+    std::printf("dt %.1e: |dp|/|p| = %.2e, |dL|/|L| = %.2e\n", c.dt, std::sqrt(norm2(p1 - p0)) / pscale, std::sqrt(norm2(l1 - l0)) / lscale);
+    // Angular momentum is conserved only to the integrator's accuracy (the spin uses the
+    // first-order Gear set, the orbit the second-order one): measured 1.2e-5 at dt = 1e-5,
+    // 2.0e-6 at 2.5e-6. A torque off by a factor of two gives about 1e-2.
+    EXPECT_LT(std::sqrt(norm2(l1 - l0)) / lscale, 1e-4);
+    // The collision did exchange spin (friction acted), so the check is not vacuous.
+    EXPECT_GT(std::abs(rec.after.w(row_of(rec.after, 1), 2) - 2.0), 0.1);
   });
 }

@@ -14,7 +14,7 @@
 std::string granmix::test::backend = "serial";
 
 int main(int argc, char* argv[]) {
-  int expected_threads = 0;
+  [[maybe_unused]] int expected_threads = 0;
   for (int a = 1; a < argc; ++a) {
     if (std::strncmp(argv[a], "--backend=", 10) == 0) granmix::test::backend = argv[a] + 10;
     if (std::strncmp(argv[a], "--kokkos-threads=", 17) == 0) expected_threads = std::atoi(argv[a] + 17);
