@@ -8,7 +8,7 @@ if(GRANMIX_NATIVE)
   target_compile_options(granmix_core PUBLIC -march=native)
 endif()
 
-foreach(part scene io driver)
+foreach(part scene io driver analysis)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -27,7 +27,7 @@ void set_sphere_properties(ParticleStore<Kokkos::HostSpace>& s, real density) {
 }
 
 template <class ExecSpace>
-Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostStore& initial) : config_(config) {
+Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostStore& initial, StartMode mode) : config_(config) {
   if (!(config.dt > 0)) throw std::invalid_argument("granmix::Simulation: dt must be positive");
   if (!(config.skin >= 0)) throw std::invalid_argument("granmix::Simulation: skin must be non-negative");
   const int n = initial.size();
@@ -45,7 +45,7 @@ Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostStore& i
   list_.skin = spare_.skin = config.skin;
   set_dt(config.dt);
   rebuild();
-  prime();
+  if (mode == StartMode::fresh) prime();
 }
 
 template <class ExecSpace>

@@ -12,6 +12,7 @@ add_executable(granmix_kernel_tests
   test_neighbors.cpp
   test_gear.cpp
   test_determinism.cpp
+  test_restart.cpp
 )
 target_link_libraries(granmix_kernel_tests PRIVATE granmix_core GTest::gtest granmix_warnings)
 
@@ -27,7 +28,7 @@ function(granmix_add_backend_tests exe)
 endfunction()
 granmix_add_backend_tests(granmix_kernel_tests)
 
-foreach(part scene io app)
+foreach(part scene io app analysis)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -50,13 +50,21 @@ struct EngineError : std::runtime_error {
   EngineError(const std::string& what, int f) : std::runtime_error(what), flags(f) {}
 };
 
+//! How the constructor treats the Gear derivatives of the initial state.
+enum class StartMode {
+  fresh,   //!< accelerations from the forces of the initial state (higher derivatives as given)
+  resume,  //!< every derivative as given: continuing a checkpointed run, bit for bit
+};
+
 template <class ExecSpace>
 class Simulation {
  public:
   using mem = typename ExecSpace::memory_space;
   using HostStore = ParticleStore<Kokkos::HostSpace>;
 
-  Simulation(const EngineConfig& config, const HostStore& initial);
+  //! A resumed run also needs its pair history back (import_history) and its clock
+  //! (reset_clock(step)) and bar state (set_bar_moving).
+  Simulation(const EngineConfig& config, const HostStore& initial, StartMode mode = StartMode::fresh);
 
   //! Runs n steps. Throws EngineError if a kernel raised a device error flag.
   void advance(std::int64_t n);

@@ -1,0 +1,11 @@
+# granmix_analysis: the paper's mixing and segregation measures (Pi, P_B, <Y>, H_PB) as host
+# functions over particle states, and the offline analysis of an output file. Headers are
+# included as "analysis/...". granmix_scene supplies the stored scene's defaults.
+add_library(granmix_analysis STATIC
+  mixing.cpp
+  segregation.cpp
+  state.cpp
+  analyze_file.cpp
+)
+target_include_directories(granmix_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(granmix_analysis PUBLIC granmix_io granmix_scene Eigen3::Eigen PRIVATE granmix_warnings)

@@ -1,0 +1,46 @@
+#pragma once
+//! Offline analysis of a granmix output file: the per-snapshot measures of analyze_state, and
+//! P_B over a time window, stored back into the file as
+//!   /analysis/<name>   1-D float64, one value per snapshot, name in
+//!                      {t, Pi, Pi_x, Pi_y, Pi_z, Y_small, Y_large, Y_all, H_PB}, attribute units
+//!   /summary           attributes P_B, P_B_x, P_B_y, P_B_z [m/s], t1, t2 [s] (the window
+//!                      integrated), window [s] (the one requested, 2 values), samples, rv [m]
+//! Do not call write_analysis while a run is still writing the file (HDF5 allows one writer).
+#include "analysis/mixing.hpp"
+#include "analysis/state.hpp"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace granmix::analysis {
+
+//! Columns of per-snapshot values, in snapshot order.
+struct AnalysisSeries {
+  std::vector<double> t, Pi, Pi_x, Pi_y, Pi_z, Y_small, Y_large, Y_all, H_PB;
+
+  void push(double time, const StateAnalysis& row);
+  std::size_t size() const { return t.size(); }
+};
+
+struct AnalysisResult {
+  AnalysisParams params;              //!< what the measures used (rv, radius range, columns)
+  std::array<double, 2> window{0, 0}; //!< the requested P_B window [s]
+  AnalysisSeries series;
+  TimeAverage summary;
+};
+
+//! Reads every snapshot of path (in index order) and computes the series and P_B. The scene
+//! stored in the file gives the defaults (analysis.rv, analysis.window, the radius range and
+//! the domain, see analysis_params); window and rv override them. Throws IoError for file
+//! problems, InputError for a bad stored scene, std::invalid_argument when the window holds
+//! fewer than 2 snapshots (see time_averaged).
+AnalysisResult analyze_file(const std::string& path, std::optional<std::array<double, 2>> window = std::nullopt,
+                            std::optional<double> rv = std::nullopt);
+
+//! Writes /analysis and /summary into path (replacing an earlier /analysis, overwriting the
+//! /summary attributes named above, leaving everything else alone). Throws IoError.
+void write_analysis(const std::string& path, const AnalysisResult& result);
+
+}  // namespace granmix::analysis

@@ -1,0 +1,13 @@
+# Host-only tests of granmix_analysis: cell list against brute force, analytic velocity
+# fields, the P_B window integral, bed heights, and the file layer on synthetic files.
+add_executable(granmix_analysis_tests
+  test_mixing.cpp
+  test_time_average.cpp
+  test_segregation.cpp
+  test_analyze_file.cpp
+)
+target_link_libraries(granmix_analysis_tests PRIVATE granmix_analysis GTest::gtest GTest::gtest_main granmix_warnings)
+# Scratch files go to the build folder.
+target_compile_definitions(granmix_analysis_tests PRIVATE GRANMIX_ANALYSIS_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(granmix_analysis_tests TEST_PREFIX "analysis." DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")

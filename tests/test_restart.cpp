@@ -1,0 +1,71 @@
+// What a checkpoint/restart relies on: advancing in pieces equals advancing at once, and a
+// simulation rebuilt from the host state plus exported pair history continues bit for bit.
+#include "backend.hpp"
+#include "helpers.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace granmix;
+using namespace granmix::test;
+
+namespace {
+EngineConfig stirred_config() {
+  EngineConfig c = paper_config();
+  box_walls(c, {0, 0, 0}, {0.1, 0.3, 0.1});
+  c.has_bar = true;
+  c.bar.size = {0.02, 0.03, 0.1};
+  c.bar.origin = {0.02, 0, 0};
+  c.bar.stroke = 0.05;
+  c.bar.period = 0.02;
+  return c;
+}
+HostStore stirred_bed(const EngineConfig& c) {
+  return collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, 8, 0.5), 700), 12000);
+}
+}  // namespace
+
+TEST(Restart, AdvancingInPiecesIsBitwiseEqual) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    const EngineConfig c = stirred_config();
+    const HostStore bed = stirred_bed(c);
+    Simulation<Space> whole(c, bed), pieces(c, bed);
+    whole.set_bar_moving(true);
+    pieces.set_bar_moving(true);
+    whole.advance(1500);
+    for (int n : {1, 299, 700, 500}) pieces.advance(n);
+    EXPECT_TRUE(flatten(whole.host_state()) == flatten(pieces.host_state()));
+  });
+}
+
+TEST(Restart, ResumeFromStateAndHistoryIsBitwiseEqual) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    const EngineConfig c = stirred_config();
+    const HostStore bed = stirred_bed(c);
+    Simulation<Space> reference(c, bed);
+    reference.set_bar_moving(true);
+    reference.advance(800);
+
+    // "Checkpoint": the host state (all Gear derivatives, wall history), the pair history,
+    // the step count and the bar's motion flag.
+    const HostStore saved = reference.host_state();
+    const PairHistory history = reference.export_history();
+    ASSERT_GT(history.owner.size(), 100u);
+    Simulation<Space> resumed(c, saved, StartMode::resume);
+    resumed.import_history(history);
+    resumed.reset_clock(reference.step_count());
+    resumed.set_bar_moving(true);
+
+    reference.advance(1200);
+    resumed.advance(1200);
+    EXPECT_TRUE(flatten(reference.host_state()) == flatten(resumed.host_state()));
+
+    // Without the history (or with a fresh start) the runs part: the check has teeth.
+    Simulation<Space> forgetful(c, saved, StartMode::resume);
+    forgetful.reset_clock(800);
+    forgetful.set_bar_moving(true);
+    forgetful.advance(1200);
+    EXPECT_FALSE(flatten(reference.host_state()) == flatten(forgetful.host_state()));
+  });
+}
