@@ -21,7 +21,18 @@ struct ComputeForces {
   Kokkos::View<real** [3], mem> history;
   WallHistoryView<mem> wall_history;
   VecView<mem> force, torque;
+  GidView<mem> gid;
+  GuardViews<mem> guard;
   ForceParams p;
+
+  //! Records an overlap beyond the guard fraction (a rare path: the branch is almost never taken).
+  KOKKOS_INLINE_FUNCTION void check_overlap(const int i, const real ratio) const {
+    if (ratio > p.guard_overlap) {
+      Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorOverlap));
+      Kokkos::atomic_fetch_max(&guard.offender(2), gid(i));
+      Kokkos::atomic_fetch_max(&guard.worst_overlap(), ratio);
+    }
+  }
 
   //! A contact of particle i with a rigid body moving at body_velocity; slot is its wall-history slot.
   KOKKOS_INLINE_FUNCTION void wall_contact(const int i, const int slot, const real h, const Vec3& n, const Vec3& body_velocity,
@@ -33,6 +44,7 @@ struct ComputeForces {
         for (int d = 0; d < 3; ++d) wall_history(i, slot, d) = 0.0;
       return;
     }
+    check_overlap(i, h / ri);
     const Vec3 lever = -(ri - 0.5 * h) * n;
     const Vec3 v_rel = (vi + cross(wi, lever)) - body_velocity;
     Vec3 delta{wall_history(i, slot, 0), wall_history(i, slot, 1), wall_history(i, slot, 2)};
@@ -67,12 +79,14 @@ struct ComputeForces {
       const real dist = Kokkos::Experimental::sqrt(dist2);
       const Vec3 n = (1.0 / dist) * xij;
       const real h = sum_r - dist;
+      const real r_eff = reduced(ri, rj);
+      check_overlap(i, h / r_eff);
       const Vec3 lever_i = -(ri - 0.5 * h) * n;
       const Vec3 lever_j = (rj - 0.5 * h) * n;
       const Vec3 v_rel = (vi + cross(wi, lever_i)) - (load(v, j) + cross(load(w, j), lever_j));
       Vec3 delta{history(i, k, 0), history(i, k, 1), history(i, k, 2)};
       const ContactForce c =
-          evaluate_contact<Normal>(pp, h, n, reduced(ri, rj), reduced(mi, mass(j)), v_rel, delta, dt);
+          evaluate_contact<Normal>(pp, h, n, r_eff, reduced(mi, mass(j)), v_rel, delta, dt);
       history(i, k, 0) = delta.x;
       history(i, k, 1) = delta.y;
       history(i, k, 2) = delta.z;
@@ -101,9 +115,10 @@ struct ComputeForces {
 template <class ExecSpace, class Normal, bool WithBar>
 void compute_forces(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                     const NeighborList<typename ExecSpace::memory_space>& list, const VecView<typename ExecSpace::memory_space>& force,
-                    const VecView<typename ExecSpace::memory_space>& torque, const ForceParams& params) {
+                    const VecView<typename ExecSpace::memory_space>& torque,
+                    const GuardViews<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
   ComputeForces<ExecSpace, Normal, WithBar> k{s.x, s.v, s.w, s.radius, s.mass, list.count, list.partner,
-                                              list.history, s.wall_history, force, torque, params};
+                                              list.history, s.wall_history, force, torque, s.gid, guard, params};
   Kokkos::parallel_for("granmix::ComputeForces", Kokkos::RangePolicy<ExecSpace>(space, 0, s.size()), k);
 }
 

@@ -21,9 +21,12 @@ struct GearCorrect {
   using mem = typename ExecSpace::memory_space;
   ParticleStore<mem> s;
   VecView<mem> force, torque, x_at_build;
-  Kokkos::View<int, mem> error;
+  GuardViews<mem> guard;
   GearFactors g;
+  Vec3 guard_lo, guard_hi;  //!< a corrected position outside this box trips the guard
   int n;
+
+  KOKKOS_INLINE_FUNCTION static bool inside(real c, real lo, real hi) { return c >= lo && c <= hi; }
 
   template <bool PredictNext>
   KOKKOS_INLINE_FUNCTION real step(const int chunk) const {
@@ -31,6 +34,8 @@ struct GearCorrect {
     const int begin = chunk * kGearChunk, end = begin + kGearChunk < n ? begin + kGearChunk : n;
     real disp2[kGearChunk] = {};
     int bad = 0;
+    const real lo[3] = {guard_lo.x, guard_lo.y, guard_lo.z}, hi[3] = {guard_hi.x, guard_hi.y, guard_hi.z};
+    int out = 0;
     for (int d = 0; d < 3; ++d) {
 #pragma GCC ivdep
       for (int i = begin; i < end; ++i) {
@@ -38,6 +43,7 @@ struct GearCorrect {
         gear_correct_column(t, gl.gx, force(i, d) / s.mass(i) - t.q[2]);
         gear_correct_column(r, gl.gw, torque(i, d) / s.inertia(i) - r.q[1]);
         bad |= !(is_finite(t.q[0]) && is_finite(t.q[1]) && is_finite(r.q[0]));
+        out |= !inside(t.q[0], lo[d], hi[d]);  // NaN counts as outside too
         if (PredictNext) {
           gear_predict_column(t, gl);
           gear_predict_column(r, gl);
@@ -48,11 +54,31 @@ struct GearCorrect {
         store_rotation(s, i, d, r);
       }
     }
-    if (bad) Kokkos::atomic_fetch_or(&error(), static_cast<int>(kErrorNonFinite));
+    if (bad || out) report(begin, end);
     real worst = 0;
     for (int l = 0; l < kGearChunk; ++l)
       if (disp2[l] > worst) worst = disp2[l];
     return worst;
+  }
+
+  //! The rare path: find which particles of the chunk tripped, after the fact.
+  KOKKOS_INLINE_FUNCTION void report(const int begin, const int end) const {
+    for (int i = begin; i < end; ++i) {
+      bool finite = true, in = true;
+      for (int d = 0; d < 3; ++d) {
+        const real lo = d == 0 ? guard_lo.x : (d == 1 ? guard_lo.y : guard_lo.z);
+        const real hi = d == 0 ? guard_hi.x : (d == 1 ? guard_hi.y : guard_hi.z);
+        finite = finite && is_finite(s.x(i, d)) && is_finite(s.v(i, d)) && is_finite(s.w(i, d));
+        in = in && inside(s.x(i, d), lo, hi);
+      }
+      if (!finite) {
+        Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorNonFinite));
+        Kokkos::atomic_fetch_max(&guard.offender(0), s.gid(i));
+      } else if (!in) {
+        Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorOutside));
+        Kokkos::atomic_fetch_max(&guard.offender(1), s.gid(i));
+      }
+    }
   }
 
   //! Correct only.
@@ -67,9 +93,11 @@ struct GearCorrect {
 template <class ExecSpace>
 void gear_correct(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                   const VecView<typename ExecSpace::memory_space>& force, const VecView<typename ExecSpace::memory_space>& torque,
-                  const Kokkos::View<int, typename ExecSpace::memory_space>& error, const GearFactors& g) {
-  Kokkos::parallel_for("granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
-                       GearCorrect<ExecSpace>{s, force, torque, VecView<typename ExecSpace::memory_space>(), error, g, s.size()});
+                  const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g, const Vec3& guard_lo,
+                  const Vec3& guard_hi) {
+  Kokkos::parallel_for(
+      "granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
+      GearCorrect<ExecSpace>{s, force, torque, VecView<typename ExecSpace::memory_space>(), guard, g, guard_lo, guard_hi, s.size()});
 }
 
 //! Corrects the current step and predicts the next; returns the largest squared displacement
@@ -79,10 +107,12 @@ real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename E
                           const VecView<typename ExecSpace::memory_space>& force,
                           const VecView<typename ExecSpace::memory_space>& torque,
                           const VecView<typename ExecSpace::memory_space>& x_at_build,
-                          const Kokkos::View<int, typename ExecSpace::memory_space>& error, const GearFactors& g) {
+                          const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g,
+                          const Vec3& guard_lo, const Vec3& guard_hi) {
   real max_disp2 = 0;
   Kokkos::parallel_reduce("granmix::GearCorrectPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
-                          GearCorrect<ExecSpace>{s, force, torque, x_at_build, error, g, s.size()}, Kokkos::Max<real>(max_disp2));
+                          GearCorrect<ExecSpace>{s, force, torque, x_at_build, guard, g, guard_lo, guard_hi, s.size()},
+                          Kokkos::Max<real>(max_disp2));
   return max_disp2;
 }
 

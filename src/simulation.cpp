@@ -41,7 +41,13 @@ Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostStore& i
   torque_ = VecView<mem>("granmix::torque", n);
   x_at_build_ = VecView<mem>("granmix::x_at_build", n);
   old_row_ = Kokkos::View<int*, mem>("granmix::old_row", n);
-  error_ = Kokkos::View<int, mem>("granmix::error");
+  guard_.flags = Kokkos::View<int, mem>("granmix::guard::flags");
+  guard_.offender = Kokkos::View<GlobalId[3], mem>("granmix::guard::offender");
+  guard_.worst_overlap = Kokkos::View<real, mem>("granmix::guard::worst_overlap");
+  Kokkos::deep_copy(guard_.offender, GlobalId(-1));
+  const Vec3 margin{config.guard_margin, config.guard_margin, config.guard_margin};
+  guard_lo_ = config.grid_lo - margin;
+  guard_hi_ = config.grid_hi + margin;
   list_.skin = spare_.skin = config.skin;
   set_dt(config.dt);
   rebuild();
@@ -65,13 +71,14 @@ ForceParams Simulation<ExecSpace>::force_params(real t, real history_dt) const {
   p.dt = history_dt;
   p.planes = config_.planes;
   p.bar = bar_state(t);
+  p.guard_overlap = config_.guard_overlap > 0 ? config_.guard_overlap : 1e300;
   return p;
 }
 
 template <class ExecSpace>
 template <class Normal, bool WithBar>
 void Simulation<ExecSpace>::evaluate_forces(real t, real history_dt) {
-  compute_forces<ExecSpace, Normal, WithBar>(space_, state_, list_, force_, torque_, force_params(t, history_dt));
+  compute_forces<ExecSpace, Normal, WithBar>(space_, state_, list_, force_, torque_, guard_, force_params(t, history_dt));
 }
 
 template <class ExecSpace>
@@ -135,9 +142,9 @@ void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
     if (config_.rebuild_every_step || max_disp2 > trigger) rebuild();
     evaluate_forces<Normal, WithBar>(static_cast<real>(step_ + 1) * config_.dt, config_.dt);
     if (k + 1 < n) {
-      max_disp2 = gear_correct_predict(space_, state_, force_, torque_, x_at_build_, error_, gear_);
+      max_disp2 = gear_correct_predict(space_, state_, force_, torque_, x_at_build_, guard_, gear_, guard_lo_, guard_hi_);
     } else {
-      gear_correct(space_, state_, force_, torque_, error_, gear_);
+      gear_correct(space_, state_, force_, torque_, guard_, gear_, guard_lo_, guard_hi_);
     }
     ++step_;
   }
@@ -153,20 +160,40 @@ void Simulation<ExecSpace>::advance(std::int64_t n) {
     if (config_.has_bar) advance_impl<HertzNormal, true>(n);
     else advance_impl<HertzNormal, false>(n);
   }
+  last_advance_ = n;
   check_errors();
 }
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::check_errors() {
   int flags = 0;
-  Kokkos::deep_copy(flags, error_);
+  Kokkos::deep_copy(flags, guard_.flags);
   if (flags == kErrorNone) return;
+  auto ids = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), guard_.offender);
+  real worst = 0;
+  Kokkos::deep_copy(worst, guard_.worst_overlap);
   std::ostringstream msg;
-  msg << "granmix::Simulation: device error at step " << step_ << " (t = " << time() << " s):";
-  if (flags & kErrorNonFinite) msg << " non-finite position or velocity (NaN/Inf);";
-  if (flags & kErrorNeighborOverflow) msg << " neighbor list overflow;";
-  Kokkos::deep_copy(error_, 0);
-  throw EngineError(msg.str(), flags);
+  msg << "stability guard tripped within the " << last_advance_ << " steps before step " << step_ << " (t = " << time()
+      << " s, dt = " << config_.dt << " s):";
+  if (flags & kErrorNonFinite) msg << " non-finite position or velocity (NaN/Inf) of particle id " << ids(0) << ";";
+  if (flags & kErrorOutside) msg << " particle id " << ids(1) << " left the domain (beyond " << config_.guard_margin << " m);";
+  if (flags & kErrorOverlap)
+    msg << " overlap of " << worst << " x the reduced radius (limit " << config_.guard_overlap << ") at particle id " << ids(2)
+        << ";";
+  // Overlap grows with the impact speed, not with dt, once dt resolves the contact; halving dt
+  // is the first remedy when the contact is under-resolved (see the time-step check).
+  const real suggested = 0.5 * config_.dt;
+  msg << " suggested dt <= " << suggested << " s";
+  EngineError e(msg.str(), flags);
+  e.nonfinite_id = ids(0);
+  e.outside_id = ids(1);
+  e.overlap_id = ids(2);
+  e.worst_overlap = worst;
+  e.suggested_dt = suggested;
+  Kokkos::deep_copy(guard_.flags, 0);
+  Kokkos::deep_copy(guard_.offender, GlobalId(-1));
+  Kokkos::deep_copy(guard_.worst_overlap, 0.0);
+  throw e;
 }
 
 template <class ExecSpace>

@@ -13,6 +13,7 @@ add_executable(granmix_kernel_tests
   test_gear.cpp
   test_determinism.cpp
   test_restart.cpp
+  test_guard.cpp
 )
 target_link_libraries(granmix_kernel_tests PRIVATE granmix_core GTest::gtest granmix_warnings)
 

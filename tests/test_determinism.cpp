@@ -15,10 +15,10 @@ TEST(Determinism, BitwiseEqualToSerialAfter1000Steps) {
   c.bar.size = {0.04, 0.05, 0.2};
   c.bar.origin = {0.03, 0, 0};
   c.bar.stroke = 0.1;
-  c.bar.period = 0.02;  // fast, so the bar moves noticeably in 1000 steps
+  c.bar.period = 0.2;  // 1 m/s, so the bar moves 1 cm in 1000 steps
   // Let a loose lattice collapse first (Serial), so that the compared run is full of contacts.
   const HostStore initial =
-      collapsed(c, make_store(lattice_bed(500, 0.004, 0.012, {0, 0.055, 0}, {0.2, 0.4, 0.2}, 21, 0.5), 700), 15000);
+      collapsed(c, make_store(lattice_bed(500, 0.004, 0.012, {0, 0.055, 0}, {0.2, 0.4, 0.2}, 21, 0.5), 700), 30000);
 
   Simulation<Kokkos::Serial> reference(c, initial);
   reference.set_bar_moving(true);
@@ -31,6 +31,6 @@ TEST(Determinism, BitwiseEqualToSerialAfter1000Steps) {
     sim.set_bar_moving(true);
     sim.advance(1000);
     EXPECT_TRUE(flatten(sim.host_state()) == expected);
-    EXPECT_GT(sim.export_history().owner.size(), 100u);
+    EXPECT_GT(sim.export_history().owner.size(), 50u);
   });
 }

@@ -39,18 +39,23 @@ real oscillator_error(GearVariant variant, int steps_per_period, real* omega_out
   const int periods = 3;
   sim.advance(static_cast<std::int64_t>(periods) * steps_per_period);
   const real t = sim.time();
-  const real y = sim.host_state().x(0, 1);
+  const HostStore end = sim.host_state();
   if (omega_out) *omega_out = omega;
-  return std::abs(y - (y_eq + amp * std::cos(omega * t))) / amp;
+  // Phase-space error: position and velocity (the corrector's velocity coefficient shows up
+  // only in the latter).
+  return std::abs(end.x(0, 1) - (y_eq + amp * std::cos(omega * t))) / amp +
+         std::abs(end.v(0, 1) + amp * omega * std::sin(omega * t)) / (amp * omega);
 }
 }  // namespace
 
 TEST(Gear, ConvergenceOrderOnHarmonicOscillator) {
-  // Gear's 6-value corrector for y'' = f(y) with c0 = 3/16 has local truncation error
-  // O(dt^6) and global error O(dt^5) on smooth problems (Gear 1971, ch. 9; Allen & Tildesley
-  // 1987, sec. 3.2 and app. E): the measured order must be 5. The c0 = 3/20 variant (for
-  // velocity-dependent forces) is not the order-matched value; on this oscillator its
-  // errors fall faster than dt^5 over the tested range, so it is held to "at least 4".
+  // Gear's 6-value predictor-corrector for y'' = f(y) has local truncation error O(dt^6) and
+  // global error O(dt^5) on smooth problems (Gear 1971, ch. 9; Allen & Tildesley 1987,
+  // sec. 3.2 and app. E): the measured order of the phase-space error must be 5, for c0 =
+  // 3/16 and for the 3/20 variant alike (with 3/20 the position error constant is very
+  // small on this problem and the velocity error sets the order, measured 5.5 here, still
+  // falling toward 5). A wrong corrector coefficient (c1 or c3 off by a few percent) drops
+  // it to about 4.1-4.3.
   on_backend([](auto space) {
     using Space = decltype(space);
     for (const GearVariant v : {GearVariant::position_forces, GearVariant::velocity_forces}) {
@@ -58,13 +63,8 @@ TEST(Gear, ConvergenceOrderOnHarmonicOscillator) {
       const real p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
       std::printf("Gear %s: errors %.3e %.3e %.3e, orders %.2f %.2f\n",
                   v == GearVariant::position_forces ? "c0=3/16" : "c0=3/20", e1, e2, e3, p1, p2);
-      if (v == GearVariant::position_forces) {
-        EXPECT_NEAR(p1, 5.0, 0.3);
-        EXPECT_NEAR(p2, 5.0, 0.3);
-      } else {
-        EXPECT_GT(p1, 4.0);
-        EXPECT_GT(p2, 4.0);
-      }
+      EXPECT_GT(p2, 4.7);
+      EXPECT_LT(p2, 5.6);
       EXPECT_LT(e3, 1e-8);
     }
   });

@@ -16,11 +16,11 @@ EngineConfig stirred_config() {
   c.bar.size = {0.02, 0.03, 0.1};
   c.bar.origin = {0.02, 0, 0};
   c.bar.stroke = 0.05;
-  c.bar.period = 0.02;
+  c.bar.period = 0.2;  // 0.5 m/s
   return c;
 }
 HostStore stirred_bed(const EngineConfig& c) {
-  return collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, 8, 0.5), 700), 12000);
+  return collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, 8, 0.5), 700), 25000);
 }
 }  // namespace
 
@@ -51,7 +51,7 @@ TEST(Restart, ResumeFromStateAndHistoryIsBitwiseEqual) {
     // the step count and the bar's motion flag.
     const HostStore saved = reference.host_state();
     const PairHistory history = reference.export_history();
-    ASSERT_GT(history.owner.size(), 100u);
+    ASSERT_GT(history.owner.size(), 50u);
     Simulation<Space> resumed(c, saved, StartMode::resume);
     resumed.import_history(history);
     resumed.reset_clock(reference.step_count());

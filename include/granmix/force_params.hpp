@@ -13,6 +13,7 @@ struct ForceParams {
   real dt = 0;
   PlaneWalls planes;
   BarState bar;
+  real guard_overlap = 1e300;  //!< overlap / reduced radius that trips the guard
 };
 
 }  // namespace granmix

@@ -36,6 +36,11 @@ struct EngineConfig {
   real skin = 1e-3;                          //!< Verlet skin [m]; the list is rebuilt at skin/2 displacement
   bool rebuild_every_step = false;           //!< for tests: ignore the skin criterion
   bool sort_on_rebuild = true;               //!< reorder storage by cell at each rebuild
+  //! Stability guard, checked on the device at every step: an overlap above this fraction
+  //! of the reduced radius, or a particle farther than guard_margin outside the binning
+  //! region, or a NaN/Inf, raises an EngineError at the end of the advance() call.
+  real guard_overlap = 0.25;
+  real guard_margin = 0.05;  //!< [m]
 };
 
 //! Host copy of the particle-particle history, one row per (particle, partner) slot in contact.
@@ -44,9 +49,12 @@ struct PairHistory {
   std::vector<real> delta;  //!< 3 per row
 };
 
-//! Device error found by check_errors(), with the flag bits.
+//! Device error found by check_errors(): the flag bits and the largest offending ids.
 struct EngineError : std::runtime_error {
   int flags;
+  GlobalId nonfinite_id = -1, outside_id = -1, overlap_id = -1;
+  real worst_overlap = 0;  //!< largest overlap / reduced radius seen (overlap trips)
+  real suggested_dt = 0;
   EngineError(const std::string& what, int f) : std::runtime_error(what), flags(f) {}
 };
 
@@ -116,12 +124,14 @@ class Simulation {
   CellList<mem> cells_;
   VecView<mem> force_, torque_, x_at_build_;
   Kokkos::View<int*, mem> old_row_;
-  Kokkos::View<int, mem> error_;
+  GuardViews<mem> guard_;
+  Vec3 guard_lo_{0, 0, 0}, guard_hi_{0, 0, 0};
   GearFactors gear_;
   real rmax_ = 0;
   std::int64_t step_ = 0;
   std::int64_t rebuilds_ = 0;
   bool bar_moving_ = false;
+  std::int64_t last_advance_ = 0;
 };
 
 //! Mass and moment of inertia of solid spheres from radius and density (fills mass, inertia).

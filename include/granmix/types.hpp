@@ -48,7 +48,17 @@ enum ErrorFlag : int {
   kErrorNone = 0,
   kErrorNeighborOverflow = 1,  //!< a neighbor row exceeded its capacity (rebuild retries)
   kErrorNonFinite = 2,         //!< NaN or Inf in a force or state
-  kErrorOutsideGrid = 4,       //!< a particle left the binning grid
+  kErrorOutside = 4,           //!< a particle left the guard region (box, insertion column and margin)
+  kErrorOverlap = 8,           //!< an overlap above the guard fraction of the reduced radius
+};
+
+//! What the stability guard records on the device: error bits and, per kind, the largest
+//! offending particle id (a max is order-independent, so the report is deterministic).
+template <class MemSpace>
+struct GuardViews {
+  Kokkos::View<int, MemSpace> flags;
+  Kokkos::View<GlobalId[3], MemSpace> offender;  //!< [0] non-finite, [1] outside, [2] overlap; -1 none
+  Kokkos::View<real, MemSpace> worst_overlap;     //!< largest h / r_eff seen while tripped
 };
 
 }  // namespace granmix
