@@ -116,3 +116,60 @@ TEST(Gear, UndampedFrictionlessBedConservesEnergy) {
     EXPECT_LT(worst, 1e-3);
   });
 }
+
+namespace {
+// A spinning sphere resting on the floor, with a purely viscous tangential contact (k_t = 0,
+// no Coulomb limit): the slip s = v_x + omega_z l (l = r - h/2, the lever) obeys
+// s' = -lambda s with lambda = gamma_t m / M*, 1/M* = 1/m + l^2/I, so the translational
+// (second-order) and rotational (first-order) Gear sets both integrate a smooth, exactly
+// solvable, velocity-dependent problem.
+template <class Space>
+real spin_down_error(int steps_per_decay) {
+  const real r = 0.01, density = 700, g = 10;
+  EngineConfig c = paper_config();
+  c.wall.kt = 0;
+  c.wall.gamma_n = 0;
+  c.wall.mu = 1e9;
+  c.gravity = {0, -g, 0};
+  c.planes.active[2] = true;
+  c.grid_lo = {-0.5, -0.1, -0.1};
+  c.grid_hi = {0.5, 0.1, 0.1};
+  HostStore s = make_store({{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, r}}, density);
+  const real m = s.mass(0), inertia = s.inertia(0);
+  const real h0 = m * g / (c.wall.kn * r);  // resting overlap: no normal motion
+  const real l = r - 0.5 * h0;
+  const real w0 = -30.0, s0 = w0 * l;
+  const real m_star = 1.0 / (1.0 / m + l * l / inertia);
+  const real lambda = c.wall.gamma_t * m / m_star;
+  c.dt = 1.0 / (lambda * steps_per_decay);
+  s.x(0, 1) = r - h0;
+  s.w(0, 2) = w0;
+  // Exact initial derivatives: v^(k) = -gamma_t (-lambda)^(k-1) s0, omega^(k) = -(l gamma_t m / I)(-lambda)^(k-1) s0.
+  real pow_l = 1;
+  for (int k = 1; k <= 5; ++k) {
+    const real vk = -c.wall.gamma_t * pow_l * s0, wk = -(l * c.wall.gamma_t * m / inertia) * pow_l * s0;
+    if (k >= 1 && k <= 4) (k == 1 ? s.d2x : k == 2 ? s.d3x : k == 3 ? s.d4x : s.d5x)(0, 0) = vk;
+    (k == 1 ? s.d1w : k == 2 ? s.d2w : k == 3 ? s.d3w : k == 4 ? s.d4w : s.d5w)(0, 2) = wk;
+    pow_l *= -lambda;
+  }
+  Simulation<Space> sim(c, s, StartMode::resume);
+  sim.advance(3 * steps_per_decay);
+  const real t = sim.time(), decay = std::exp(-lambda * t);
+  const real v_exact = (m_star / m) * (s0 * decay - s0);
+  const real w_exact = w0 + (l * m_star / inertia) * (s0 * decay - s0);
+  const HostStore e = sim.host_state();
+  return std::abs(e.v(0, 0) - v_exact) / std::abs(s0) + std::abs(e.w(0, 2) - w_exact) / std::abs(w0);
+}
+}  // namespace
+
+TEST(Gear, RotationalConvergenceOrderOnViscousSpinDown) {
+  // The same order, 5, for the coupled spin and slide of a velocity-dependent problem: this
+  // pins the first-order (rotational) coefficient set as well.
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    const real e1 = spin_down_error<Space>(25), e2 = spin_down_error<Space>(50), e3 = spin_down_error<Space>(100);
+    std::printf("Spin-down: errors %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3, std::log2(e1 / e2), std::log2(e2 / e3));
+    EXPECT_GT(std::log2(e2 / e3), 4.7);
+    EXPECT_LT(std::log2(e2 / e3), 5.6);
+  });
+}
