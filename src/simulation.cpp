@@ -242,7 +242,8 @@ void Simulation<ExecSpace>::import_history(const PairHistory& h) {
 
 template <class ExecSpace>
 real Simulation<ExecSpace>::max_overlap_ratio() const {
-  return granmix::max_overlap_ratio(space_, state_, list_, config_.planes, config_.has_bar, bar_state(time()));
+  // The Max reduction starts from the lowest double: no contact at all means 0.
+  return std::max(real(0), granmix::max_overlap_ratio(space_, state_, list_, config_.planes, config_.has_bar, bar_state(time())));
 }
 
 template class Simulation<Kokkos::Serial>;

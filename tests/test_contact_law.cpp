@@ -49,9 +49,21 @@ TEST(ContactLaw, SlidingIsCappedAndSpringRescaled) {
   const real fn = kPaper.kn * r * h;  // v_n = 0
   EXPECT_NEAR(std::abs(c.tangential.x), kPaper.mu * fn, 1e-12);
   EXPECT_LT(c.tangential.x, 0.0);  // opposes the slip
-  // The rescaled spring alone reproduces the capped force: -kt sqrt(rh) delta = F_t.
+  // The wound-up spring is shrunk to the cap, keeping its direction.
   const real kt_eff = kPaper.kt * std::sqrt(r * h);
-  EXPECT_NEAR(-kt_eff * delta.x, c.tangential.x, 1e-12);
+  EXPECT_NEAR(kt_eff * delta.x, kPaper.mu * fn, 1e-12);
+  EXPECT_EQ(delta.y, 0.0);
+}
+
+TEST(ContactLaw, SlidingNeverGrowsTheSpring) {
+  // First touch at a fast slip: the dashpot alone (gamma_t m v_t = 3 N) exceeds the cap
+  // (mu kn r h = 2.08 N). The spring keeps its increment v_t dt and is not charged up to the cap.
+  const real h = 1e-4, r = 0.005, m = 1e-3, dt = 1e-5;
+  Vec3 delta{0, 0, 0};
+  const ContactForce c = evaluate_contact<HookeNormal>(kPaper, h, {0, 1, 0}, r, m, {30.0, 0, 0}, delta, dt);
+  EXPECT_NEAR(std::abs(c.tangential.x), kPaper.mu * kPaper.kn * r * h, 1e-12);
+  EXPECT_LT(c.tangential.x, 0.0);
+  EXPECT_NEAR(delta.x, 30.0 * dt, 1e-18);
 }
 
 TEST(ContactLaw, HistoryIsRotatedIntoTheTangentPlaneKeepingLength) {

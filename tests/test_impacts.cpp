@@ -152,8 +152,12 @@ TEST(Impact, SphereOnWallObliqueSlidingMatchesWalton) {
     EngineConfig c = paper_config();
     c.wall.mu = 0.3;
     const real r = 0.01, vn = 0.5;
-    for (const real ratio : {1.5, 2.5, 4.0}) {
-      // Sliding throughout when v_t >= 3.5 mu (1 + e) v_n (rigid-body theory).
+    for (const real ratio : {2.5, 4.0, 6.0}) {
+      // Rigid-body theory slides throughout for v_t >= 3.5 mu (1 + e) v_n. With the paper's
+      // tangential stiffness k_t sqrt(r h), about 20 times softer than the Hooke normal
+      // spring here, the spring does not reach the Coulomb limit in mid-contact until v_t is
+      // about twice that (at 1.5 times: v_t' 2.4% and omega' 11% off Walton), as in
+      // Maw-Barber-Fawcett theory with compliance; gross sliding is tested above it.
       const real vt = ratio * 3.5 * c.wall.mu * 2 * vn;
       const HostStore after = wall_impact<Space>(c, vt, vn, r);
       const real e = after.v(0, 1) / vn;

@@ -5,7 +5,7 @@
 //!   Hooke: F_n = k_n r_ij h n - m_ij gamma_n v_n
 //!   Hertz: F_n = k_n h sqrt(r_ij h) n - m_ij gamma_n v_n   (dimensionally consistent form)
 //! Tangential force (paper eq. 4, NOTES.md item 5): trial F_t = -gamma_t m_ij v_t - k_t sqrt(r_ij h) delta_t,
-//! capped at mu |F_n|; at the cap delta_t is rescaled so that the spring alone gives the capped force.
+//! capped at mu |F_n|; at the cap delta_t is shrunk (never grown) until the spring alone is within the cap.
 //! k_n = (4/3) E / (2 (1 - nu)),  k_t = (8/3) G / (2 - nu)  (G is its own input, NOTES.md item 4).
 //!
 //! Every expression is written so that swapping i and j (n -> -n, v_rel -> -v_rel,
@@ -81,12 +81,15 @@ KOKKOS_INLINE_FUNCTION ContactForce evaluate_contact(const ContactParams& p, rea
   const real ft2 = norm2(ft);
   const real cap = p.mu * Kokkos::Experimental::fabs(fn);
   if (ft2 > cap * cap) {
-    // Sliding: scale the trial force onto the Coulomb cone and let the spring alone carry
-    // the capped force. (Subtracting the dashpot part as well would pre-load the spring
-    // against the slip when damping dominates, and flip the friction force once k_t sqrt(r h)
-    // grows during loading.)
+    // Sliding: the force goes onto the Coulomb cone. The spring is kept from winding up by
+    // shrinking it, never growing it, until it alone does not exceed the cap. (Setting it to
+    // carry the whole capped force would charge elastic energy that no deformation paid for,
+    // which a damped bed then never loses; subtracting the dashpot part from it, as some
+    // codes do, pre-loads it against the slip and flips the friction force once
+    // k_t sqrt(r h) grows during loading.)
     ft = (cap / Kokkos::Experimental::sqrt(ft2)) * ft;
-    d = (-1.0 / kt_eff) * ft;
+    const real spring2 = kt_eff * kt_eff * norm2(d);
+    if (spring2 > cap * cap) d = (cap / Kokkos::Experimental::sqrt(spring2)) * d;
   }
   delta = d;
   return {fn * n + ft, ft};

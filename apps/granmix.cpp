@@ -1,0 +1,96 @@
+// granmix: the command-line program. Parses the command line (CLI11) and maps failures to
+// exit codes; the work is in src/driver.
+//   0  success
+//   2  bad input: command line, scene (InputError), --initial file
+//   1  anything else: output file (IoError), engine (EngineError), other errors
+#include <driver/backend.hpp>
+#include <driver/run_job.hpp>
+#include <io/io_error.hpp>
+#include <scene/scene.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+namespace {
+
+int info(int threads) {
+  granmix::KokkosSession session(granmix::default_backend(), threads);
+  granmix::print_info(std::cout);
+  return 0;
+}
+
+int main_or_throw(int argc, char** argv) {
+  CLI::App app{"granmix: DEM simulation of a granular bed stirred by a moving bar"};
+  app.set_version_flag("--version", granmix::granmix_version());
+  app.require_subcommand(1);
+
+  granmix::RunOptions run_options;
+  CLI::App* run = app.add_subcommand("run", "Run a scene: settle the bed, then stir it, writing an HDF5 file");
+  run->add_option("scene", run_options.scene_file, "Scene file (TOML); none: the built-in paper scene");
+  run->add_option("--set", run_options.overrides, "Override a scene key, e.g. --set time.duration=5 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  run->add_option("--initial", run_options.initial_file,
+                  "Start from the last snapshot of this granmix .h5 file (no settling)");
+  run->add_option("-o,--output", run_options.output_file, "Output file (replaces output.file)")
+      ->check([](const std::string& path) { return path.empty() ? std::string("must not be empty") : std::string(); });
+  run->add_option("--threads", run_options.threads, "OpenMP threads (default: Kokkos's, i.e. OMP_NUM_THREADS or all cores)")
+      ->check(CLI::Range(1, 4096));
+  run->add_option("--backend", run_options.backend, "Kokkos backend (default: openmp when built in)")
+      ->check(CLI::IsMember({"serial", "openmp"}));
+  run->add_flag("--settle-only", run_options.settle_only,
+                "Only settle: write the t = 0 snapshot and row, then stop (time.duration must be > 0 in a scene)");
+  run->add_flag("-q,--quiet", run_options.quiet, "No progress lines");
+  run->footer(
+      "Settling (time.settle > 0, not with --initial): bar at rest until the kinetic energy stays below\n"
+      "1e-6 * total mass * |g| * largest radius at two checks 0.01 s apart, or time.settle is over; then\n"
+      "t = 0 is the settled bed (snapshot 000000). Intervals are rounded to whole steps of dt, snapshots\n"
+      "to whole timeseries rows. Exit codes: 0 success, 2 bad input (command line, scene, --initial\n"
+      "file), 1 other failures (output file, engine error).");
+
+  int info_threads = 0;
+  CLI::App* info_cmd = app.add_subcommand("info", "Versions, Kokkos backends and thread count");
+  info_cmd->add_option("--threads", info_threads, "OpenMP threads to start")->check(CLI::Range(1, 4096));
+
+  // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
+  if (argc > 1 && argv[1][0] != '-' && !run->check_name(argv[1]) && !info_cmd->check_name(argv[1])) {
+    std::cerr << "granmix: unknown command '" << argv[1] << "' (commands: run, info; see granmix --help)\n";
+    return 2;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    app.exit(e);                                     // prints the message and the --help hint
+    return 2;
+  }
+  if (*info_cmd) return info(info_threads);
+  return granmix::run_job(run_options);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return main_or_throw(argc, argv);
+  } catch (const granmix::InputError& e) {
+    std::cerr << "granmix: " << e.what() << "\n";
+    return 2;
+  } catch (const granmix::IoError& e) {
+    std::cerr << "granmix: output error: " << e.what() << "\n";
+    return 1;
+  } catch (const granmix::EngineError& e) {
+    std::cerr << "granmix: the simulation failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "granmix: error: " << e.what() << "\n";
+    return 1;
+  } catch (...) {
+    std::cerr << "granmix: unknown error\n";
+    return 1;
+  }
+}

@@ -1,0 +1,149 @@
+#pragma once
+//! `granmix run`: scene -> bed -> engine -> settling -> main loop -> HDF5 output.
+//!
+//! The sequence (RunJob::run):
+//!  1. resolve_scene: the scene (a file or the built-in paper scene), --set overrides and -o
+//!     applied, fully validated before any work.
+//!  2. The bed: --initial FILE gives the last snapshot of a granmix file (x, v, w, r, id; mass
+//!     and inertia from material.density; no settling), else make_initial_bed(scene).
+//!  3. The engine configuration from the scene and the bed's extent (make_engine_config).
+//!  4. Settling (time.settle > 0, no --initial): bar at rest, until the bed is at rest (see
+//!     SettleRule) or time.settle has passed. Then the clock restarts at t = 0 and the bar moves.
+//!  5. The main loop: time.duration in chunks of one timeseries interval; a /timeseries row
+//!     after each chunk, a snapshot every snapshot interval, both at t = 0 too (the settled bed
+//!     is snapshot 000000), and a last snapshot at the end if the duration is not a whole
+//!     number of snapshot intervals.
+//! Intervals are rounded to whole steps (Schedule). An EngineError leaves the output flushed
+//! up to the last row written, and is rethrown.
+#include <driver/progress.hpp>
+#include <io/output_file.hpp>
+#include <scene/engine_config.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace granmix {
+
+struct RunOptions {
+  std::string scene_file;              //!< empty: the built-in paper scene
+  std::vector<std::string> overrides;  //!< --set table.key=value, in order
+  std::string initial_file;            //!< --initial: start from this file's last snapshot
+  std::string output_file;             //!< -o: replaces output.file when non-empty
+  std::string backend;                 //!< "serial", "openmp"; empty: default_backend()
+  int threads = 0;                     //!< --threads; 0: Kokkos's default
+  bool settle_only = false;            //!< settle, write t = 0, stop (time.duration unused)
+  bool quiet = false;                  //!< no progress lines
+};
+
+//! Step 1. Throws InputError (bad scene, bad override, unreadable file, empty -o).
+Scene resolve_scene(const RunOptions& options);
+
+//! Intervals in whole steps of dt: steps_per_row = max(1, round(timeseries_interval / dt));
+//! steps_per_snapshot = the multiple of steps_per_row nearest to snapshot_interval / dt (at
+//! least one), so that every snapshot coincides with a row; total_steps = round(duration / dt)
+//! (at least 1), 0 for settle_only; settle_steps = round(settle / dt), 0 when not settling.
+struct Schedule {
+  double dt = 0;
+  std::int64_t steps_per_row = 1, steps_per_snapshot = 1, total_steps = 0, settle_steps = 0;
+};
+Schedule make_schedule(const Scene& scene, double dt, bool settle, bool settle_only);
+
+//! When settling stops early: the bed's kinetic energy (translational + rotational) is below
+//! energy_fraction * M |g| r_max at two checks in a row, check_interval apart. M |g| r_max is
+//! the potential energy of lifting the whole bed by one largest radius, so the threshold scales
+//! with the bed; 1e-6 of it means an rms speed of sqrt(2e-6 |g| r_max), 0.55 mm/s for the paper's
+//! particles, well below any stirring speed. Without gravity the threshold is 0: settling runs
+//! its full time.
+struct SettleRule {
+  double energy_fraction = 1e-6;
+  double check_interval = 0.01;  //!< [s]
+};
+
+struct SettleResult {
+  std::int64_t steps = 0;
+  double time = 0;          //!< settling time used [s]
+  double energy = 0;        //!< kinetic + rotational energy at the end [J]
+  double threshold = 0;     //!< the rest threshold [J]
+  bool at_rest = false;     //!< stopped by the rule (false: ran the full settle time, or no settling)
+};
+
+struct RunSummary {
+  std::string output;
+  int particles = 0;
+  std::int64_t settle_steps = 0, steps = 0;
+  double t_end = 0;
+  std::size_t rows = 0, snapshots = 0;
+  double wall_seconds = 0;      //!< from RunJob's construction to finish()
+  double stepping_seconds = 0;  //!< inside Simulation::advance
+};
+//! Wall time, steps, particle-steps per second, the output and how to look at it.
+void print_summary(std::ostream& out, const RunSummary& s);
+
+//! The /timeseries columns, in order.
+const std::vector<std::string>& timeseries_column_names();
+
+//! --initial: the last snapshot of a granmix file as a host store (mass, inertia from the
+//! scene's density). Throws InputError (key "--initial") when the file is missing, not HDF5,
+//! truncated, has no snapshot, or holds non-finite values, r <= 0, repeated ids, or a centre
+//! beyond one of the scene's walls or inside the bar.
+ParticleStore<Kokkos::HostSpace> read_initial_bed(const std::string& path, const Scene& scene);
+
+//! One run on ExecSpace (Kokkos::Serial or Kokkos::OpenMP); Kokkos must be initialized.
+//! run() does it all; start() / step() / finish() let a test watch the run between rows.
+template <class ExecSpace>
+class RunJob {
+ public:
+  //! Steps 2 and 3: the bed and the engine. log: progress and notes (nullptr: silent);
+  //! terminal: redraw progress in place.
+  RunJob(Scene scene, const RunOptions& options, std::ostream* log = nullptr, bool terminal = false);
+  ~RunJob();
+
+  RunSummary run();
+
+  //! Creates the output, settles, writes the t = 0 row and snapshot 000000.
+  void start();
+  bool done() const;
+  //! Advances one row's worth of steps (fewer at the end), writes the row and a due snapshot.
+  void step();
+  //! Last snapshot if due, closes the output.
+  RunSummary finish();
+
+  const Scene& scene() const { return scene_; }
+  const Schedule& schedule() const { return schedule_; }
+  const SettleResult& settle_result() const { return settled_; }
+  Simulation<ExecSpace>& simulation() { return *sim_; }
+  //! Snapshots written so far (the index of the next one).
+  std::size_t snapshots_written() const { return snapshots_; }
+
+ private:
+  void settle();
+  void advance(std::int64_t n);
+  void write_row(const ParticleStore<Kokkos::HostSpace>& host);
+  void write_snapshot(const ParticleStore<Kokkos::HostSpace>& host);
+
+  Scene scene_;
+  RunOptions options_;
+  std::ostream* log_;
+  bool terminal_;
+  std::chrono::steady_clock::time_point started_;
+  std::unique_ptr<Simulation<ExecSpace>> sim_;
+  Schedule schedule_;
+  SettleRule rule_;
+  SettleResult settled_;
+  std::unique_ptr<OutputFile> out_;
+  std::unique_ptr<Progress> progress_;
+  std::int64_t last_snapshot_step_ = -1;
+  std::size_t snapshots_ = 0;
+  double stepping_seconds_ = 0;
+};
+
+//! The whole of `granmix run`: resolve the scene, start Kokkos on the chosen backend, run,
+//! print the summary on stdout and progress on stderr. Returns 0; throws InputError (bad
+//! input), IoError (output), EngineError or std::exception otherwise.
+int run_job(const RunOptions& options);
+
+}  // namespace granmix

@@ -1,0 +1,28 @@
+# Tests of the granmix program and its driver: exit codes and messages of the CLI (the built
+# binary, run as a child process), the output file of a short run, --initial, settling, and
+# the snapshot-equals-memory check (in-process, through RunJob). All names start with "app.".
+add_executable(granmix_app_tests
+  main.cpp
+  app_test_support.cpp
+  test_bed_height.cpp
+  test_cli.cpp
+  test_run_output.cpp
+  test_snapshot_state.cpp
+)
+# Settling the 400-particle paper box takes ~10 s; its checks share one settled bed, so they
+# run in one process (one CTest test, app.settle) instead of one process per check.
+add_executable(granmix_app_settle_tests main.cpp app_test_support.cpp test_settle.cpp)
+foreach(exe granmix_app_tests granmix_app_settle_tests)
+  target_link_libraries(${exe} PRIVATE granmix_driver GTest::gtest granmix_warnings)
+  add_dependencies(${exe} granmix)
+  target_compile_definitions(${exe} PRIVATE
+    GRANMIX_EXE="$<TARGET_FILE:granmix>"
+    GRANMIX_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/scenes"
+    GRANMIX_APP_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+endforeach()
+# One thread: the in-process runs use Serial and the children are asked for --threads 1 or
+# the serial backend, so the tests behave the same on a busy machine.
+gtest_discover_tests(granmix_app_tests TEST_PREFIX "app." DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1" TIMEOUT 300)
+add_test(NAME app.settle COMMAND granmix_app_settle_tests)
+set_tests_properties(app.settle PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1" TIMEOUT 300)

@@ -1,0 +1,138 @@
+// Exit codes and messages of the granmix program: 0 success, 2 bad input, 1 other failures.
+#include "app_test_support.hpp"
+
+#include <driver/backend.hpp>
+#include <io/reader.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+
+namespace granmix::apptest {
+namespace {
+
+std::vector<std::string> small_run(std::vector<std::string> extra) {
+  std::vector<std::string> args{"run"};
+  args.insert(args.end(), kSmallRun.begin(), kSmallRun.end());
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+TEST(Cli, UnknownCommandIsBadInput) {
+  const Result r = run_granmix({"frobnicate"});
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("frobnicate"), std::string::npos) << r.err;
+}
+
+TEST(Cli, NoCommandIsBadInput) { EXPECT_EQ(run_granmix({}).rc, 2); }
+
+TEST(Cli, UnknownFlagIsBadInput) {
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"run", "--bogus"}, {"info", "--bogus"}, {"--bogus"}, {"run", "--threads", "0"}, {"run", "--threads", "two"},
+           {"run", "--backend", "cuda"}, {"run", "-o", ""}, {"run", "--set"}, {"run", "a.toml", "b.toml"}}) {
+    const Result r = run_granmix(args);
+    EXPECT_EQ(r.rc, 2) << args.back() << ": " << r.err;
+    EXPECT_FALSE(r.err.empty());
+  }
+}
+
+TEST(Cli, BadOverrideNamesTheKey) {
+  struct Case {
+    std::string set, key;
+  };
+  for (const Case& c : std::vector<Case>{{"time.durattion=1", "durattion"},
+                                         {"time.duration=-1", "time.duration"},
+                                         {"material.friction=abc", "material.friction"},
+                                         {"nosuchtable.key=1", "nosuchtable"},
+                                         {"time.duration", "time.duration"}}) {
+    const Result r = run_granmix({"run", "--set", c.set});
+    EXPECT_EQ(r.rc, 2) << c.set << ": " << r.err;
+    EXPECT_NE(r.err.find(c.key), std::string::npos) << c.set << ": " << r.err;
+  }
+}
+
+TEST(Cli, ZeroDurationPointsToSettleOnly) {
+  const Result r = run_granmix({"run", "--set", "time.duration=0"});
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("--settle-only"), std::string::npos) << r.err;
+}
+
+TEST(Cli, MissingSceneFileIsBadInput) {
+  const Result r = run_granmix({"run", "no/such/scene.toml"});
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("no/such/scene.toml"), std::string::npos) << r.err;
+}
+
+TEST(Cli, BadInitialFileIsBadInput) {
+  const std::string dir = scratch_dir();
+  // A valid granmix file to truncate.
+  const Result bed = run_granmix(small_run({"--settle-only", "-q", "-o", "bed.h5"}), dir);
+  ASSERT_EQ(bed.rc, 0) << bed.err;
+  const auto size = std::filesystem::file_size(dir + "/bed.h5");
+  std::filesystem::copy_file(dir + "/bed.h5", dir + "/truncated.h5");
+  std::filesystem::resize_file(dir + "/truncated.h5", size / 2);
+  write_text(dir + "/text.h5", "x,y,z\n1,2,3\n");
+  write_text(dir + "/empty.h5", "");
+  for (const std::string name : {"missing.h5", "text.h5", "empty.h5", "truncated.h5"}) {
+    const Result r = run_granmix(small_run({"--initial", name, "-o", "out.h5"}), dir);
+    EXPECT_EQ(r.rc, 2) << name << ": " << r.err;
+    EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--initial"), std::string::npos) << r.err;
+  }
+  // The good file is accepted.
+  EXPECT_EQ(run_granmix(small_run({"--initial", "bed.h5", "-q", "-o", "out.h5"}), dir).rc, 0);
+}
+
+TEST(Cli, UnwritableOutputIsAFailure) {
+  const Result r = run_granmix(small_run({"-o", "/nonexistent-granmix-dir/out.h5"}));
+  EXPECT_EQ(r.rc, 1) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent-granmix-dir/out.h5"), std::string::npos) << r.err;
+}
+
+TEST(Cli, EngineErrorIsAFailureAndKeepsTheRowsSoFar) {
+  // dt = 3 contact times: the contacts blow up and the engine raises an EngineError.
+  const std::string dir = scratch_dir();
+  const Result r = run_granmix(small_run({"--set", "time.dt=1e-3", "--set", "time.settle=0", "--set",
+                                          "time.duration=5", "--set", "output.timeseries_interval=0.01", "-o", "x.h5"}),
+                               dir);
+  EXPECT_EQ(r.rc, 1) << r.err;
+  EXPECT_NE(r.err.find("the simulation failed"), std::string::npos) << r.err;
+  // The rows before the failure are on disk (they were buffered, not yet written in a block).
+  const auto t = read_timeseries(dir + "/x.h5", "t");
+  ASSERT_GE(t.size(), 2u);
+  EXPECT_EQ(t[0], 0.0);
+  EXPECT_EQ(t[1], 0.01);
+  EXPECT_GE(count_snapshots(dir + "/x.h5"), 1u);
+}
+
+TEST(Cli, InfoPrintsVersions) {
+  const Result r = run_granmix({"info"});
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("Kokkos " + kokkos_version()), std::string::npos) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("Kokkos [0-9]+\\.[0-9]+\\.[0-9]+"))) << r.out;
+  EXPECT_NE(r.out.find(std::string("granmix ") + granmix_version()), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(std::string("default backend: ") + to_string(default_backend())), std::string::npos) << r.out;
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const auto& args : std::vector<std::vector<std::string>>{{"--help"}, {"run", "--help"}, {"info", "--help"}}) {
+    const Result r = run_granmix(args);
+    EXPECT_EQ(r.rc, 0) << args.front();
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  }
+  EXPECT_NE(run_granmix({"run", "--help"}).out.find("--initial"), std::string::npos);
+}
+
+TEST(Cli, BackendThatIsNotBuiltIsBadInput) {
+  if (backend_available(Backend::openmp)) {
+    EXPECT_EQ(run_granmix(small_run({"--backend", "openmp", "--settle-only", "-q", "-o", scratch_dir() + "/a.h5"})).rc, 0);
+  } else {
+    const Result r = run_granmix({"run", "--backend", "openmp"});
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_NE(r.err.find("openmp"), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace granmix::apptest

@@ -1,0 +1,143 @@
+// The output file of `granmix run`: layout, attributes, time series, snapshots; the impact
+// scene; --settle-only; --initial.
+#include "app_test_support.hpp"
+
+#include <driver/backend.hpp>
+#include <driver/run_job.hpp>
+#include <io/reader.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace granmix::apptest {
+namespace {
+
+std::vector<std::string> overrides_of(const std::vector<std::string>& args) {
+  std::vector<std::string> o;
+  for (std::size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == "--set") o.push_back(args[i + 1]);
+  return o;
+}
+
+template <class T>
+bool bitwise_equal(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(RunOutput, ShortRunWritesTheLayout) {
+  const std::string dir = scratch_dir();
+  std::vector<std::string> args{"run"};
+  args.insert(args.end(), kSmallRun.begin(), kSmallRun.end());
+  args.insert(args.end(), {"-o", "run.h5"});
+  const Result r = run_granmix(args, dir);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("particle-steps/s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("run.xdmf"), std::string::npos) << r.out;
+  const std::string file = dir + "/run.h5";
+
+  // Root attributes; the scene round-trips into the scene that ran.
+  const RunAttributes a = read_run_attributes(file);
+  RunOptions options;
+  options.overrides = overrides_of(args);
+  options.output_file = "run.h5";
+  const Scene expected = resolve_scene(options);
+  EXPECT_TRUE(parse_scene(a.scene) == expected) << a.scene;
+  EXPECT_EQ(a.version, granmix_version());
+  EXPECT_EQ(a.backend, to_string(default_backend()));
+  EXPECT_EQ(a.threads, 1);
+  EXPECT_EQ(a.dt, 1e-5);  // the paper's dt, as given
+
+  // /timeseries: the five columns, equal lengths, a row per 0.01 s from t = 0 to 0.05 s.
+  const std::vector<std::string> columns{"t", "kinetic_energy", "rotational_energy", "max_overlap_ratio", "bar_x"};
+  EXPECT_EQ(timeseries_columns(file), columns);
+  const auto t = read_timeseries(file, "t");
+  ASSERT_EQ(t.size(), 6u);
+  EXPECT_EQ(t.front(), 0.0);
+  EXPECT_NEAR(t.back(), 0.05, 1e-12);
+  for (std::size_t i = 1; i < t.size(); ++i) EXPECT_GT(t[i], t[i - 1]);
+  for (const auto& c : columns) EXPECT_EQ(read_timeseries(file, c).size(), t.size()) << c;
+  const auto ke = read_timeseries(file, "kinetic_energy"), overlap = read_timeseries(file, "max_overlap_ratio");
+  const auto bar_x = read_timeseries(file, "bar_x");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_TRUE(std::isfinite(ke[i]) && ke[i] >= 0);
+    EXPECT_TRUE(overlap[i] >= 0 && overlap[i] < 0.2) << overlap[i];
+    // The bar's left face leaves 0.03 m at t = 0 at stroke / half period = 0.01 m/s.
+    EXPECT_NEAR(bar_x[i], 0.03 + 0.01 * t[i], 1e-12);
+  }
+
+  // Snapshots every 0.02 s (2000 steps) from t = 0, and a last one at the end (0.05 s).
+  ASSERT_EQ(count_snapshots(file), 4u);
+  const double times[] = {0.0, 0.02, 0.04, 0.05};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Snapshot s = read_snapshot(file, k);
+    EXPECT_NEAR(s.t, times[k], 1e-12);
+    ASSERT_EQ(s.size(), 200u);
+    for (std::size_t i = 0; i < s.size(); ++i) EXPECT_EQ(s.id[i], static_cast<std::int64_t>(i));
+  }
+  EXPECT_EQ(read_snapshot(file, 0).t, 0.0);
+}
+
+TEST(RunOutput, SettleOnlyWritesTheSettledBedAtTimeZero) {
+  const std::string dir = scratch_dir();
+  std::vector<std::string> args{"run"};
+  args.insert(args.end(), kSmallRun.begin(), kSmallRun.end());
+  args.insert(args.end(), {"--settle-only", "-o", "bed.h5"});
+  const Result r = run_granmix(args, dir);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("settling"), std::string::npos) << r.err;
+  EXPECT_EQ(read_timeseries(dir + "/bed.h5", "t"), std::vector<double>{0.0});
+  ASSERT_EQ(count_snapshots(dir + "/bed.h5"), 1u);
+  EXPECT_EQ(read_snapshot(dir + "/bed.h5", 0).t, 0.0);
+}
+
+TEST(RunOutput, ImpactSceneRuns) {
+  const std::string dir = scratch_dir();
+  const Result r = run_granmix({"run", std::string(GRANMIX_SCENES_DIR) + "/impact.toml", "--backend", "serial", "-q"}, dir);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string file = dir + "/impact.h5";  // output.file of the scene, relative to the working folder
+  const auto bar_x = read_timeseries(file, "bar_x");
+  ASSERT_GT(bar_x.size(), 1000u);
+  EXPECT_TRUE(std::isnan(bar_x.front()));  // no stirrer
+  const auto ke = read_timeseries(file, "kinetic_energy");
+  // Two spheres of r = 0.01 m, 700 kg/m^3, each at 0.5 m/s: 2 * 1/2 m v^2 before they meet;
+  // afterwards less (damping) but they still part.
+  const double m = 700 * 4.0 / 3.0 * M_PI * 1e-6;
+  EXPECT_NEAR(ke.front(), 0.25 * m, 1e-12);
+  EXPECT_LT(ke.back(), ke.front());
+  EXPECT_GT(ke.back(), 0.1 * ke.front());
+  const Snapshot last = read_last_snapshot(file);
+  EXPECT_NEAR(last.t, 0.05, 1e-5);
+  ASSERT_EQ(last.size(), 2u);
+  EXPECT_LT(last.v[0], 0);  // rebounded
+  EXPECT_GT(last.v[3], 0);
+}
+
+TEST(RunOutput, InitialStartsFromTheLastSnapshot) {
+  const std::string dir = scratch_dir();
+  std::vector<std::string> first{"run"};
+  first.insert(first.end(), kSmallRun.begin(), kSmallRun.end());
+  first.insert(first.end(), {"-q", "-o", "bed.h5"});
+  ASSERT_EQ(run_granmix(first, dir).rc, 0);
+  const Result r = run_granmix({"run", "--initial", "bed.h5", "--set", "particles.count=200", "--set",
+                                "time.duration=0.01", "--threads", "1", "-o", "next.h5"},
+                               dir);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("time.settle ignored"), std::string::npos) << r.err;
+  const Snapshot before = read_last_snapshot(dir + "/bed.h5");
+  const Snapshot start = read_snapshot(dir + "/next.h5", 0);
+  EXPECT_GT(before.t, 0.0);
+  EXPECT_EQ(start.t, 0.0);
+  EXPECT_TRUE(bitwise_equal(start.x, before.x));
+  EXPECT_TRUE(bitwise_equal(start.v, before.v));
+  EXPECT_TRUE(bitwise_equal(start.w, before.w));
+  EXPECT_TRUE(bitwise_equal(start.r, before.r));
+  EXPECT_TRUE(bitwise_equal(start.id, before.id));
+  // Writing over the input is refused.
+  EXPECT_EQ(run_granmix({"run", "--initial", "bed.h5", "-o", "./bed.h5"}, dir).rc, 2);
+  EXPECT_EQ(count_snapshots(dir + "/bed.h5"), 4u);  // untouched
+}
+
+}  // namespace
+}  // namespace granmix::apptest
