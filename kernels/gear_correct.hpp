@@ -33,17 +33,16 @@ struct GearCorrect {
     const GearFactors gl = g;  // local: stores to double arrays could alias a member
     const int begin = chunk * kGearChunk, end = begin + kGearChunk < n ? begin + kGearChunk : n;
     real disp2[kGearChunk] = {};
-    int bad = 0;
     const real lo[3] = {guard_lo.x, guard_lo.y, guard_lo.z}, hi[3] = {guard_hi.x, guard_hi.y, guard_hi.z};
-    int out = 0;
+    int tripped = 0;
     for (int d = 0; d < 3; ++d) {
 #pragma GCC ivdep
       for (int i = begin; i < end; ++i) {
         GearColumn t = load_translation(s, i, d), r = load_rotation(s, i, d);
         gear_correct_column(t, gl.gx, force(i, d) / s.mass(i) - t.q[2]);
         gear_correct_column(r, gl.gw, torque(i, d) / s.inertia(i) - r.q[1]);
-        bad |= !(is_finite(t.q[0]) && is_finite(t.q[1]) && is_finite(r.q[0]));
-        out |= !inside(t.q[0], lo[d], hi[d]);  // NaN counts as outside too
+        // A NaN position also fails the inside test; report() tells the two apart.
+        tripped |= !(inside(t.q[0], lo[d], hi[d]) && is_finite(t.q[1]) && is_finite(r.q[0]));
         if (PredictNext) {
           gear_predict_column(t, gl);
           gear_predict_column(r, gl);
@@ -54,7 +53,7 @@ struct GearCorrect {
         store_rotation(s, i, d, r);
       }
     }
-    if (bad || out) report(begin, end);
+    if (tripped) report(begin, end);
     real worst = 0;
     for (int l = 0; l < kGearChunk; ++l)
       if (disp2[l] > worst) worst = disp2[l];

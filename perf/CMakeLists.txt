@@ -1,1 +1,19 @@
+# Benchmarks (GRANMIX_ENABLE_PERF=ON): see perf/RESULTS.md for the commands and the numbers.
+#   granmix_bench_kernels  Google Benchmark micro-benchmarks, one per kernel, N = 1.6k, 16k, 160k
+#   granmix_bench_scene    whole scene: the settled, stirred paper bed (and its z replicas)
+# The settled bed is made once (a few minutes) and cached in ${CMAKE_BINARY_DIR}/perf-cache
+# (override at run time with GRANMIX_PERF_CACHE=DIR or --cache-dir).
+find_package(benchmark REQUIRED)
 
+add_library(granmix_perf_common STATIC common/bench_common.cpp)
+target_include_directories(granmix_perf_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granmix_perf_common PUBLIC granmix_scene granmix_core PRIVATE granmix_warnings)
+target_compile_definitions(granmix_perf_common PRIVATE GRANMIX_PERF_CACHE_DIR="${CMAKE_BINARY_DIR}/perf-cache")
+
+add_executable(granmix_bench_scene bench_scene.cpp)
+target_link_libraries(granmix_bench_scene PRIVATE granmix_perf_common CLI11::CLI11 granmix_warnings)
+
+add_executable(granmix_bench_kernels bench_kernels.cpp)
+# The kernels are headers under kernels/ (included as "kernels/<name>.hpp").
+target_include_directories(granmix_bench_kernels PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(granmix_bench_kernels PRIVATE granmix_perf_common benchmark::benchmark granmix_warnings)
