@@ -12,9 +12,6 @@
 //! that a column almost always holds a particle, narrow enough to follow the heap the bar
 //! pushes up. The top-most sphere of a column sits a fraction of a radius above the mean
 //! surface, so H_PB reads slightly high; <Y> of a well-mixed bed is then a little below 1/2.
-//!
-//! (src/driver/bed_height.hpp has a similar helper; it counts empty columns as bare floor
-//! and lives in the driver, which will call this library, so it is not reused here.)
 #include <array>
 #include <vector>
 

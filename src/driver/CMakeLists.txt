@@ -3,7 +3,6 @@
 # tests can drive a run step by step. Headers are included as "driver/...".
 add_library(granmix_driver STATIC
   backend.cpp
-  bed_height.cpp
   observables.cpp
   progress.cpp
   run_job.cpp

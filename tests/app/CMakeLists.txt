@@ -4,7 +4,6 @@
 add_executable(granmix_app_tests
   main.cpp
   app_test_support.cpp
-  test_bed_height.cpp
   test_cli.cpp
   test_run_output.cpp
   test_snapshot_state.cpp
@@ -13,7 +12,7 @@ add_executable(granmix_app_tests
 # run in one process (one CTest test, app.settle) instead of one process per check.
 add_executable(granmix_app_settle_tests main.cpp app_test_support.cpp test_settle.cpp)
 foreach(exe granmix_app_tests granmix_app_settle_tests)
-  target_link_libraries(${exe} PRIVATE granmix_driver GTest::gtest granmix_warnings)
+  target_link_libraries(${exe} PRIVATE granmix_driver granmix_analysis GTest::gtest granmix_warnings)
   add_dependencies(${exe} granmix)
   target_compile_definitions(${exe} PRIVATE
     GRANMIX_EXE="$<TARGET_FILE:granmix>"

@@ -2,7 +2,7 @@
 // stop rule on a single resting sphere.
 #include "app_test_support.hpp"
 
-#include <driver/bed_height.hpp>
+#include <analysis/segregation.hpp>
 #include <driver/observables.hpp>
 #include <driver/run_job.hpp>
 #include <io/snapshot.hpp>
@@ -101,13 +101,13 @@ TEST_F(PaperBox400, HeightMatchesThePackingFraction) {
   const double estimate = (volume / 0.60 + bar_volume) / area;
   ASSERT_GT(estimate, bar.start[1] + bar.size[1]);
 
-  BedColumns columns;
+  analysis::BedFootprint columns;  // H_PB, as the analysis module defines it
   columns.up_axis = 1;
   columns.floor = d.min[1];
   columns.lo = {d.min[0], d.min[2]};
   columns.hi = {d.max[0], d.max[2]};
-  columns.width = 2 * scene_->particles.radius_max;  // 7 x 7 columns, none empty
-  const double height = mean_column_height(bed_->x, bed_->r, columns);
+  columns.column = (d.max[0] - d.min[0]) / 7;  // 7 x 7 columns just under one largest diameter, none empty
+  const double height = analysis::bed_height(bed_->x, bed_->r, columns);
   EXPECT_NEAR(height, estimate, 0.1 * estimate) << "estimate " << estimate;
 }
 
