@@ -4,6 +4,8 @@ target_link_libraries(granmix_core PUBLIC granmix::kokkos PRIVATE granmix_warnin
 # Bitwise reproducibility across backends relies on no fused multiply-add contraction.
 # (Vectorized and scalar code then round identically, whatever -march gives.)
 target_compile_options(granmix_core PUBLIC -ffp-contract=off)
+# sqrt without the errno branch: the same results, no library fallback in the hot loop.
+target_compile_options(granmix_core PUBLIC -fno-math-errno)
 if(GRANMIX_NATIVE)
   target_compile_options(granmix_core PUBLIC -march=native)
 endif()
