@@ -1,6 +1,7 @@
 #pragma once
-//! Verlet list from the cell grid: count pass, capacity check, fill pass; each row sorted by
-//! partner global id (deterministic summation order, independent of storage and build time).
+//! Verlet half list from the cell grid (count pass, capacity check, fill pass, rows sorted by
+//! partner global id) and its reverse index (the same search for smaller ids, then each
+//! entry's slot in its owner's row by binary search).
 #include <granmix/cell_list.hpp>
 #include <granmix/neighbor_list.hpp>
 
@@ -9,8 +10,10 @@ namespace granmix {
 template <class ExecSpace>
 struct BuildNeighbors {
   using mem = typename ExecSpace::memory_space;
-  struct TagCount {};
-  struct TagFill {};
+  struct TagCountUpper {};
+  struct TagFillUpper {};
+  struct TagCountLower {};
+  struct TagFillLower {};
 
   CellGrid grid;
   VecView<mem> x;
@@ -20,13 +23,17 @@ struct BuildNeighbors {
   Kokkos::View<int*, mem> count;
   Kokkos::View<int**, mem> partner;
   Kokkos::View<GlobalId**, mem> partner_gid;
+  Kokkos::View<int*, mem> rev_count;
+  Kokkos::View<int**, mem> rev_owner, rev_slot;
   real skin;
-  int capacity;
+  int capacity, rev_capacity;
 
-  template <class Visit>
+  //! Calls visit(j) for every j within the cutoff of i with gid(j) above (Upper) or below i's.
+  template <bool Upper, class Visit>
   KOKKOS_INLINE_FUNCTION void for_each_candidate(const int i, Visit&& visit) const {
     const Vec3 xi = load(x, i);
     const real ri = radius(i);
+    const GlobalId gi = gid(i);
     const int c = cell_of(i);
     const int cx = c % grid.nx, cy = (c / grid.nx) % grid.ny, cz = c / (grid.nx * grid.ny);
     for (int dz = -1; dz <= 1; ++dz) {
@@ -41,7 +48,7 @@ struct BuildNeighbors {
           const int cell = grid.flat(xx, y, z);
           for (int s = cell_start(cell); s < cell_start(cell + 1); ++s) {
             const int j = particles(s);
-            if (j == i) continue;
+            if (Upper ? gid(j) <= gi : gid(j) >= gi) continue;
             const real cut = ri + radius(j) + skin;
             if (norm2(xi - load(x, j)) < cut * cut) visit(j);
           }
@@ -50,41 +57,78 @@ struct BuildNeighbors {
     }
   }
 
-  KOKKOS_INLINE_FUNCTION void operator()(TagCount, const int i, int& max_count) const {
+  //! Insertion sort of the first n entries of a row by key(entry) (rows are short).
+  template <class Key, class Swap>
+  KOKKOS_INLINE_FUNCTION static void sort_row(const int n, Key&& key, Swap&& move_down) {
+    for (int a = 1; a < n; ++a)
+      for (int b = a; b > 0 && key(b - 1) > key(b); --b) move_down(b);
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(TagCountUpper, const int i, int& max_count) const {
     int n = 0;
-    for_each_candidate(i, [&](int) { ++n; });
+    for_each_candidate<true>(i, [&](int) { ++n; });
     count(i) = n;
     if (n > max_count) max_count = n;
   }
-
-  KOKKOS_INLINE_FUNCTION void operator()(TagFill, const int i) const {
+  KOKKOS_INLINE_FUNCTION void operator()(TagCountLower, const int i, int& max_count) const {
     int n = 0;
-    for_each_candidate(i, [&](int j) {
+    for_each_candidate<false>(i, [&](int) { ++n; });
+    rev_count(i) = n;
+    if (n > max_count) max_count = n;
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(TagFillUpper, const int i) const {
+    int n = 0;
+    for_each_candidate<true>(i, [&](int j) {
       if (n < capacity) {
         partner(i, n) = j;
         partner_gid(i, n) = gid(j);
       }
       ++n;
     });
-    // Insertion sort by partner gid (rows are short).
-    for (int a = 1; a < n; ++a) {
-      const GlobalId key = partner_gid(i, a);
-      const int pj = partner(i, a);
-      int b = a - 1;
-      while (b >= 0 && partner_gid(i, b) > key) {
-        partner_gid(i, b + 1) = partner_gid(i, b);
-        partner(i, b + 1) = partner(i, b);
-        --b;
+    sort_row(
+        n, [&](int a) { return partner_gid(i, a); },
+        [&](int b) {
+          const GlobalId g = partner_gid(i, b);
+          const int p = partner(i, b);
+          partner_gid(i, b) = partner_gid(i, b - 1);
+          partner(i, b) = partner(i, b - 1);
+          partner_gid(i, b - 1) = g;
+          partner(i, b - 1) = p;
+        });
+  }
+
+  //! Needs the upper rows filled: finds each owner's slot for i by binary search by gid.
+  KOKKOS_INLINE_FUNCTION void operator()(TagFillLower, const int i) const {
+    int n = 0;
+    for_each_candidate<false>(i, [&](int j) {
+      if (n < rev_capacity) rev_owner(i, n) = j;
+      ++n;
+    });
+    sort_row(
+        n, [&](int a) { return gid(rev_owner(i, a)); },
+        [&](int b) {
+          const int o = rev_owner(i, b);
+          rev_owner(i, b) = rev_owner(i, b - 1);
+          rev_owner(i, b - 1) = o;
+        });
+    const GlobalId gi = gid(i);
+    for (int m = 0; m < n; ++m) {
+      const int o = rev_owner(i, m);
+      int lo = 0, hi = count(o) - 1;
+      while (lo < hi) {
+        const int mid = (lo + hi) / 2;
+        if (partner_gid(o, mid) < gi) lo = mid + 1;
+        else hi = mid;
       }
-      partner_gid(i, b + 1) = key;
-      partner(i, b + 1) = pj;
+      rev_slot(i, m) = lo;  // the pair is in the owner's row: the cutoff is symmetric
     }
   }
 };
 
-//! Builds `list` for the n binned particles. Rows grow to the largest count seen so far
-//! (high-water mark), so the fill never overflows; history is allocated alongside but not
-//! filled (remap_history does that).
+//! Builds `list` (half rows, reverse rows, per-contact result arrays) for the n binned
+//! particles. Rows grow to the largest count seen so far (high-water mark), so the fills
+//! never overflow; history is allocated alongside but not filled (remap_history does that).
 template <class ExecSpace>
 void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::memory_space>& list,
                      const CellList<typename ExecSpace::memory_space>& cells, const VecView<typename ExecSpace::memory_space>& x,
@@ -92,25 +136,42 @@ void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::me
                      const GidView<typename ExecSpace::memory_space>& gid, int n) {
   using mem = typename ExecSpace::memory_space;
   using K = BuildNeighbors<ExecSpace>;
-  if (static_cast<int>(list.count.extent(0)) < n) list.count = Kokkos::View<int*, mem>("granmix::neighbors::count", n);
-
-  K k{cells.grid, x, radius, gid, cells.cell_of, cells.cell_start, cells.particles, list.count, list.partner, list.partner_gid,
-      list.skin, list.capacity};
-  int max_count = 0;
-  Kokkos::parallel_reduce("granmix::BuildNeighbors::count", Kokkos::RangePolicy<ExecSpace, typename K::TagCount>(space, 0, n), k,
-                          Kokkos::Max<int>(max_count));
-  const int rows = static_cast<int>(list.partner.extent(0));
-  if (max_count > list.capacity || rows < n) {
-    const int cap = max_count > list.capacity ? max_count : list.capacity;
+  if (static_cast<int>(list.count.extent(0)) < n) {
+    list.count = Kokkos::View<int*, mem>("granmix::neighbors::count", n);
+    list.rev_count = Kokkos::View<int*, mem>("granmix::neighbors::rev_count", n);
+  }
+  K k{cells.grid, x, radius, gid, cells.cell_of, cells.cell_start, cells.particles, list.count, list.partner,
+      list.partner_gid, list.rev_count, list.rev_owner, list.rev_slot, list.skin, list.capacity, list.rev_capacity};
+  int max_upper = 0, max_lower = 0;
+  Kokkos::parallel_reduce("granmix::BuildNeighbors::count", Kokkos::RangePolicy<ExecSpace, typename K::TagCountUpper>(space, 0, n),
+                          k, Kokkos::Max<int>(max_upper));
+  Kokkos::parallel_reduce("granmix::BuildNeighbors::count_reverse",
+                          Kokkos::RangePolicy<ExecSpace, typename K::TagCountLower>(space, 0, n), k, Kokkos::Max<int>(max_lower));
+  const bool grow_rows = static_cast<int>(list.partner.extent(0)) < n;
+  if (max_upper > list.capacity || grow_rows) {
+    const int cap = max_upper > list.capacity ? max_upper : list.capacity;
+    const int alloc = cap > 0 ? cap : 1;
     list.capacity = cap;
-    list.partner = Kokkos::View<int**, mem>("granmix::neighbors::partner", n, cap > 0 ? cap : 1);
-    list.partner_gid = Kokkos::View<GlobalId**, mem>("granmix::neighbors::partner_gid", n, cap > 0 ? cap : 1);
-    list.history = Kokkos::View<real** [3], mem>("granmix::neighbors::history", n, cap > 0 ? cap : 1);
+    list.partner = Kokkos::View<int**, mem>("granmix::neighbors::partner", n, alloc);
+    list.partner_gid = Kokkos::View<GlobalId**, mem>("granmix::neighbors::partner_gid", n, alloc);
+    list.history = Kokkos::View<real** [3], mem>("granmix::neighbors::history", n, alloc);
+    list.pair_result = Kokkos::View<real** [9], mem>("granmix::neighbors::pair_result", n, alloc);
     k.partner = list.partner;
     k.partner_gid = list.partner_gid;
     k.capacity = cap;
   }
-  Kokkos::parallel_for("granmix::BuildNeighbors::fill", Kokkos::RangePolicy<ExecSpace, typename K::TagFill>(space, 0, n), k);
+  if (max_lower > list.rev_capacity || grow_rows) {
+    const int cap = max_lower > list.rev_capacity ? max_lower : list.rev_capacity;
+    list.rev_capacity = cap;
+    list.rev_owner = Kokkos::View<int**, mem>("granmix::neighbors::rev_owner", n, cap > 0 ? cap : 1);
+    list.rev_slot = Kokkos::View<int**, mem>("granmix::neighbors::rev_slot", n, cap > 0 ? cap : 1);
+    k.rev_owner = list.rev_owner;
+    k.rev_slot = list.rev_slot;
+    k.rev_capacity = cap;
+  }
+  Kokkos::parallel_for("granmix::BuildNeighbors::fill", Kokkos::RangePolicy<ExecSpace, typename K::TagFillUpper>(space, 0, n), k);
+  Kokkos::parallel_for("granmix::BuildNeighbors::fill_reverse",
+                       Kokkos::RangePolicy<ExecSpace, typename K::TagFillLower>(space, 0, n), k);
 }
 
 }  // namespace granmix

@@ -3,7 +3,8 @@
 #   granmix_bench_scene    whole scene: the settled, stirred paper bed (and its z replicas)
 # The settled bed is made once (a few minutes) and cached in ${CMAKE_BINARY_DIR}/perf-cache
 # (override at run time with GRANMIX_PERF_CACHE=DIR or --cache-dir).
-find_package(benchmark REQUIRED)
+# Google Benchmark (Debian: libbenchmark-dev) is needed only by granmix_bench_kernels.
+find_package(benchmark QUIET)
 
 add_library(granmix_perf_common STATIC common/bench_common.cpp)
 target_include_directories(granmix_perf_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -13,7 +14,11 @@ target_compile_definitions(granmix_perf_common PRIVATE GRANMIX_PERF_CACHE_DIR="$
 add_executable(granmix_bench_scene bench_scene.cpp)
 target_link_libraries(granmix_bench_scene PRIVATE granmix_perf_common CLI11::CLI11 granmix_warnings)
 
-add_executable(granmix_bench_kernels bench_kernels.cpp)
-# The kernels are headers under kernels/ (included as "kernels/<name>.hpp").
-target_include_directories(granmix_bench_kernels PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(granmix_bench_kernels PRIVATE granmix_perf_common benchmark::benchmark granmix_warnings)
+if(benchmark_FOUND)
+  add_executable(granmix_bench_kernels bench_kernels.cpp)
+  # The kernels are headers under kernels/ (included as "kernels/<name>.hpp").
+  target_include_directories(granmix_bench_kernels PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(granmix_bench_kernels PRIVATE granmix_perf_common benchmark::benchmark granmix_warnings)
+else()
+  message(WARNING "granmix: Google Benchmark not found (libbenchmark-dev): granmix_bench_kernels is not built")
+endif()

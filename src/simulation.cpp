@@ -229,13 +229,17 @@ void Simulation<ExecSpace>::import_history(const PairHistory& h) {
   std::map<GlobalId, int> row_of;
   for (int i = 0; i < state_.size(); ++i) row_of[gid(i)] = i;
   for (std::size_t r = 0; r < h.owner.size(); ++r) {
-    const auto it = row_of.find(h.owner[r]);
+    // The list keeps each contact with its smaller-id particle; a row seen from the other
+    // side holds the negated displacement.
+    const bool flip = h.owner[r] > h.partner[r];
+    const auto it = row_of.find(flip ? h.partner[r] : h.owner[r]);
     if (it == row_of.end()) throw std::invalid_argument("granmix::import_history: unknown particle id");
+    const GlobalId other = flip ? h.owner[r] : h.partner[r];
     const int i = it->second;
     int k = 0;
-    while (k < count(i) && pgid(i, k) != h.partner[r]) ++k;
+    while (k < count(i) && pgid(i, k) != other) ++k;
     if (k == count(i)) throw std::invalid_argument("granmix::import_history: contact partner not in the neighbor list");
-    for (int d = 0; d < 3; ++d) hist(i, k, d) = h.delta[3 * r + d];
+    for (int d = 0; d < 3; ++d) hist(i, k, d) = flip ? -h.delta[3 * r + d] : h.delta[3 * r + d];
   }
   Kokkos::deep_copy(list_.history, hist);
 }

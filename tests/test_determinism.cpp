@@ -31,6 +31,6 @@ TEST(Determinism, BitwiseEqualToSerialAfter1000Steps) {
     sim.set_bar_moving(true);
     sim.advance(1000);
     EXPECT_TRUE(flatten(sim.host_state()) == expected);
-    EXPECT_GT(sim.export_history().owner.size(), 50u);
+    EXPECT_GT(sim.export_history().owner.size(), 25u);  // contacts with history
   });
 }

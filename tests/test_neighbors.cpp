@@ -46,20 +46,32 @@ TEST(Neighbors, EqualsBruteForcePairSet) {
         auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.count);
         auto pgid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.partner_gid);
         auto partner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.partner);
+        auto rev_count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.rev_count);
+        auto rev_owner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.rev_owner);
+        auto rev_slot = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.rev_slot);
 
-        std::set<std::pair<GlobalId, GlobalId>> found, expected;
+        // Half list: each pair once, in the row of its smaller id; reverse rows: the same
+        // pairs seen from the larger id, pointing at the owner's slot.
+        std::set<std::pair<GlobalId, GlobalId>> found, found_reverse, expected;
         for (int i = 0; i < h.size(); ++i) {
           for (int k = 0; k < count(i); ++k) {
             found.insert({h.gid(i), pgid(i, k)});
             ASSERT_EQ(h.gid(partner(i, k)), pgid(i, k));
             if (k > 0) { ASSERT_LT(pgid(i, k - 1), pgid(i, k)) << "row not sorted by gid"; }
           }
+          for (int m = 0; m < rev_count(i); ++m) {
+            const int o = rev_owner(i, m);
+            found_reverse.insert({h.gid(o), h.gid(i)});
+            ASSERT_EQ(partner(o, rev_slot(i, m)), i) << "reverse entry points at the wrong slot";
+            if (m > 0) { ASSERT_LT(h.gid(rev_owner(i, m - 1)), h.gid(o)) << "reverse row not sorted by gid"; }
+          }
           for (int j = 0; j < h.size(); ++j) {
-            if (j == i) continue;
+            if (h.gid(j) <= h.gid(i)) continue;
             const real cut = h.radius(i) + h.radius(j) + skin;
             if (norm2(load(h.x, i) - load(h.x, j)) < cut * cut) expected.insert({h.gid(i), h.gid(j)});
           }
         }
+        ASSERT_EQ(found_reverse, expected) << "ratio " << ratio << " seed " << seed;
         ASSERT_GT(expected.size(), 100u);
         ASSERT_EQ(found, expected) << "ratio " << ratio << " seed " << seed;
       }
@@ -119,7 +131,7 @@ TEST(Neighbors, TrajectoryIndependentOfRebuildSchedule) {
     EXPECT_LT(lazy.rebuild_count(), 3000 / 4);
     EXPECT_EQ(eager.rebuild_count(), 3001);
     EXPECT_TRUE(flatten(lazy.host_state()) == flatten(eager.host_state()));
-    EXPECT_GT(lazy.export_history().owner.size(), 50u);
+    EXPECT_GT(lazy.export_history().owner.size(), 20u);  // contacts with history
   });
 }
 

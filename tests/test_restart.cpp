@@ -51,7 +51,7 @@ TEST(Restart, ResumeFromStateAndHistoryIsBitwiseEqual) {
     // the step count and the bar's motion flag.
     const HostStore saved = reference.host_state();
     const PairHistory history = reference.export_history();
-    ASSERT_GT(history.owner.size(), 50u);
+    ASSERT_GT(history.owner.size(), 25u);  // contacts with history
     Simulation<Space> resumed(c, saved, StartMode::resume);
     resumed.import_history(history);
     resumed.reset_clock(reference.step_count());

@@ -43,7 +43,7 @@ struct EngineConfig {
   real guard_margin = 0.05;  //!< [m]
 };
 
-//! Host copy of the particle-particle history, one row per (particle, partner) slot in contact.
+//! Host copy of the particle-particle history, one row per contact (owner: the smaller id).
 struct PairHistory {
   std::vector<GlobalId> owner, partner;
   std::vector<real> delta;  //!< 3 per row
