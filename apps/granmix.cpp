@@ -1,15 +1,19 @@
 // granmix: the command-line program. Parses the command line (CLI11) and maps failures to
 // exit codes; the work is in src/driver.
-//   0  success
-//   2  bad input: command line, scene (InputError), --initial file
-//   1  anything else: output file (IoError), engine (EngineError), other errors
+//   0    success
+//   2    bad input: command line, scene (InputError), --initial file, --restart checkpoint,
+//        the file given to analyze
+//   1    anything else: output or checkpoint file (IoError), engine (EngineError), other errors
+//   130  run stopped by SIGINT, 143 by SIGTERM (128 + signal): a checkpoint was written
 #include <driver/backend.hpp>
+#include <driver/run_analysis.hpp>
 #include <driver/run_job.hpp>
 #include <io/io_error.hpp>
 #include <scene/scene.hpp>
 
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <exception>
 #include <iostream>
 
@@ -42,23 +46,50 @@ int main_or_throw(int argc, char** argv) {
       ->check(CLI::Range(1, 4096));
   run->add_option("--backend", run_options.backend, "Kokkos backend (default: openmp when built in)")
       ->check(CLI::IsMember({"serial", "openmp"}));
+  // disable_flag_override: a flag takes no value (CLI11 would read --quiet=5 as "on").
   run->add_flag("--settle-only", run_options.settle_only,
-                "Only settle: write the t = 0 snapshot and row, then stop (time.duration must be > 0 in a scene)");
-  run->add_flag("-q,--quiet", run_options.quiet, "No progress lines");
+                "Only settle: write the t = 0 snapshot and row, then stop (time.duration must be > 0 in a scene)")
+      ->disable_flag_override();
+  run->add_flag("-q,--quiet", run_options.quiet, "No progress lines")->disable_flag_override();
+  CLI::Option* restart_opt =
+      run->add_option("--restart", run_options.restart_file,
+                      "Continue the run of this checkpoint (<output stem>.checkpoint.h5) up to time.duration "
+                      "(--set time.duration=T to go further); without -o it continues the output beside it")
+          ->type_name("CKPT");
+  restart_opt->excludes(run->get_option("scene"))->excludes(run->get_option("--initial"))->excludes(run->get_option("--settle-only"));
   run->footer(
       "Settling (time.settle > 0, not with --initial): bar at rest until the kinetic energy stays below\n"
       "1e-6 * total mass * |g| * largest radius at two checks 0.01 s apart, or time.settle is over; then\n"
       "t = 0 is the settled bed (snapshot 000000). Intervals are rounded to whole steps of dt, snapshots\n"
-      "to whole timeseries rows. Exit codes: 0 success, 2 bad input (command line, scene, --initial\n"
-      "file), 1 other failures (output file, engine error).");
+      "to whole timeseries rows. A checkpoint <output stem>.checkpoint.h5 is written every\n"
+      "output.checkpoint_interval (whole rows), at the end and on SIGINT/SIGTERM (then the run stops\n"
+      "between two rows, flushes the output and exits with 130/143). Exit codes: 0 success, 2 bad\n"
+      "input (command line, scene, --initial file, --restart checkpoint), 1 other failures (output\n"
+      "or checkpoint file, engine error), 130/143 stopped by SIGINT/SIGTERM.");
+
+  granmix::AnalyzeOptions analyze_options;
+  std::vector<double> window;
+  double rv = 0;
+  CLI::App* analyze = app.add_subcommand(
+      "analyze", "Mixing and segregation of a granmix output file: Pi, <Y>, H_PB per snapshot and P_B; "
+                 "stores /analysis and /summary in the file");
+  analyze->add_option("file", analyze_options.file, "granmix output file (.h5)")->required();
+  CLI::Option* window_opt =
+      analyze->add_option("--window", window, "P_B time window [s] (default: the scene's analysis.window)")
+          ->type_name("T1 T2")
+          ->expected(2);
+  CLI::Option* rv_opt =
+      analyze->add_option("--rv", rv, "Averaging radius R_V [m] (default: the scene's analysis.rv)")->type_name("R");
+  analyze->footer("Exit codes: 0 success, 2 unreadable file or bad option, 1 the results cannot be written.");
 
   int info_threads = 0;
   CLI::App* info_cmd = app.add_subcommand("info", "Versions, Kokkos backends and thread count");
   info_cmd->add_option("--threads", info_threads, "OpenMP threads to start")->check(CLI::Range(1, 4096));
 
   // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
-  if (argc > 1 && argv[1][0] != '-' && !run->check_name(argv[1]) && !info_cmd->check_name(argv[1])) {
-    std::cerr << "granmix: unknown command '" << argv[1] << "' (commands: run, info; see granmix --help)\n";
+  if (argc > 1 && argv[1][0] != '-' && !run->check_name(argv[1]) && !info_cmd->check_name(argv[1]) &&
+      !analyze->check_name(argv[1])) {
+    std::cerr << "granmix: unknown command '" << argv[1] << "' (commands: run, analyze, info; see granmix --help)\n";
     return 2;
   }
   try {
@@ -69,6 +100,11 @@ int main_or_throw(int argc, char** argv) {
     return 2;
   }
   if (*info_cmd) return info(info_threads);
+  if (*analyze) {
+    if (*window_opt) analyze_options.window = std::array<double, 2>{window[0], window[1]};
+    if (*rv_opt) analyze_options.rv = rv;
+    return granmix::analyze_job(analyze_options, std::cout);
+  }
   return granmix::run_job(run_options);
 }
 

@@ -2,11 +2,18 @@
 #include "driver/run_job.hpp"
 
 #include "driver/backend.hpp"
+#include "driver/checkpoint.hpp"
 #include "driver/observables.hpp"
+#include "driver/run_analysis.hpp"
+#include "driver/stop_signal.hpp"
 
 #include <io/reader.hpp>
 
 #include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstring>
 
 #include <algorithm>
 #include <cmath>
@@ -33,8 +40,52 @@ double gravity_norm(const Scene& s) {
   return std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] + s.gravity[2] * s.gravity[2]);
 }
 
-std::int64_t whole_steps(double interval, double dt) {
-  return std::max<std::int64_t>(1, std::llround(interval / dt));
+//! A number for messages: %g, 6 significant digits ("1e+308", not 309 digits).
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+//! Counts of steps stay below 2^53 (exact in a double, far from int64 overflow): beyond it a
+//! duration or interval is absurd for the dt (2^53 steps of 1 us are 285 years).
+constexpr double kMaxSteps = 9007199254740992.0;
+
+std::int64_t whole_steps(double interval, double dt, const char* key = "time.duration") {
+  const double steps = interval / dt;
+  if (!(steps < kMaxSteps))
+    throw InputError(key, std::string("scene error: ") + key + " = " + num(interval) + " s is " +
+                              num(steps) + " steps of dt = " + num(dt) +
+                              " s: must be fewer than 2^53 steps");
+  return std::max<std::int64_t>(1, std::llround(steps));
+}
+
+//! The engine needs masses and moments of inertia > 0: an absurd density or radius can
+//! underflow them (or overflow to inf). Throws InputError naming material.density.
+void check_bed_masses(const ParticleStore<Kokkos::HostSpace>& p, const Scene& s) {
+  for (int i = 0; i < p.size(); ++i)
+    if (!std::isnormal(p.mass(i)) || !std::isnormal(p.inertia(i)) || !(p.mass(i) > 0) || !(p.inertia(i) > 0))
+      throw InputError("material.density", "scene error: material.density = " + num(s.material.density) +
+                                               " kg/m^3 gives particle " + std::to_string(i) + " (r = " +
+                                               num(p.radius(i)) + " m) a mass of " + num(p.mass(i)) + " kg and " +
+                                               "a moment of inertia of " + num(p.inertia(i)) +
+                                               " kg m^2: both must be finite and > 0");
+}
+
+const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
+
+//! The overrides a restart accepts: the rest of the scene is the checkpoint's.
+bool restart_override_allowed(const std::string& o) {
+  const auto eq = o.find('=');
+  std::string key = o.substr(0, eq);
+  key.erase(0, key.find_first_not_of(" \t"));
+  key.erase(key.find_last_not_of(" \t") + 1);
+  return key == "time.duration" || key == "output.checkpoint_interval";
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return std::filesystem::equivalent(a, b, ec) && !ec;
 }
 
 //! A note when rounding to whole steps changed an interval noticeably.
@@ -47,7 +98,53 @@ void note_rounding(std::ostream* log, const char* key, double wanted, std::int64
 
 }  // namespace
 
+std::string restart_output_path(const std::string& checkpoint, const std::string& recorded_output) {
+  return (std::filesystem::path(checkpoint).parent_path() / std::filesystem::path(recorded_output).filename()).string();
+}
+
+namespace {
+
+Scene resolve_restart_scene(const RunOptions& o) {
+  if (!o.scene_file.empty())
+    throw InputError("--restart", "--restart takes the scene from the checkpoint; do not give a scene file too");
+  if (!o.initial_file.empty()) throw InputError("--restart", "--restart and --initial exclude each other");
+  if (o.settle_only) throw InputError("--restart", "--restart and --settle-only exclude each other");
+  for (const std::string& ov : o.overrides)
+    if (!restart_override_allowed(ov))
+      throw InputError("--restart", "--restart: cannot override '" + ov +
+                                        "': a restart continues the checkpoint's scene; only time.duration and "
+                                        "output.checkpoint_interval may change");
+  CheckpointHeader header;
+  try {
+    header = read_checkpoint_header(o.restart_file);
+  } catch (const IoError& e) {
+    throw InputError("--restart", std::string("--restart: ") + e.what());
+  }
+  const std::string origin = o.restart_file + ":/scene";
+  const Scene stored = parse_scene(header.scene, {}, origin);
+  Scene s = parse_scene(header.scene, o.overrides, origin);
+  // The window that defaulted to [0, duration] follows a new duration.
+  if (s.time.duration != stored.time.duration && stored.analysis.window[0] == 0 &&
+      stored.analysis.window[1] == stored.time.duration)
+    s.analysis.window = {0.0, s.time.duration};
+  s.output.file = o.output_file.empty() ? restart_output_path(o.restart_file, header.output) : o.output_file;
+  if (same_file(s.output.file, o.restart_file))
+    throw InputError("-o", "the output " + s.output.file + " is the --restart checkpoint; it would be overwritten");
+  if (!(header.dt > 0) || !std::isfinite(header.dt) || header.step < 0)
+    throw InputError("--restart", "--restart: " + o.restart_file + ": bad checkpoint clock (step, dt)");
+  const double t_end = s.time.duration, t_ckpt = static_cast<double>(header.step) * header.dt;
+  if (!(make_schedule(s, header.dt, false, false).total_steps > header.step))
+    throw InputError("time.duration", "--restart: the checkpoint is at t = " + num(t_ckpt) +
+                                          " s, time.duration = " + num(t_end) +
+                                          " s is not later; continue with --set time.duration=T for a T > " +
+                                          num(t_ckpt));
+  return s;
+}
+
+}  // namespace
+
 Scene resolve_scene(const RunOptions& o) {
+  if (!o.restart_file.empty()) return resolve_restart_scene(o);
   Scene s;
   try {
     s = o.scene_file.empty() ? default_scene(o.overrides) : load_scene_file(o.scene_file, o.overrides);
@@ -57,22 +154,33 @@ Scene resolve_scene(const RunOptions& o) {
     throw InputError(e.key(), std::string(e.what()) + " (to only settle the bed, use --settle-only)");
   }
   if (!o.output_file.empty()) s.output.file = o.output_file;
+  // Counts of steps for a given dt are checked in make_schedule; this catches absurd
+  // durations early for a dt the scene fixes.
+  if (!s.time.dt_auto) make_schedule(s, s.time.dt, s.time.settle > 0, false);
   return s;
 }
 
 Schedule make_schedule(const Scene& s, double dt, bool settle, bool settle_only) {
   Schedule k;
   k.dt = dt;
-  k.steps_per_row = whole_steps(s.output.timeseries_interval, dt);
-  const double rows_per_snapshot = static_cast<double>(whole_steps(s.output.snapshot_interval, dt)) / k.steps_per_row;
-  k.steps_per_snapshot = std::max<std::int64_t>(1, std::llround(rows_per_snapshot)) * k.steps_per_row;
-  k.total_steps = settle_only ? 0 : whole_steps(s.time.duration, dt);
-  k.settle_steps = settle && s.time.settle > 0 ? whole_steps(s.time.settle, dt) : 0;
+  k.steps_per_row = whole_steps(s.output.timeseries_interval, dt, "output.timeseries_interval");
+  const auto rows_of = [&k, dt](double interval, const char* key) {
+    const double rows = static_cast<double>(whole_steps(interval, dt, key)) / k.steps_per_row;
+    return std::max<std::int64_t>(1, std::llround(rows)) * k.steps_per_row;
+  };
+  k.steps_per_snapshot = rows_of(s.output.snapshot_interval, "output.snapshot_interval");
+  k.steps_per_checkpoint = rows_of(s.output.checkpoint_interval, "output.checkpoint_interval");
+  k.total_steps = settle_only ? 0 : whole_steps(s.time.duration, dt, "time.duration");
+  k.settle_steps = settle && s.time.settle > 0 ? whole_steps(s.time.settle, dt, "time.settle") : 0;
   return k;
 }
 
 const std::vector<std::string>& timeseries_column_names() {
-  static const std::vector<std::string> names{"t", "kinetic_energy", "rotational_energy", "max_overlap_ratio", "bar_x"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n{"t", "kinetic_energy", "rotational_energy", "max_overlap_ratio", "bar_x"};
+    for (const std::string& c : analysis::state_columns()) n.push_back(c);
+    return n;
+  }();
   return names;
 }
 
@@ -118,7 +226,13 @@ void print_summary(std::ostream& out, const RunSummary& s) {
       << " steps to t = " << s.t_end << " s in " << format_duration(s.wall_seconds) << " ("
       << format_duration(s.stepping_seconds) << " stepping, " << std::setprecision(3) << rate << std::setprecision(6)
       << " particle-steps/s)\n";
+  if (s.start_step > 0) out << "  (continued from a checkpoint at step " << s.start_step << ")\n";
   out << "wrote " << s.output << ": " << s.rows << " timeseries rows, " << s.snapshots << " snapshots\n";
+  if (s.has_p_b)
+    out << "  P_B = " << 100 * s.p_b << " cm/s over analysis.window (from /timeseries; /summary in the file)\n";
+  if (!s.checkpoint.empty())
+    out << "  checkpoint: " << s.checkpoint << " (continue: granmix run --restart " << s.checkpoint
+        << " --set time.duration=T)\n";
   std::string xdmf = s.output;
   const auto slash = xdmf.find_last_of('/');
   const auto dot = xdmf.find_last_of('.');
@@ -132,25 +246,91 @@ template <class ExecSpace>
 RunJob<ExecSpace>::RunJob(Scene scene, const RunOptions& options, std::ostream* log, bool terminal)
     : scene_(std::move(scene)), options_(options), log_(log), terminal_(terminal),
       started_(std::chrono::steady_clock::now()) {
-  const bool from_file = !options_.initial_file.empty();
-  PreparedBed bed;
-  if (from_file) {
-    std::error_code ec;
-    if (std::filesystem::equivalent(options_.initial_file, scene_.output.file, ec))
-      throw InputError("-o", "the output " + scene_.output.file + " is the --initial file; it would be overwritten");
-    bed.particles = read_initial_bed(options_.initial_file, scene_);
-    bed.extent = measure_bed(scene_, bed.particles);
-    if (log_ && scene_.time.settle > 0 && !options_.settle_only)
-      *log_ << "note: --initial: starting from " << options_.initial_file << " as it is (time.settle ignored)\n";
+  checkpoint_path_ = checkpoint_path(scene_.output.file);
+  if (!options_.restart_file.empty()) {
+    Checkpoint c;
+    try {
+      c = read_checkpoint(options_.restart_file);
+    } catch (const IoError& e) {
+      throw InputError("--restart", std::string("--restart: ") + e.what());
+    }
+    auto bad = [this](const std::string& why) {
+      return InputError("--restart", "--restart " + options_.restart_file + ": " + why);
+    };
+    extent_ = c.extent;
+    const EngineConfig config = make_engine_config(scene_, extent_);
+    if (std::memcmp(&config.dt, &c.dt, sizeof c.dt) != 0)
+      throw bad("its scene and bed extent give dt = " + num(config.dt) + " s, it was written with dt = " +
+                num(c.dt) + " s");
+    schedule_ = make_schedule(scene_, config.dt, false, false);
+    if (schedule_.steps_per_row != c.steps_per_row || schedule_.steps_per_snapshot != c.steps_per_snapshot)
+      throw bad("its schedule (steps per row, per snapshot) differs from its scene's");
+    if (schedule_.total_steps <= c.step) throw bad("time.duration is not later than the checkpoint");
+    RestartPoint r;
+    r.checkpoint = options_.restart_file;
+    r.step = c.step;
+    r.next_row = c.next_row;
+    r.next_snapshot = c.next_snapshot;
+    r.last_snapshot_step = c.last_snapshot_step;
+    r.row_columns = c.row_columns;
+    r.last_row = c.last_row;
+    r.append = options_.output_file.empty() || same_file(options_.output_file, restart_output_path(options_.restart_file, c.output));
+    restart_ = r;
+    settled_.steps = c.settle_steps;
+    settled_.time = c.settle_time;
+    settled_.energy = c.settle_energy;
+    settled_.threshold = c.settle_threshold;
+    settled_.at_rest = c.settle_at_rest;
+    sim_ = std::make_unique<Simulation<ExecSpace>>(config, c.particles, StartMode::resume);
+    sim_->import_history(c.history);
+    sim_->reset_clock(c.step);
+    sim_->set_bar_moving(c.bar_moving);
+    if (log_)
+      *log_ << "note: --restart: continuing from " << options_.restart_file << " at t = " << c.time() << " s (step "
+            << c.step << ") to t = " << static_cast<double>(schedule_.total_steps) * schedule_.dt << " s\n";
   } else {
-    bed = make_initial_bed(scene_);
+    const bool from_file = !options_.initial_file.empty();
+    PreparedBed bed;
+    if (from_file) {
+      if (same_file(options_.initial_file, scene_.output.file))
+        throw InputError("-o", "the output " + scene_.output.file + " is the --initial file; it would be overwritten");
+      bed.particles = read_initial_bed(options_.initial_file, scene_);
+      bed.extent = measure_bed(scene_, bed.particles);
+      if (log_ && scene_.time.settle > 0 && !options_.settle_only)
+        *log_ << "note: --initial: starting from " << options_.initial_file << " as it is (time.settle ignored)\n";
+    } else {
+      bed = make_initial_bed(scene_);
+    }
+    check_bed_masses(bed.particles, scene_);
+    extent_ = bed.extent;
+    const EngineConfig config = make_engine_config(scene_, bed);
+    schedule_ = make_schedule(scene_, config.dt, !from_file, options_.settle_only);
+    note_rounding(log_, "output.timeseries_interval", scene_.output.timeseries_interval, schedule_.steps_per_row, config.dt);
+    note_rounding(log_, "output.snapshot_interval", scene_.output.snapshot_interval, schedule_.steps_per_snapshot, config.dt);
+    if (!options_.settle_only) note_rounding(log_, "time.duration", scene_.time.duration, schedule_.total_steps, config.dt);
+    sim_ = std::make_unique<Simulation<ExecSpace>>(config, bed.particles);
   }
-  const EngineConfig config = make_engine_config(scene_, bed);
-  schedule_ = make_schedule(scene_, config.dt, !from_file, options_.settle_only);
-  note_rounding(log_, "output.timeseries_interval", scene_.output.timeseries_interval, schedule_.steps_per_row, config.dt);
-  note_rounding(log_, "output.snapshot_interval", scene_.output.snapshot_interval, schedule_.steps_per_snapshot, config.dt);
-  if (!options_.settle_only) note_rounding(log_, "time.duration", scene_.time.duration, schedule_.total_steps, config.dt);
-  sim_ = std::make_unique<Simulation<ExecSpace>>(config, bed.particles);
+  note_rounding(log_, "output.checkpoint_interval", scene_.output.checkpoint_interval, schedule_.steps_per_checkpoint,
+                schedule_.dt);
+
+  // The analysis columns' parameters, once: the radius range and the floor do not change.
+  const auto host = sim_->host_state();
+  std::vector<double> radii(static_cast<std::size_t>(host.size()));
+  for (int i = 0; i < host.size(); ++i) radii[static_cast<std::size_t>(i)] = host.radius(i);
+  try {
+    analysis_ = analysis::analysis_params(scene_, radii);
+    // H_PB's columns cover the domain's footprint; a footprint of millions of particle
+    // diameters (an absurd domain) would need gigabytes per row.
+    double columns = 1;
+    for (int k = 0; k < 2; ++k)
+      columns *= std::max(1.0, std::floor((analysis_->bed.hi[k] - analysis_->bed.lo[k]) / analysis_->bed.column));
+    if (!(columns <= 1e7))
+      throw std::invalid_argument("the domain's footprint is " + num(columns) +
+                                  " H_PB columns of one largest diameter (at most 1e7)");
+  } catch (const std::invalid_argument& e) {
+    analysis_.reset();
+    if (log_) *log_ << "note: no analysis columns for this scene (they hold NaN): " << e.what() << "\n";
+  }
 }
 
 template <class ExecSpace>
@@ -184,6 +364,10 @@ void RunJob<ExecSpace>::settle() {
   Progress progress(log_, terminal_, "settling", scene_.time.settle, schedule_.settle_steps);
   int quiet_checks = 0;
   while (settled_.steps < schedule_.settle_steps) {
+    if (stop_signal() != 0) {
+      settle_interrupted_ = true;
+      break;
+    }
     const std::int64_t n = std::min(chunk, schedule_.settle_steps - settled_.steps);
     advance(n);
     settled_.steps += n;
@@ -198,92 +382,226 @@ void RunJob<ExecSpace>::settle() {
   }
   settled_.time = sim_->time();
   std::ostringstream note;
-  note << (settled_.at_rest ? "at rest" : "settle time over") << ", energy " << settled_.energy << " J (rest below "
-       << settled_.threshold << " J)";
+  note << (settle_interrupted_ ? "interrupted" : settled_.at_rest ? "at rest" : "settle time over") << ", energy "
+       << settled_.energy << " J (rest below " << settled_.threshold << " J)";
   progress.finish(settled_.time, settled_.steps, note.str());
 }
 
 template <class ExecSpace>
-void RunJob<ExecSpace>::write_row(const ParticleStore<Kokkos::HostSpace>& host) {
+void RunJob<ExecSpace>::write_row(const ParticleStore<Kokkos::HostSpace>& host, const Snapshot& snap) {
   const double t = sim_->time();
   const BedEnergies e = bed_energies(host);
-  const double bar_x = sim_->config().has_bar ? sim_->bar_state(t).lo.x : std::numeric_limits<double>::quiet_NaN();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double bar_x = sim_->config().has_bar ? sim_->bar_state(t).lo.x : nan;
   // The engine's max reduction starts from the lowest double, which it returns when nothing
   // touches; the time series records that as no overlap.
   const double overlap = std::max(0.0, sim_->max_overlap_ratio());
-  out_->append_row({t, e.kinetic, e.rotational, overlap, bar_x});
+  std::vector<double> row{t, e.kinetic, e.rotational, overlap, bar_x};
+  if (analysis_) {
+    const std::vector<double> a = analysis::to_row(analysis::analyze_state(snap.x, snap.v, snap.r, *analysis_));
+    row.insert(row.end(), a.begin(), a.end());
+  } else {
+    row.resize(timeseries_column_names().size(), nan);
+  }
+  out_->append_row(row);
+  last_row_ = std::move(row);
 }
 
 template <class ExecSpace>
-void RunJob<ExecSpace>::write_snapshot(const ParticleStore<Kokkos::HostSpace>& host) {
-  out_->write_snapshot(sim_->time(), host);
+void RunJob<ExecSpace>::write_snapshot(const Snapshot& snap) {
+  out_->write_snapshot(snap);
   last_snapshot_step_ = sim_->step_count();
   ++snapshots_;
 }
 
 template <class ExecSpace>
+std::string RunJob<ExecSpace>::write_checkpoint() {
+  out_->flush();  // the rows and snapshots the checkpoint counts are on disk before it exists
+  Checkpoint c;
+  c.scene = to_toml(scene_);
+  c.output = out_->path();
+  c.version = granmix_version();
+  c.backend = backend_name<ExecSpace>();
+  c.threads = ExecSpace().concurrency();
+  c.step = sim_->step_count();
+  c.dt = schedule_.dt;
+  c.bar_moving = sim_->bar_moving();
+  c.next_row = static_cast<std::int64_t>(out_->row_count());
+  c.next_snapshot = static_cast<std::int64_t>(out_->snapshot_count());
+  c.last_snapshot_step = last_snapshot_step_;
+  c.steps_per_row = schedule_.steps_per_row;
+  c.steps_per_snapshot = schedule_.steps_per_snapshot;
+  c.extent = extent_;
+  c.settle_steps = settled_.steps;
+  c.settle_time = settled_.time;
+  c.settle_energy = settled_.energy;
+  c.settle_threshold = settled_.threshold;
+  c.settle_at_rest = settled_.at_rest;
+  c.particles = sim_->host_state();
+  c.history = sim_->export_history();
+  c.row_columns = out_->columns();
+  c.last_row = last_row_;
+  granmix::write_checkpoint(checkpoint_path_, c);
+  last_checkpoint_ = checkpoint_path_;
+  return checkpoint_path_;
+}
+
+template <class ExecSpace>
+void RunJob<ExecSpace>::start_restart() {
+  const RestartPoint& r = *restart_;
+  const std::string& path = scene_.output.file;
+  if (r.append) {
+    try {
+      truncate_output_for_restart(path, r.next_row, r.next_snapshot, r.row_columns, r.last_row, to_toml(scene_));
+      out_ = std::make_unique<OutputFile>(OutputFile::append(path));
+    } catch (const IoError& e) {
+      throw InputError("--restart", std::string("--restart: ") + e.what() +
+                                        "; to continue into a new file instead, give -o NEW.h5");
+    }
+    if (out_->columns() != timeseries_column_names())
+      throw InputError("--restart", "--restart: the /timeseries columns of " + path +
+                                        " differ from this granmix's; give -o NEW.h5 to continue into a new file");
+    snapshots_ = out_->snapshot_count();
+    last_snapshot_step_ = r.last_snapshot_step;
+    last_row_ = r.last_row;
+    if (log_)
+      *log_ << "granmix " << granmix_version() << ": " << sim_->device_state().size() << " particles on "
+            << backend_name<ExecSpace>() << ", dt = " << schedule_.dt << " s; continuing " << path << " after row "
+            << r.next_row - 1 << " and snapshot " << r.next_snapshot - 1 << "\n";
+  } else {
+    RunAttributes a;
+    a.scene = to_toml(scene_);
+    a.version = granmix_version();
+    a.backend = backend_name<ExecSpace>();
+    a.threads = ExecSpace().concurrency();
+    a.dt = schedule_.dt;
+    out_ = std::make_unique<OutputFile>(OutputFile::create(path, a, timeseries_column_names()));
+    const auto host = sim_->host_state();
+    const Snapshot snap = make_snapshot(sim_->time(), host);
+    write_row(host, snap);
+    write_snapshot(snap);
+    if (log_)
+      *log_ << "granmix " << granmix_version() << ": " << sim_->device_state().size() << " particles on "
+            << backend_name<ExecSpace>() << ", dt = " << schedule_.dt << " s; a new output " << path
+            << " from the checkpoint's state at t = " << sim_->time() << " s\n";
+  }
+}
+
+template <class ExecSpace>
 void RunJob<ExecSpace>::start() {
-  RunAttributes a;
-  a.scene = to_toml(scene_);
-  a.version = granmix_version();
-  a.backend = backend_name<ExecSpace>();
-  a.threads = ExecSpace().concurrency();
-  a.dt = schedule_.dt;
-  out_ = std::make_unique<OutputFile>(OutputFile::create(scene_.output.file, a, timeseries_column_names()));
-  if (log_)
-    *log_ << "granmix " << granmix_version() << ": " << sim_->device_state().size() << " particles on "
-          << a.backend << " (" << a.threads << " thread" << (a.threads == 1 ? "" : "s") << "), dt = " << a.dt
-          << " s; a row every " << schedule_.steps_per_row << " steps, a snapshot every "
-          << schedule_.steps_per_snapshot << " steps; output " << out_->path() << "\n";
-  settle();
-  sim_->reset_clock(0);
-  sim_->set_bar_moving(true);
-  const auto host = sim_->host_state();
-  write_row(host);
-  write_snapshot(host);
+  if (restart_) {
+    start_restart();
+  } else {
+    RunAttributes a;
+    a.scene = to_toml(scene_);
+    a.version = granmix_version();
+    a.backend = backend_name<ExecSpace>();
+    a.threads = ExecSpace().concurrency();
+    a.dt = schedule_.dt;
+    out_ = std::make_unique<OutputFile>(OutputFile::create(scene_.output.file, a, timeseries_column_names()));
+    if (log_)
+      *log_ << "granmix " << granmix_version() << ": " << sim_->device_state().size() << " particles on "
+            << a.backend << " (" << a.threads << " thread" << (a.threads == 1 ? "" : "s") << "), dt = " << a.dt
+            << " s; a row every " << schedule_.steps_per_row << " steps, a snapshot every "
+            << schedule_.steps_per_snapshot << " steps, a checkpoint every " << schedule_.steps_per_checkpoint
+            << " steps; output " << out_->path() << "\n";
+    settle();
+    if (settle_interrupted_) return;
+    sim_->reset_clock(0);
+    sim_->set_bar_moving(true);
+    const auto host = sim_->host_state();
+    const Snapshot snap = make_snapshot(sim_->time(), host);
+    write_row(host, snap);
+    write_snapshot(snap);
+  }
+  const std::int64_t first = sim_->step_count();
   progress_ = std::make_unique<Progress>(log_, terminal_, "running", static_cast<double>(schedule_.total_steps) * schedule_.dt,
-                                         schedule_.total_steps);
+                                         schedule_.total_steps - first);
 }
 
 template <class ExecSpace>
 bool RunJob<ExecSpace>::done() const {
-  return sim_->step_count() >= schedule_.total_steps;
+  return settle_interrupted_ || sim_->step_count() >= schedule_.total_steps;
 }
 
 template <class ExecSpace>
 void RunJob<ExecSpace>::step() {
   const std::int64_t n = std::min(schedule_.steps_per_row, schedule_.total_steps - sim_->step_count());
-  if (n <= 0) return;
+  if (n <= 0 || settle_interrupted_) return;
   advance(n);
   const auto host = sim_->host_state();
-  write_row(host);
-  if (sim_->step_count() % schedule_.steps_per_snapshot == 0) write_snapshot(host);
-  progress_->update(sim_->time(), sim_->step_count());
+  const Snapshot snap = make_snapshot(sim_->time(), host);
+  write_row(host, snap);
+  const std::int64_t step = sim_->step_count();
+  if (step % schedule_.steps_per_snapshot == 0) write_snapshot(snap);
+  // The end of the run writes its own checkpoint (finish), after a last snapshot.
+  if (step % schedule_.steps_per_checkpoint == 0 && step < schedule_.total_steps) write_checkpoint();
+  progress_->update(sim_->time(), step - (restart_ ? restart_->step : 0));
 }
 
 template <class ExecSpace>
-RunSummary RunJob<ExecSpace>::finish() {
-  if (sim_->step_count() != last_snapshot_step_) write_snapshot(sim_->host_state());
+RunSummary RunJob<ExecSpace>::summary_so_far() {
   RunSummary s;
-  s.output = out_->path();
-  s.rows = out_->row_count();
-  s.snapshots = out_->snapshot_count();
-  out_->close();
-  out_.reset();
-  if (progress_ && schedule_.total_steps > 0) progress_->finish(sim_->time(), sim_->step_count());
+  s.output = scene_.output.file;
+  s.checkpoint = last_checkpoint_;
+  s.start_step = restart_ ? restart_->step : 0;
+  if (out_) {
+    s.output = out_->path();
+    s.rows = out_->row_count();
+    s.snapshots = out_->snapshot_count();
+    out_->close();
+    out_.reset();
+  }
   s.particles = sim_->device_state().size();
   s.settle_steps = settled_.steps;
   s.steps = sim_->step_count();
   s.t_end = sim_->time();
-  s.wall_seconds = seconds_since(started_);
   s.stepping_seconds = stepping_seconds_;
+  s.interrupted_settling = settle_interrupted_;
+  return s;
+}
+
+template <class ExecSpace>
+RunSummary RunJob<ExecSpace>::finish() {
+  if (sim_->step_count() != last_snapshot_step_) write_snapshot(make_snapshot(sim_->time(), sim_->host_state()));
+  write_checkpoint();
+  if (progress_ && schedule_.total_steps > 0)
+    progress_->finish(sim_->time(), sim_->step_count() - (restart_ ? restart_->step : 0));
+  RunSummary s = summary_so_far();
+  std::string note;
+  if (const auto p = write_timeseries_summary(s.output, scene_, &note)) {
+    s.has_p_b = true;
+    s.p_b = p->P_B;
+  } else if (log_ && schedule_.total_steps > 0) {
+    *log_ << "note: " << note << "\n";
+  }
+  s.wall_seconds = seconds_since(started_);
+  return s;
+}
+
+template <class ExecSpace>
+RunSummary RunJob<ExecSpace>::interrupt(int signal) {
+  if (!settle_interrupted_ && out_) write_checkpoint();
+  if (progress_) progress_->finish(sim_->time(), sim_->step_count() - (restart_ ? restart_->step : 0), "interrupted");
+  RunSummary s = summary_so_far();
+  s.signal = signal;
+  s.wall_seconds = seconds_since(started_);
   return s;
 }
 
 template <class ExecSpace>
 RunSummary RunJob<ExecSpace>::run() {
   start();
-  while (!done()) step();
+  return run_remaining();
+}
+
+template <class ExecSpace>
+RunSummary RunJob<ExecSpace>::run_remaining() {
+  while (!done()) {
+    if (const int sig = stop_signal()) return interrupt(sig);
+    step();
+  }
+  if (settle_interrupted_) return interrupt(stop_signal());
   return finish();
 }
 
@@ -298,16 +616,34 @@ int run_job(const RunOptions& options) {
   KokkosSession session(backend, options.threads);
   std::ostream* log = options.quiet ? nullptr : &std::cerr;
   const bool terminal = isatty(STDERR_FILENO) == 1;
+  // The handlers go in once the job is built: before that (bed insertion can take a while)
+  // there is nothing to checkpoint, and SIGINT/SIGTERM end the process as usual.
+  struct Handlers {
+    Handlers() { install_stop_handlers(); }
+    ~Handlers() { remove_stop_handlers(); }
+  };
   RunSummary summary;
 #ifdef KOKKOS_ENABLE_OPENMP
   if (backend == Backend::openmp) {
     RunJob<Kokkos::OpenMP> job(scene, options, log, terminal);
+    Handlers handlers;
     summary = job.run();
   }
 #endif
   if (backend == Backend::serial) {
     RunJob<Kokkos::Serial> job(scene, options, log, terminal);
+    Handlers handlers;
     summary = job.run();
+  }
+  if (summary.signal != 0) {
+    std::cerr << "granmix: stopped by " << signal_name(summary.signal) << " at t = " << summary.t_end << " s";
+    if (summary.interrupted_settling)
+      std::cerr << " while settling; no checkpoint (nothing to resume: run again)\n";
+    else
+      std::cerr << "; wrote " << summary.checkpoint << " and " << summary.output << " (" << summary.rows
+                << " rows, " << summary.snapshots << " snapshots)\n  continue with: granmix run --restart "
+                << summary.checkpoint << "\n";
+    return 128 + summary.signal;
   }
   print_summary(std::cout, summary);
   return 0;

@@ -12,9 +12,31 @@
 //!  5. The main loop: time.duration in chunks of one timeseries interval; a /timeseries row
 //!     after each chunk, a snapshot every snapshot interval, both at t = 0 too (the settled bed
 //!     is snapshot 000000), and a last snapshot at the end if the duration is not a whole
-//!     number of snapshot intervals.
+//!     number of snapshot intervals. A checkpoint (checkpoint.hpp) every checkpoint interval
+//!     and at the end.
+//!  6. At the end, /summary: P_B over analysis.window from the /timeseries rows (see
+//!     write_timeseries_summary in run_analysis.hpp).
 //! Intervals are rounded to whole steps (Schedule). An EngineError leaves the output flushed
 //! up to the last row written, and is rethrown.
+//!
+//! /timeseries columns (timeseries_column_names()): t [s], kinetic_energy, rotational_energy
+//! [J], max_overlap_ratio [1], bar_x [m] (NaN without a stirrer), then the analysis of the
+//! state at that row (analysis::state_columns(), SI units): Pi, Pi_x, Pi_y, Pi_z [m/s],
+//! Y_small, Y_large, Y_all [1], H_PB [m] (NaN when the scene's gravity points up its axis, for
+//! which the analysis has no floor).
+//!
+//! Restart (RunOptions::restart_file, `granmix run --restart CKPT`): the scene is the one in
+//! the checkpoint; only time.duration (the total simulated time to reach, counted from t = 0
+//! after settling) and output.checkpoint_interval may be overridden. When time.duration is
+//! overridden and analysis.window was the default [0, old duration], the window follows it
+//! to [0, new duration]. The engine resumes bit for bit (StartMode::resume, the pair history,
+//! the clock, the bar's flag, the same EngineConfig from the recorded bed extent). Without
+//! -o the output beside the checkpoint (its recorded name, in the checkpoint's folder) is
+//! continued: rows and snapshots written after the checkpoint by an interrupted run are cut
+//! off first (truncate_output_for_restart) and written again, so none is duplicated. With -o
+//! naming another file, a new file starts at the checkpoint: its first row and snapshot
+//! 000000 are the checkpoint's state at t = step * dt.
+#include <analysis/state.hpp>
 #include <driver/progress.hpp>
 #include <io/output_file.hpp>
 #include <scene/engine_config.hpp>
@@ -22,6 +44,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -37,18 +60,29 @@ struct RunOptions {
   int threads = 0;                     //!< --threads; 0: Kokkos's default
   bool settle_only = false;            //!< settle, write t = 0, stop (time.duration unused)
   bool quiet = false;                  //!< no progress lines
+  std::string restart_file;            //!< --restart: continue the run of this checkpoint
 };
 
-//! Step 1. Throws InputError (bad scene, bad override, unreadable file, empty -o).
+//! Step 1. Throws InputError (bad scene, bad override, unreadable file, empty -o; with
+//! restart_file: unreadable checkpoint, an override other than time.duration and
+//! output.checkpoint_interval, a scene file or --initial or --settle-only given too).
 Scene resolve_scene(const RunOptions& options);
+
+//! The output a restart continues when -o is not given: the checkpoint's recorded output name
+//! in the checkpoint's folder.
+std::string restart_output_path(const std::string& checkpoint, const std::string& recorded_output);
 
 //! Intervals in whole steps of dt: steps_per_row = max(1, round(timeseries_interval / dt));
 //! steps_per_snapshot = the multiple of steps_per_row nearest to snapshot_interval / dt (at
 //! least one), so that every snapshot coincides with a row; total_steps = round(duration / dt)
-//! (at least 1), 0 for settle_only; settle_steps = round(settle / dt), 0 when not settling.
+//! (at least 1), 0 for settle_only; settle_steps = round(settle / dt), 0 when not settling;
+//! steps_per_checkpoint: like steps_per_snapshot, the multiple of steps_per_row nearest to
+//! checkpoint_interval / dt (at least one row). Throws InputError when a count of steps, rows
+//! or snapshots would exceed 2^53 (an absurd duration or interval for the dt).
 struct Schedule {
   double dt = 0;
   std::int64_t steps_per_row = 1, steps_per_snapshot = 1, total_steps = 0, settle_steps = 0;
+  std::int64_t steps_per_checkpoint = 1;
 };
 Schedule make_schedule(const Scene& scene, double dt, bool settle, bool settle_only);
 
@@ -73,6 +107,12 @@ struct SettleResult {
 
 struct RunSummary {
   std::string output;
+  std::string checkpoint;         //!< the last checkpoint written ("" if none)
+  int signal = 0;                 //!< SIGINT/SIGTERM that stopped the run early (0: ran to the end)
+  bool interrupted_settling = false;  //!< the signal came while settling: no checkpoint
+  std::int64_t start_step = 0;    //!< step the main loop started from (a restart's checkpoint)
+  bool has_p_b = false;           //!< /summary written
+  double p_b = 0;                 //!< its P_B [m/s]
   int particles = 0;
   std::int64_t settle_steps = 0, steps = 0;
   double t_end = 0;
@@ -83,7 +123,7 @@ struct RunSummary {
 //! Wall time, steps, particle-steps per second, the output and how to look at it.
 void print_summary(std::ostream& out, const RunSummary& s);
 
-//! The /timeseries columns, in order.
+//! The /timeseries columns, in order (the five run columns, then analysis::state_columns()).
 const std::vector<std::string>& timeseries_column_names();
 
 //! --initial: the last snapshot of a granmix file as a host store (mass, inertia from the
@@ -93,24 +133,35 @@ const std::vector<std::string>& timeseries_column_names();
 ParticleStore<Kokkos::HostSpace> read_initial_bed(const std::string& path, const Scene& scene);
 
 //! One run on ExecSpace (Kokkos::Serial or Kokkos::OpenMP); Kokkos must be initialized.
-//! run() does it all; start() / step() / finish() let a test watch the run between rows.
+//! run() does it all, and stops early (interrupt) when stop_signal() is set, which it checks
+//! between rows and between settling checks; start() / step() / finish() let a test watch the
+//! run between rows.
 template <class ExecSpace>
 class RunJob {
  public:
-  //! Steps 2 and 3: the bed and the engine. log: progress and notes (nullptr: silent);
-  //! terminal: redraw progress in place.
+  //! Steps 2 and 3: the bed and the engine (with options.restart_file: the checkpoint's
+  //! state; InputError when it cannot be read or does not fit the scene). log: progress and
+  //! notes (nullptr: silent); terminal: redraw progress in place.
   RunJob(Scene scene, const RunOptions& options, std::ostream* log = nullptr, bool terminal = false);
   ~RunJob();
 
   RunSummary run();
+  //! After start(): the remaining rows, then finish() (or interrupt() on a stop signal).
+  RunSummary run_remaining();
 
   //! Creates the output, settles, writes the t = 0 row and snapshot 000000.
   void start();
   bool done() const;
-  //! Advances one row's worth of steps (fewer at the end), writes the row and a due snapshot.
+  //! Advances one row's worth of steps (fewer at the end), writes the row, a due snapshot and
+  //! a due checkpoint.
   void step();
-  //! Last snapshot if due, closes the output.
+  //! Last snapshot if due, the end checkpoint, closes the output, writes /summary.
   RunSummary finish();
+  //! Stops early (after start()): writes a checkpoint of the current state (unless still
+  //! settling), flushes and closes the output. signal goes to RunSummary::signal.
+  RunSummary interrupt(int signal);
+  //! Writes the checkpoint of the current state now (flushing the output first); returns its path.
+  std::string write_checkpoint();
 
   const Scene& scene() const { return scene_; }
   const Schedule& schedule() const { return schedule_; }
@@ -118,12 +169,26 @@ class RunJob {
   Simulation<ExecSpace>& simulation() { return *sim_; }
   //! Snapshots written so far (the index of the next one).
   std::size_t snapshots_written() const { return snapshots_; }
+  //! The checkpoint this job writes (`<output stem>.checkpoint.h5`).
+  const std::string& checkpoint_file() const { return checkpoint_path_; }
+  bool restarted() const { return restart_.has_value(); }
 
  private:
   void settle();
   void advance(std::int64_t n);
-  void write_row(const ParticleStore<Kokkos::HostSpace>& host);
-  void write_snapshot(const ParticleStore<Kokkos::HostSpace>& host);
+  void write_row(const ParticleStore<Kokkos::HostSpace>& host, const Snapshot& snap);
+  void write_snapshot(const Snapshot& snap);
+  void start_restart();
+  RunSummary summary_so_far();
+
+  //! What a restart takes from its checkpoint besides the engine state.
+  struct RestartPoint {
+    std::string checkpoint;
+    std::int64_t step = 0, next_row = 0, next_snapshot = 0, last_snapshot_step = -1;
+    bool append = true;  //!< continue the checkpoint's own output (false: a new file, -o)
+    std::vector<std::string> row_columns;
+    std::vector<double> last_row;  //!< the row at the checkpoint, to recognise its output
+  };
 
   Scene scene_;
   RunOptions options_;
@@ -131,6 +196,12 @@ class RunJob {
   bool terminal_;
   std::chrono::steady_clock::time_point started_;
   std::unique_ptr<Simulation<ExecSpace>> sim_;
+  BedExtent extent_;  //!< what the EngineConfig was made from (checkpointed)
+  std::optional<analysis::AnalysisParams> analysis_;  //!< none: the analysis columns are NaN
+  std::optional<RestartPoint> restart_;
+  std::string checkpoint_path_, last_checkpoint_;
+  std::vector<double> last_row_;  //!< the last /timeseries row written (the checkpoint's fingerprint)
+  bool settle_interrupted_ = false;
   Schedule schedule_;
   SettleRule rule_;
   SettleResult settled_;
@@ -142,8 +213,10 @@ class RunJob {
 };
 
 //! The whole of `granmix run`: resolve the scene, start Kokkos on the chosen backend, run,
-//! print the summary on stdout and progress on stderr. Returns 0; throws InputError (bad
-//! input), IoError (output), EngineError or std::exception otherwise.
+//! print the summary on stdout and progress on stderr. SIGINT/SIGTERM stop it between rows
+//! (stop_signal.hpp): a checkpoint is written and 128 + signal returned (130, 143). Returns 0
+//! at the end of the run; throws InputError (bad input), IoError (output, checkpoint),
+//! EngineError or std::exception otherwise.
 int run_job(const RunOptions& options);
 
 }  // namespace granmix

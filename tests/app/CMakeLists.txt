@@ -1,12 +1,16 @@
 # Tests of the granmix program and its driver: exit codes and messages of the CLI (the built
-# binary, run as a child process), the output file of a short run, --initial, settling, and
-# the snapshot-equals-memory check (in-process, through RunJob). All names start with "app.".
+# binary, run as a child process), the output file of a short run, --initial, settling, the
+# snapshot-equals-memory check (in-process, through RunJob), the analysis columns and
+# `granmix analyze`, checkpoint/restart (bitwise continuation, SIGINT/SIGTERM, kill -9). All
+# names start with "app.".
 add_executable(granmix_app_tests
   main.cpp
   app_test_support.cpp
   test_cli.cpp
   test_run_output.cpp
   test_snapshot_state.cpp
+  test_analysis_run.cpp
+  test_restart_run.cpp
 )
 # Settling the 400-particle paper box takes ~10 s; its checks share one settled bed, so they
 # run in one process (one CTest test, app.settle) instead of one process per check.

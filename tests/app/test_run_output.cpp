@@ -49,8 +49,11 @@ TEST(RunOutput, ShortRunWritesTheLayout) {
   EXPECT_EQ(a.threads, 1);
   EXPECT_EQ(a.dt, 1e-5);  // the paper's dt, as given
 
-  // /timeseries: the five columns, equal lengths, a row per 0.01 s from t = 0 to 0.05 s.
-  const std::vector<std::string> columns{"t", "kinetic_energy", "rotational_energy", "max_overlap_ratio", "bar_x"};
+  // /timeseries: the five run columns and the eight analysis columns, equal lengths, a row per
+  // 0.01 s from t = 0 to 0.05 s.
+  const std::vector<std::string> columns{"t",    "kinetic_energy", "rotational_energy", "max_overlap_ratio", "bar_x",
+                                         "Pi",   "Pi_x",           "Pi_y",              "Pi_z",              "Y_small",
+                                         "Y_large", "Y_all",       "H_PB"};
   EXPECT_EQ(timeseries_columns(file), columns);
   const auto t = read_timeseries(file, "t");
   ASSERT_EQ(t.size(), 6u);

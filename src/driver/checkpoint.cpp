@@ -1,0 +1,392 @@
+// Restart checkpoints (see checkpoint.hpp).
+#include "driver/checkpoint.hpp"
+
+#include <io/h5_util.hpp>
+#include <io/layout.hpp>
+#include <io/snapshot_h5.hpp>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <type_traits>
+
+namespace granmix {
+
+namespace {
+
+constexpr const char* kCheckpointAttribute = "granmix_checkpoint";
+constexpr const char* kParticles = "particles";
+constexpr const char* kHistory = "pair_history";
+
+template <class T>
+constexpr bool is_real = std::is_floating_point_v<T>;
+
+//! HDF5 file and memory types of a View's element type (double or a 64-bit integer).
+template <class T>
+hid_t file_type() {
+  static_assert(std::is_same_v<T, double> || (std::is_integral_v<T> && sizeof(T) == 8), "checkpoint: unsupported field type");
+  return is_real<T> ? H5T_IEEE_F64LE : H5T_STD_I64LE;
+}
+template <class T>
+hid_t memory_type() {
+  return is_real<T> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64;
+}
+
+//! The View's extents as dataset dimensions (rank 1 to 3).
+template <class V>
+std::vector<hsize_t> view_dims(const V& view) {
+  std::vector<hsize_t> dims;
+  for (unsigned r = 0; r < V::rank; ++r) dims.push_back(view.extent(r));
+  return dims;
+}
+
+//! Calls f(flat index, element reference) over a View in row-major (C) order of its indices,
+//! whatever its layout, so that the file holds (i, j, k) at i*E1*E2 + j*E2 + k.
+template <class V, class F>
+void for_each_element(const V& view, F&& f) {
+  std::size_t at = 0;
+  if constexpr (V::rank == 1) {
+    for (std::size_t i = 0; i < view.extent(0); ++i) f(at++, view(i));
+  } else if constexpr (V::rank == 2) {
+    for (std::size_t i = 0; i < view.extent(0); ++i)
+      for (std::size_t j = 0; j < view.extent(1); ++j) f(at++, view(i, j));
+  } else {
+    static_assert(V::rank == 3, "checkpoint: fields of rank 1 to 3");
+    for (std::size_t i = 0; i < view.extent(0); ++i)
+      for (std::size_t j = 0; j < view.extent(1); ++j)
+        for (std::size_t k = 0; k < view.extent(2); ++k) f(at++, view(i, j, k));
+  }
+}
+
+template <class V>
+void write_field(hid_t group, const std::string& name, const V& view, const std::string& path) {
+  using T = typename V::non_const_value_type;
+  std::vector<T> flat(view.size());
+  for_each_element(view, [&flat](std::size_t at, const T& value) { flat[at] = value; });
+  h5::write_dataset(group, name, file_type<T>(), memory_type<T>(), view_dims(view), flat.data(), path);
+}
+
+template <class V>
+void read_field(hid_t group, const std::string& name, V& view, const std::string& path) {
+  using T = typename V::non_const_value_type;
+  const std::string what = std::string("/") + kParticles + "/" + name;
+  h5::Handle dset = h5::open_dataset(group, name, path);
+  const std::vector<hsize_t> dims = h5::dataset_dims(dset.get(), path, what), expected = view_dims(view);
+  if (dims != expected) {
+    std::string shape;
+    for (hsize_t d : expected) shape += (shape.empty() ? "" : " x ") + std::to_string(d);
+    h5::fail_with(path, "wrong shape of " + what + " in", "expected " + shape);
+  }
+  const H5T_class_t c = h5::dataset_class(dset.get(), path, what);
+  if (c != (is_real<T> ? H5T_FLOAT : H5T_INTEGER))
+    h5::fail_with(path, "wrong type of " + what + " in", is_real<T> ? "expected floats" : "expected integers");
+  std::vector<T> flat(view.size());
+  if (!flat.empty())
+    h5::check_status(H5Dread(dset.get(), memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()), path,
+                     "cannot read " + what + " in");
+  bool finite = true;
+  for_each_element(view, [&](std::size_t at, T& value) {
+    value = flat[at];
+    if constexpr (is_real<T>) finite = finite && std::isfinite(value);
+  });
+  if (!finite) h5::fail_with(path, "bad " + what + " in", "non-finite values");
+}
+
+template <class T>
+std::vector<T> read_vector(hid_t group, const std::string& name, std::size_t columns, const std::string& path) {
+  const std::string what = std::string("/") + kHistory + "/" + name;
+  h5::Handle dset = h5::open_dataset(group, name, path);
+  const std::vector<hsize_t> dims = h5::dataset_dims(dset.get(), path, what);
+  if (dims.empty() || dims.size() > 2 || (dims.size() == 2) != (columns > 1) || (columns > 1 && dims[1] != columns))
+    h5::fail_with(path, "wrong shape of " + what + " in", columns > 1 ? "expected M x 3" : "expected M values");
+  if (h5::dataset_class(dset.get(), path, what) != (is_real<T> ? H5T_FLOAT : H5T_INTEGER))
+    h5::fail_with(path, "wrong type of " + what + " in", is_real<T> ? "expected floats" : "expected integers");
+  std::vector<T> values(dims[0] * columns);
+  if (!values.empty())
+    h5::check_status(H5Dread(dset.get(), memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), path,
+                     "cannot read " + what + " in");
+  return values;
+}
+
+//! fsync of a file or folder; errors are reported (a checkpoint that is not durable is not one).
+void sync_path(const std::string& path, bool folder) {
+  const int fd = ::open(path.c_str(), folder ? (O_RDONLY | O_DIRECTORY) : O_RDONLY);
+  if (fd < 0) {
+    if (folder) return;  // some file systems do not open folders; the rename is still atomic
+    h5::fail_with(path, "cannot sync", std::strerror(errno));
+  }
+  const int rc = ::fsync(fd);
+  const int err = errno;
+  ::close(fd);
+  if (rc != 0 && !folder) h5::fail_with(path, "cannot sync", std::strerror(err));
+}
+
+void write_contents(hid_t root, const Checkpoint& c, const std::string& path) {
+  h5::write_int_attribute(root, kCheckpointAttribute, kCheckpointLayoutVersion, path);
+  h5::write_string_attribute(root, layout::kVersionAttribute, c.version, path);
+  h5::write_string_attribute(root, "backend", c.backend, path);
+  h5::write_int_attribute(root, "threads", c.threads, path);
+  h5::write_string_attribute(root, "scene", c.scene, path);
+  h5::write_string_attribute(root, "output", c.output, path);
+  h5::write_int_attribute(root, "step", c.step, path);
+  h5::write_double_attribute(root, "dt", c.dt, path);
+  h5::write_double_attribute(root, "t", c.time(), path);
+  h5::write_int_attribute(root, "bar_moving", c.bar_moving ? 1 : 0, path);
+  h5::write_int_attribute(root, "next_row", c.next_row, path);
+  h5::write_int_attribute(root, "next_snapshot", c.next_snapshot, path);
+  h5::write_int_attribute(root, "last_snapshot_step", c.last_snapshot_step, path);
+  h5::write_int_attribute(root, "steps_per_row", c.steps_per_row, path);
+  h5::write_int_attribute(root, "steps_per_snapshot", c.steps_per_snapshot, path);
+  h5::write_double_attribute(root, "extent_rmin", c.extent.rmin, path);
+  h5::write_double_attribute(root, "extent_rmax", c.extent.rmax, path);
+  h5::write_double_attribute(root, "extent_height", c.extent.height, path);
+  h5::write_double_attribute(root, "extent_vmax", c.extent.vmax, path);
+  h5::write_int_attribute(root, "settle_steps", c.settle_steps, path);
+  h5::write_double_attribute(root, "settle_time", c.settle_time, path);
+  h5::write_double_attribute(root, "settle_energy", c.settle_energy, path);
+  h5::write_double_attribute(root, "settle_threshold", c.settle_threshold, path);
+  h5::write_int_attribute(root, "settle_at_rest", c.settle_at_rest ? 1 : 0, path);
+  h5::write_int_attribute(root, "particles", c.particles.size(), path);
+  if (c.row_columns.size() != c.last_row.size()) h5::fail_with(path, "cannot write", "last row and columns differ in size");
+  std::string names;
+  for (const std::string& name : c.row_columns) names += (names.empty() ? "" : ",") + name;
+  h5::write_string_attribute(root, "last_row_columns", names, path);
+  h5::write_dataset(root, "last_row", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {c.last_row.size()}, c.last_row.data(), path);
+
+  {
+    h5::Handle group(h5::check(H5Gcreate2(root, kParticles, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path,
+                               "cannot create /particles in"),
+                     H5Gclose);
+    c.particles.for_each_field(
+        [&](const std::string& name, const auto& view) { write_field(group.get(), name, view, path); });
+  }
+  {
+    const PairHistory& h = c.history;
+    if (h.partner.size() != h.owner.size() || h.delta.size() != 3 * h.owner.size())
+      h5::fail_with(path, "cannot write", "inconsistent pair history sizes");
+    h5::Handle group(h5::check(H5Gcreate2(root, kHistory, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path,
+                               "cannot create /pair_history in"),
+                     H5Gclose);
+    const hsize_t m = h.owner.size();
+    h5::write_dataset(group.get(), "owner", H5T_STD_I64LE, H5T_NATIVE_INT64, {m}, h.owner.data(), path);
+    h5::write_dataset(group.get(), "partner", H5T_STD_I64LE, H5T_NATIVE_INT64, {m}, h.partner.data(), path);
+    h5::write_dataset(group.get(), "delta", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {m, 3}, h.delta.data(), path);
+  }
+}
+
+h5::Handle open_checkpoint(const std::string& path) {
+  h5::Handle file = h5::open_file(path, H5F_ACC_RDONLY);
+  if (!h5::attribute_exists(file.get(), kCheckpointAttribute))
+    h5::fail_with(path, "cannot restart from", "not a granmix checkpoint (no granmix_checkpoint attribute)");
+  const long long version = h5::read_int_attribute(file.get(), kCheckpointAttribute, path, "/");
+  if (version != kCheckpointLayoutVersion)
+    h5::fail_with(path, "cannot restart from",
+                  "checkpoint layout version " + std::to_string(version) + ", this granmix reads version " +
+                      std::to_string(kCheckpointLayoutVersion));
+  return file;
+}
+
+}  // namespace
+
+std::string checkpoint_path(const std::string& output) {
+  const std::filesystem::path p(output);
+  const std::string stem = p.has_extension() ? p.stem().string() : p.filename().string();
+  return (p.parent_path() / (stem + ".checkpoint.h5")).string();
+}
+
+void write_checkpoint(const std::string& path, const Checkpoint& c) {
+  h5::QuietErrors quiet;
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  try {
+    {
+      h5::Handle fapl = h5::file_access_list(tmp);
+      h5::Handle file(h5::check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), tmp,
+                                "cannot create checkpoint"),
+                      H5Fclose);
+      write_contents(file.get(), c, tmp);
+      h5::check_status(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), tmp, "cannot flush");
+      if (file.reset() < 0) h5::fail(tmp, "cannot close");
+    }
+    sync_path(tmp, false);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      h5::fail_with(path, "cannot move the new checkpoint " + tmp + " to", std::strerror(errno));
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  sync_path(folder.empty() ? std::string(".") : folder.string(), true);
+}
+
+CheckpointHeader read_checkpoint_header(const std::string& path) {
+  h5::QuietErrors quiet;
+  h5::Handle file = open_checkpoint(path);
+  CheckpointHeader h;
+  h.scene = h5::read_string_attribute(file.get(), "scene", path, "/");
+  h.output = h5::read_string_attribute(file.get(), "output", path, "/");
+  h.step = h5::read_int_attribute(file.get(), "step", path, "/");
+  h.dt = h5::read_double_attribute(file.get(), "dt", path, "/");
+  return h;
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  h5::QuietErrors quiet;
+  h5::Handle file = open_checkpoint(path);
+  const hid_t root = file.get();
+  Checkpoint c;
+  auto text = [&](const char* name) { return h5::read_string_attribute(root, name, path, "/"); };
+  auto integer = [&](const char* name) { return static_cast<std::int64_t>(h5::read_int_attribute(root, name, path, "/")); };
+  auto number = [&](const char* name) { return h5::read_double_attribute(root, name, path, "/"); };
+  auto bad = [&path](const std::string& why) { h5::fail_with(path, "bad checkpoint", why); };
+  c.scene = text("scene");
+  c.output = text("output");
+  c.version = text(layout::kVersionAttribute);
+  c.backend = text("backend");
+  c.threads = static_cast<int>(integer("threads"));
+  c.step = integer("step");
+  c.dt = number("dt");
+  c.bar_moving = integer("bar_moving") != 0;
+  c.next_row = integer("next_row");
+  c.next_snapshot = integer("next_snapshot");
+  c.last_snapshot_step = integer("last_snapshot_step");
+  c.steps_per_row = integer("steps_per_row");
+  c.steps_per_snapshot = integer("steps_per_snapshot");
+  c.extent.rmin = number("extent_rmin");
+  c.extent.rmax = number("extent_rmax");
+  c.extent.height = number("extent_height");
+  c.extent.vmax = number("extent_vmax");
+  c.settle_steps = integer("settle_steps");
+  c.settle_time = number("settle_time");
+  c.settle_energy = number("settle_energy");
+  c.settle_threshold = number("settle_threshold");
+  c.settle_at_rest = integer("settle_at_rest") != 0;
+  const std::int64_t n = integer("particles");
+  {
+    const std::string names = text("last_row_columns");
+    std::size_t start = 0;
+    while (start <= names.size() && !names.empty()) {
+      const std::size_t comma = std::min(names.find(',', start), names.size());
+      c.row_columns.push_back(names.substr(start, comma - start));
+      start = comma + 1;
+    }
+    h5::Handle dset = h5::open_dataset(root, "last_row", path);
+    const std::vector<hsize_t> dims = h5::dataset_dims(dset.get(), path, "/last_row");
+    if (dims.size() != 1 || dims[0] != c.row_columns.size() || h5::dataset_class(dset.get(), path, "/last_row") != H5T_FLOAT)
+      bad("/last_row does not match last_row_columns");
+    c.last_row.resize(dims[0]);
+    if (!c.last_row.empty())
+      h5::check_status(H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.last_row.data()), path,
+                       "cannot read /last_row in");
+    if (c.last_row.empty()) bad("no last row");
+  }
+
+  if (c.step < 0) bad("step < 0");
+  if (!(c.dt > 0) || !std::isfinite(c.dt)) bad("dt must be finite and > 0");
+  if (c.next_row < 1 || c.next_snapshot < 1) bad("next_row and next_snapshot must be >= 1");
+  if (c.last_snapshot_step < 0 || c.last_snapshot_step > c.step) bad("last_snapshot_step outside [0, step]");
+  if (c.steps_per_row < 1 || c.steps_per_snapshot < c.steps_per_row) bad("bad schedule (steps_per_row, steps_per_snapshot)");
+  if (!(c.extent.rmin > 0) || !(c.extent.rmax >= c.extent.rmin) || !std::isfinite(c.extent.rmax) ||
+      !std::isfinite(c.extent.height) || !std::isfinite(c.extent.vmax))
+    bad("bad bed extent");
+  if (n < 1 || n > 1'000'000'000) bad("particles must be in [1, 1e9]");
+  if (c.output.empty()) bad("empty output name");
+
+  {
+    h5::Handle group = h5::open_group(root, kParticles, path);
+    c.particles = ParticleStore<Kokkos::HostSpace>(static_cast<int>(n));
+    c.particles.for_each_field([&](const std::string& name, auto& view) { read_field(group.get(), name, view, path); });
+  }
+  for (int i = 0; i < c.particles.size(); ++i)
+    if (!(c.particles.radius(i) > 0) || !(c.particles.mass(i) > 0) || !(c.particles.inertia(i) > 0))
+      bad("particle row " + std::to_string(i) + ": radius, mass and inertia must be > 0");
+  {
+    h5::Handle group = h5::open_group(root, kHistory, path);
+    c.history.owner = read_vector<GlobalId>(group.get(), "owner", 1, path);
+    c.history.partner = read_vector<GlobalId>(group.get(), "partner", 1, path);
+    c.history.delta = read_vector<double>(group.get(), "delta", 3, path);
+    if (c.history.partner.size() != c.history.owner.size() || c.history.delta.size() != 3 * c.history.owner.size())
+      bad("/pair_history: owner, partner and delta differ in length");
+    for (double d : c.history.delta)
+      if (!std::isfinite(d)) bad("/pair_history/delta: non-finite values");
+  }
+  return c;
+}
+
+void truncate_output_for_restart(const std::string& path, std::int64_t rows, std::int64_t snapshots,
+                                 const std::vector<std::string>& names, const std::vector<double>& last_row,
+                                 const std::string& scene) {
+  h5::QuietErrors quiet;
+  if (rows < 1 || names.size() != last_row.size()) h5::fail_with(path, "cannot continue", "bad checkpoint row");
+  h5::Handle file = h5::open_file(path, H5F_ACC_RDWR);
+  const hid_t root = file.get();
+  const std::string action = "cannot continue";
+  if (!h5::attribute_exists(root, layout::kVersionAttribute))
+    h5::fail_with(path, action, "not a granmix output file (no granmix_version attribute)");
+  // Everything is checked before anything changes: a refused file stays as it was.
+  h5::Handle timeseries = h5::open_group(root, layout::kTimeseries, path);
+  const hsize_t keep = static_cast<hsize_t>(rows);
+  std::vector<h5::Handle> columns;
+  const std::vector<std::string> present = h5::link_names(timeseries.get(), path);
+  for (const std::string& name : names)
+    if (std::find(present.begin(), present.end(), name) == present.end())
+      h5::fail_with(path, action, "it has no /timeseries/" + name + " column");
+  for (const std::string& name : present) {
+    h5::Handle dset = h5::open_dataset(timeseries.get(), name, path);
+    const std::vector<hsize_t> dims = h5::dataset_dims(dset.get(), path, "/timeseries/" + name);
+    if (dims.size() != 1) h5::fail_with(path, action, "/timeseries/" + name + " is not 1-D");
+    if (dims[0] < keep)
+      h5::fail_with(path, action,
+                    "/timeseries/" + name + " has " + std::to_string(dims[0]) + " rows, the checkpoint follows row " +
+                        std::to_string(rows) + " (not the output this checkpoint belongs to?)");
+    const auto at_name = std::find(names.begin(), names.end(), name);
+    if (at_name != names.end()) {
+      // The checkpoint's row must be in the file: the file is the run's own.
+      const double expected = last_row[static_cast<std::size_t>(at_name - names.begin())];
+      h5::Handle space(h5::check(H5Dget_space(dset.get()), path, action), H5Sclose);
+      const hsize_t at = keep - 1, one = 1;
+      h5::check_status(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, &at, nullptr, &one, nullptr), path, action);
+      h5::Handle memory(h5::check(H5Screate_simple(1, &one, nullptr), path, action), H5Sclose);
+      double value = 0;
+      h5::check_status(H5Dread(dset.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), H5P_DEFAULT, &value), path,
+                       action);
+      if (std::memcmp(&value, &expected, sizeof value) != 0)
+        h5::fail_with(path, action,
+                      "/timeseries/" + name + " row " + std::to_string(rows - 1) + " is " + std::to_string(value) +
+                          ", the checkpoint's row has " + std::to_string(expected) +
+                          " (not the output this checkpoint belongs to?)");
+    }
+    columns.push_back(std::move(dset));
+  }
+  if (columns.empty()) h5::fail_with(path, action, "/timeseries has no columns");
+  h5::Handle snapshot_group = h5::open_group(root, layout::kSnapshots, path);
+  std::int64_t kept = 0;
+  std::vector<std::string> extra;
+  for (const std::size_t index : h5::snapshot_indices(snapshot_group.get(), path)) {
+    if (static_cast<std::int64_t>(index) < snapshots) ++kept;
+    else extra.push_back(layout::snapshot_name(index));
+  }
+  if (kept != snapshots)
+    h5::fail_with(path, action,
+                  "it holds " + std::to_string(kept) + " of the " + std::to_string(snapshots) +
+                      " snapshots written before the checkpoint");
+
+  for (const h5::Handle& dset : columns)
+    h5::check_status(H5Dset_extent(dset.get(), &keep), path, "cannot truncate /timeseries in");
+  for (const std::string& name : extra)
+    h5::check_status(H5Ldelete(snapshot_group.get(), name.c_str(), H5P_DEFAULT), path,
+                     "cannot delete snapshot " + name + " in");
+  h5::write_string_attribute(root, "scene", scene, path);
+  columns.clear();
+  timeseries.reset();
+  snapshot_group.reset();
+  h5::check_status(H5Fflush(root, H5F_SCOPE_GLOBAL), path, "cannot flush");
+  if (file.reset() < 0) h5::fail(path, "cannot close");
+}
+
+}  // namespace granmix

@@ -1,0 +1,106 @@
+#pragma once
+//! Restart checkpoints of `granmix run`: the full state of a run between two time-series rows,
+//! enough to continue it bit for bit (`granmix run --restart FILE`).
+//!
+//! What a checkpoint holds (one HDF5 file, `<output stem>.checkpoint.h5` beside the output):
+//!   /                      attributes
+//!     granmix_checkpoint   checkpoint layout version (its presence marks a checkpoint)
+//!     granmix_version, backend, threads   of the run that wrote it (for information)
+//!     scene                the resolved scene as TOML (to_toml)
+//!     output               the output file's name (the file beside the checkpoint it continues)
+//!     step, dt, t          the engine's clock: t = step * dt (t only for readers; step is exact)
+//!     bar_moving           the stirrer's motion flag (0/1); with step it fixes the bar's phase
+//!     next_row             /timeseries rows written up to and including this state's row
+//!     next_snapshot        snapshots written (the index the next one gets)
+//!     last_snapshot_step   step of the last snapshot written (-1: none)
+//!     steps_per_row, steps_per_snapshot   the schedule it ran on (checked on restart)
+//!     extent_rmin, extent_rmax, extent_height, extent_vmax
+//!                          the bed extent the engine configuration was made from (binning
+//!                          grid, dt = "auto"), so that a restart rebuilds the same EngineConfig
+//!     settle_steps, settle_time, settle_energy, settle_threshold, settle_at_rest
+//!                          how the run settled (reported again in the restarted run's summary)
+//!     particles            N
+//!     last_row_columns     the output's /timeseries column names, joined by ','
+//!   /last_row              (float64, one per column) the /timeseries row written at this
+//!                          state: how a restart recognises its own output
+//!   /particles/<field>     every field of the ParticleStore, named as in for_each_field, in
+//!                          storage order, shape = the View's extents (N, N x 3, N x 7 x 3),
+//!                          float64 or int64; written and read generically over for_each_field,
+//!                          so a field added to the store is checkpointed without a change here
+//!   /pair_history/owner, partner (M int64), delta (M x 3 float64)
+//!                          the particle-particle tangential history (Simulation::export_history)
+//!
+//! No random number generator is used during a run: the only randomness is the bed insertion,
+//! which happens before settling, so there is no RNG state to save. Wall and bar history are
+//! the store's wall_history field.
+//!
+//! Writing is atomic: the file is written to `<checkpoint>.tmp-<pid>` in the same folder, made
+//! durable (fsync), then renamed over the old checkpoint, so a process killed at any moment
+//! leaves either the old or the new checkpoint, never a partial one (a killed write may leave
+//! its .tmp-<pid> file behind; it is never read).
+#include <granmix/simulation.hpp>
+
+#include <scene/bed.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace granmix {
+
+constexpr long long kCheckpointLayoutVersion = 1;
+
+struct Checkpoint {
+  std::string scene;   //!< the resolved scene (to_toml)
+  std::string output;  //!< the output file the run wrote (as the run named it)
+  std::string version, backend;
+  int threads = 1;
+  std::int64_t step = 0;
+  double dt = 0;
+  bool bar_moving = false;
+  std::int64_t next_row = 0, next_snapshot = 0, last_snapshot_step = -1;
+  std::int64_t steps_per_row = 0, steps_per_snapshot = 0;
+  BedExtent extent;
+  std::int64_t settle_steps = 0;
+  double settle_time = 0, settle_energy = 0, settle_threshold = 0;
+  bool settle_at_rest = false;
+  ParticleStore<Kokkos::HostSpace> particles;
+  PairHistory history;
+  std::vector<std::string> row_columns;  //!< the output's /timeseries columns
+  std::vector<double> last_row;          //!< their values in the row at this state
+
+  double time() const { return static_cast<double>(step) * dt; }
+};
+
+//! `<output stem>.checkpoint.h5` in the output's folder ("run/out.h5" -> "run/out.checkpoint.h5",
+//! "out" -> "out.checkpoint.h5").
+std::string checkpoint_path(const std::string& output);
+
+//! Writes c to path atomically (see above). Throws IoError; the old checkpoint is then intact.
+void write_checkpoint(const std::string& path, const Checkpoint& c);
+
+//! Reads and checks a checkpoint (layout, shapes, types, finite state, consistent counts).
+//! Needs an initialized Kokkos (the particles are host Views). Throws IoError naming the file.
+Checkpoint read_checkpoint(const std::string& path);
+
+//! Only the scene text and the output name of a checkpoint (no Kokkos needed). Throws IoError.
+struct CheckpointHeader {
+  std::string scene, output;
+  std::int64_t step = 0;
+  double dt = 0;
+};
+CheckpointHeader read_checkpoint_header(const std::string& path);
+
+//! Prepares the output a checkpoint belongs to for OutputFile::append: checks that it holds at
+//! least `rows` time-series rows, that row rows-1 holds `last_row` (bitwise, per column name:
+//! the output is the checkpoint's own run, not another with the same schedule) and that
+//! snapshots 0 .. snapshots-1 exist; then cuts /timeseries back to `rows` rows and deletes the snapshots
+//! with index >= `snapshots` (what an interrupted run wrote after its checkpoint; the restart
+//! writes those rows and snapshots again, so nothing is duplicated), and replaces the root
+//! `scene` attribute with `scene` (the restart's scene: its time.duration may differ).
+//! Throws IoError with the reason.
+void truncate_output_for_restart(const std::string& path, std::int64_t rows, std::int64_t snapshots,
+                                 const std::vector<std::string>& columns, const std::vector<double>& last_row,
+                                 const std::string& scene);
+
+}  // namespace granmix

@@ -1,0 +1,352 @@
+// Checkpoint and restart of `granmix run`: a run continued from its checkpoint is bit for bit
+// the uninterrupted run (snapshots and time series), rows written after a checkpoint are not
+// duplicated, SIGINT/SIGTERM write a checkpoint and exit 130/143, and a run killed with
+// SIGKILL leaves a readable output and a checkpoint that restarts to completion.
+#include "app_test_support.hpp"
+
+#include <driver/checkpoint.hpp>
+#include <driver/run_job.hpp>
+#include <driver/stop_signal.hpp>
+#include <io/reader.hpp>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <thread>
+
+namespace granmix::apptest {
+namespace {
+
+namespace fs = std::filesystem;
+
+//! The small paper-scene run of kSmallRun with its duration replaced.
+std::vector<std::string> small_run(const std::string& duration, std::vector<std::string> extra) {
+  std::vector<std::string> args{"run",
+                                "--set", "particles.count=200",
+                                "--set", "time.settle=0.02",
+                                "--set", "time.duration=" + duration,
+                                "--set", "output.snapshot_interval=0.02",
+                                "--threads", "1", "-q"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+template <class T>
+bool bitwise_equal(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+//! Every snapshot of `restarted` from index `first` on equals the snapshot of `reference` at
+//! the same t (x, v, w, r, id bitwise); returns how many were compared.
+std::size_t expect_snapshots_equal(const std::string& reference, const std::string& restarted, std::size_t first = 0) {
+  std::vector<Snapshot> ref;
+  for (std::size_t k = 0; k < count_snapshots(reference); ++k) ref.push_back(read_snapshot(reference, k));
+  std::size_t compared = 0;
+  for (std::size_t k = first; k < count_snapshots(restarted); ++k) {
+    const Snapshot s = read_snapshot(restarted, k);
+    const auto match = std::find_if(ref.begin(), ref.end(), [&s](const Snapshot& r) { return r.t == s.t; });
+    if (match == ref.end()) {
+      ADD_FAILURE() << restarted << ": snapshot " << k << " at t = " << s.t << " has no twin in " << reference;
+      continue;
+    }
+    EXPECT_TRUE(bitwise_equal(s.x, match->x)) << "x at t = " << s.t;
+    EXPECT_TRUE(bitwise_equal(s.v, match->v)) << "v at t = " << s.t;
+    EXPECT_TRUE(bitwise_equal(s.w, match->w)) << "w at t = " << s.t;
+    EXPECT_TRUE(bitwise_equal(s.r, match->r)) << "r at t = " << s.t;
+    EXPECT_TRUE(bitwise_equal(s.id, match->id)) << "id at t = " << s.t;
+    ++compared;
+  }
+  return compared;
+}
+
+//! Every /timeseries column of a equals b's rows [offset, offset + rows of a), bitwise.
+void expect_timeseries_equal(const std::string& a, const std::string& b, std::size_t offset = 0) {
+  ASSERT_EQ(timeseries_columns(a), timeseries_columns(b));
+  for (const std::string& c : timeseries_columns(a)) {
+    const auto va = read_timeseries(a, c), vb = read_timeseries(b, c);
+    ASSERT_LE(offset + va.size(), vb.size()) << c;
+    EXPECT_TRUE(bitwise_equal(va, std::vector<double>(vb.begin() + static_cast<std::ptrdiff_t>(offset),
+                                                      vb.begin() + static_cast<std::ptrdiff_t>(offset + va.size()))))
+        << c;
+  }
+}
+
+TEST(Restart, ContinuedRunIsBitwiseEqualToTheUninterruptedRun) {
+  const std::string dir = scratch_dir();
+  // Reference: 0.08 s in one go (snapshots at 0, 0.02, ..., 0.08; 9 rows).
+  ASSERT_EQ(run_granmix(small_run("0.08", {"-o", "ref.h5"}), dir).rc, 0);
+  // The same run stopped at 0.04 s (its end checkpoint), then continued to 0.08 s.
+  const Result first = run_granmix(small_run("0.04", {"-o", "run.h5"}), dir);
+  ASSERT_EQ(first.rc, 0) << first.err;
+  ASSERT_TRUE(fs::exists(dir + "/run.checkpoint.h5"));
+  EXPECT_NE(first.out.find("run.checkpoint.h5"), std::string::npos) << first.out;
+  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads",
+                                   "1", "-q"},
+                                  dir);
+  ASSERT_EQ(rest.rc, 0) << rest.err;
+
+  const std::string ref = dir + "/ref.h5", run = dir + "/run.h5";
+  EXPECT_EQ(count_snapshots(run), 5u);
+  EXPECT_EQ(expect_snapshots_equal(ref, run), 5u);
+  EXPECT_EQ(read_timeseries(run, "t").size(), 9u);
+  expect_timeseries_equal(run, ref);
+  // The restarted file records the scene it finished with, and its /summary covers every row.
+  EXPECT_EQ(parse_scene(read_run_attributes(run).scene).time.duration, 0.08);
+  EXPECT_EQ(summary_attribute(run, "P_B"), summary_attribute(ref, "P_B"));
+  // The end checkpoint of the restart is at 0.08 s.
+  const CheckpointHeader h = read_checkpoint_header(dir + "/run.checkpoint.h5");
+  EXPECT_EQ(h.step, 8000);
+}
+
+TEST(Restart, IntoANewFileStartsAtTheCheckpoint) {
+  const std::string dir = scratch_dir();
+  ASSERT_EQ(run_granmix(small_run("0.08", {"-o", "ref.h5"}), dir).rc, 0);
+  ASSERT_EQ(run_granmix(small_run("0.04", {"-o", "run.h5"}), dir).rc, 0);
+  fs::create_directories(dir + "/elsewhere");
+  const Result rest = run_granmix({"run", "--restart", "../run.checkpoint.h5", "--set", "time.duration=0.08",
+                                   "--threads", "1", "-q", "-o", "next.h5"},
+                                  dir + "/elsewhere");
+  ASSERT_EQ(rest.rc, 0) << rest.err;
+  const std::string next = dir + "/elsewhere/next.h5";
+  // Snapshots at 0.04 (the checkpoint's state), 0.06, 0.08; rows from 0.04 on.
+  EXPECT_EQ(count_snapshots(next), 3u);
+  EXPECT_EQ(read_snapshot(next, 0).t, 0.04);
+  EXPECT_EQ(expect_snapshots_equal(dir + "/ref.h5", next), 3u);
+  EXPECT_EQ(read_timeseries(next, "t").size(), 5u);
+  expect_timeseries_equal(next, dir + "/ref.h5", 4);
+  EXPECT_TRUE(fs::exists(dir + "/elsewhere/next.checkpoint.h5"));
+  EXPECT_EQ(count_snapshots(dir + "/run.h5"), 3u);  // the old output is untouched
+}
+
+TEST(Restart, RowsWrittenAfterTheCheckpointAreNotDuplicated) {
+  const std::string dir = scratch_dir();
+  ASSERT_EQ(run_granmix(small_run("0.08", {"-o", "ref.h5"}), dir).rc, 0);
+  // A checkpoint at 0.03 s, kept aside; the run then goes on to 0.08 s past it, as an
+  // interrupted run would have gone past its last checkpoint.
+  ASSERT_EQ(run_granmix(small_run("0.03", {"-o", "run.h5"}), dir).rc, 0);
+  fs::copy_file(dir + "/run.checkpoint.h5", dir + "/at-0.03.h5");
+  ASSERT_EQ(run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads", "1", "-q"},
+                        dir)
+                .rc,
+            0);
+  ASSERT_EQ(read_timeseries(dir + "/run.h5", "t").size(), 9u);
+  // Restarting from the 0.03 s checkpoint cuts the file back to it and writes the rest again.
+  const Result again =
+      run_granmix({"run", "--restart", "at-0.03.h5", "--set", "time.duration=0.08", "--threads", "1", "-q"}, dir);
+  ASSERT_EQ(again.rc, 0) << again.err;
+  const std::string run = dir + "/run.h5";
+  const auto t = read_timeseries(run, "t");
+  ASSERT_EQ(t.size(), 9u);
+  for (std::size_t i = 1; i < t.size(); ++i) EXPECT_GT(t[i], t[i - 1]);
+  // Snapshots: 0, 0.02 and the end-of-run one at 0.03 before the checkpoint; 0.04 .. 0.08 after.
+  ASSERT_EQ(count_snapshots(run), 6u);
+  EXPECT_DOUBLE_EQ(read_snapshot(run, 2).t, 0.03);
+  EXPECT_EQ(expect_snapshots_equal(dir + "/ref.h5", run, 3), 3u);
+  expect_timeseries_equal(run, dir + "/ref.h5");
+}
+
+TEST(Restart, CheckpointHoldsTheWholeStateAndFollowsItsInterval) {
+  const std::string dir = scratch_dir();
+  RunOptions o;
+  o.overrides = {"particles.count=200", "time.settle=0.02", "time.duration=0.05", "output.snapshot_interval=0.02",
+                 "output.checkpoint_interval=0.02"};
+  o.output_file = dir + "/run.h5";
+  RunJob<Kokkos::Serial> job(resolve_scene(o), o);
+  ASSERT_EQ(job.schedule().steps_per_checkpoint, 2000);
+  ASSERT_EQ(job.checkpoint_file(), dir + "/run.checkpoint.h5");
+  job.start();
+  EXPECT_FALSE(fs::exists(job.checkpoint_file()));
+  while (!job.done()) {
+    job.step();
+    const std::int64_t step = job.simulation().step_count();
+    if (step < 2000) {
+      EXPECT_FALSE(fs::exists(job.checkpoint_file()));
+      continue;
+    }
+    // After every row: the checkpoint is the last multiple of 2000 steps (the end: finish()).
+    const Checkpoint c = read_checkpoint(job.checkpoint_file());
+    EXPECT_EQ(c.step, std::min<std::int64_t>(step / 2000 * 2000, 4000));
+    if (step != 4000) continue;
+    // At its own step, the checkpoint is the engine's state: every field, bitwise.
+    const auto host = job.simulation().host_state();
+    int field = 0;
+    host.for_each_field([&](const std::string& name, const auto& mine) {
+      int k = 0;
+      c.particles.for_each_field([&](const std::string& other, const auto& theirs) {
+        if (k++ != field) return;
+        EXPECT_EQ(name, other);
+        ASSERT_EQ(mine.size(), theirs.size()) << name;
+        EXPECT_EQ(std::memcmp(mine.data(), theirs.data(), mine.size() * sizeof(*mine.data())), 0) << name;
+      });
+      ++field;
+    });
+    EXPECT_EQ(field, 17);
+    const PairHistory h = job.simulation().export_history();
+    EXPECT_GT(h.owner.size(), 0u);
+    EXPECT_EQ(c.history.owner, h.owner);
+    EXPECT_EQ(c.history.partner, h.partner);
+    EXPECT_TRUE(bitwise_equal(c.history.delta, h.delta));
+    EXPECT_TRUE(c.bar_moving);
+    EXPECT_EQ(c.next_row, 5);
+    EXPECT_EQ(c.next_snapshot, 3);  // 0, 0.02, 0.04
+    EXPECT_EQ(c.dt, 1e-5);
+    EXPECT_TRUE(parse_scene(c.scene) == job.scene());
+    EXPECT_EQ(c.row_columns, timeseries_column_names());
+    EXPECT_EQ(c.last_row.size(), c.row_columns.size());
+    EXPECT_EQ(c.last_row[0], 0.04);
+    EXPECT_EQ(c.settle_steps, 2000);
+  }
+  job.finish();
+  EXPECT_EQ(read_checkpoint_header(job.checkpoint_file()).step, 5000);
+}
+
+TEST(Restart, StopRequestWritesACheckpointAndStopsBetweenRows) {
+  const std::string dir = scratch_dir();
+  RunOptions o;
+  o.overrides = {"particles.count=200", "time.settle=0", "time.duration=0.05"};
+  o.output_file = dir + "/run.h5";
+  RunJob<Kokkos::Serial> job(resolve_scene(o), o);
+  job.start();
+  job.step();
+  job.step();
+  request_stop(SIGTERM);
+  const RunSummary s = job.run_remaining();
+  request_stop(0);
+  EXPECT_EQ(s.signal, SIGTERM);
+  EXPECT_EQ(s.steps, 2000);
+  EXPECT_EQ(s.checkpoint, dir + "/run.checkpoint.h5");
+  EXPECT_EQ(read_checkpoint_header(s.checkpoint).step, 2000);
+  EXPECT_EQ(read_timeseries(dir + "/run.h5", "t").size(), 3u);
+}
+
+TEST(Restart, SignalsWriteACheckpointAndExit128PlusSignal) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const std::string dir = scratch_dir() + "/" + std::to_string(sig);
+    fs::create_directories(dir);
+    // Long enough never to finish on its own (30 s of simulated time, minutes of work).
+    const int pid = spawn_granmix({"run", "--set", "particles.count=200", "--set", "time.settle=0", "--set",
+                                   "time.duration=30", "--threads", "1", "-o", "run.h5"},
+                                  dir, dir + "/out.txt", dir + "/err.txt");
+    // The output exists once the handlers are in place and the run has started.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(dir + "/run.h5") && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    ::kill(pid, sig);
+    bool timed_out = false;
+    const int rc = wait_child(pid, 60, &timed_out);
+    ASSERT_FALSE(timed_out);
+    const std::string err = read_text(dir + "/err.txt");
+    EXPECT_EQ(rc, 128 + sig) << err;
+    EXPECT_NE(err.find("continue with: granmix run --restart run.checkpoint.h5"), std::string::npos) << err;
+    const CheckpointHeader h = read_checkpoint_header(dir + "/run.checkpoint.h5");
+    const auto t = read_timeseries(dir + "/run.h5", "t");
+    EXPECT_EQ(static_cast<std::int64_t>(t.size()), h.step / 1000 + 1);  // flushed up to the checkpoint's row
+    const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set",
+                                     "time.duration=" + std::to_string(h.step * 1e-5 + 0.02), "--threads", "1", "-q"},
+                                    dir);
+    EXPECT_EQ(rest.rc, 0) << rest.err;
+  }
+}
+
+TEST(Restart, KillNineLeavesAReadableOutputAndARestartableCheckpoint) {
+  const std::string dir = scratch_dir();
+  // Snapshots every 3 rows, a checkpoint every 5 rows, 0.6 s (60 rows).
+  const std::vector<std::string> args{"run",  "--set", "particles.count=200", "--set", "time.settle=0", "--set",
+                                      "time.duration=0.6", "--set", "output.snapshot_interval=0.03", "--set",
+                                      "output.checkpoint_interval=0.05", "--threads", "1", "-q"};
+  std::vector<std::string> ref_args = args, run_args = args;
+  ref_args.insert(ref_args.end(), {"-o", "ref.h5"});
+  run_args.insert(run_args.end(), {"-o", "run.h5"});
+  const int pid = spawn_granmix(run_args, dir, dir + "/out.txt", dir + "/err.txt");
+  const std::string ckpt = dir + "/run.checkpoint.h5";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(ckpt) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // into the next rows, maybe a checkpoint write
+  ::kill(pid, SIGKILL);
+  const int rc = wait_child(pid, 60);
+  ASSERT_TRUE(fs::exists(ckpt)) << read_text(dir + "/err.txt");
+  if (rc != -SIGKILL) GTEST_SKIP() << "the run ended (rc " << rc << ") before the kill; the machine is too fast";
+
+  // The output opens and reads up to its last flush: equal column lengths, whole snapshots.
+  const std::string run = dir + "/run.h5";
+  const auto t = read_timeseries(run, "t");
+  ASSERT_GE(t.size(), 6u);
+  for (const std::string& c : timeseries_columns(run)) EXPECT_EQ(read_timeseries(run, c).size(), t.size()) << c;
+  const std::size_t snapshots = count_snapshots(run);
+  ASSERT_GE(snapshots, 2u);
+  EXPECT_EQ(read_last_snapshot(run).size(), 200u);
+  // The checkpoint opens and restarts to completion; the result is the uninterrupted run's.
+  const CheckpointHeader h = read_checkpoint_header(ckpt);
+  EXPECT_EQ(h.step % 5000, 0);
+  EXPECT_LE(static_cast<std::size_t>(h.step / 1000 + 1), t.size());
+  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--threads", "1", "-q"}, dir);
+  ASSERT_EQ(rest.rc, 0) << rest.err;
+  ASSERT_EQ(run_granmix(ref_args, dir).rc, 0);
+  EXPECT_EQ(read_timeseries(run, "t").size(), 61u);
+  EXPECT_EQ(count_snapshots(run), 21u);
+  EXPECT_EQ(expect_snapshots_equal(dir + "/ref.h5", run), 21u);
+  expect_timeseries_equal(run, dir + "/ref.h5");
+  // Any temporary file of a checkpoint write the kill interrupted is left, never read.
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".tmp-") != std::string::npos) {
+      EXPECT_EQ(name.rfind("run.checkpoint.h5.tmp-", 0), 0u) << name;
+    }
+  }
+}
+
+TEST(Restart, BadRestartIsBadInput) {
+  const std::string dir = scratch_dir();
+  ASSERT_EQ(run_granmix(small_run("0.02", {"-o", "run.h5"}), dir).rc, 0);
+  fs::copy_file(dir + "/run.checkpoint.h5", dir + "/truncated.h5");
+  fs::resize_file(dir + "/truncated.h5", fs::file_size(dir + "/run.checkpoint.h5") / 2);
+  write_text(dir + "/text.h5", "hello\n");
+  struct Case {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  const std::vector<Case> cases{
+      {{"--restart", "missing.h5"}, "missing.h5"},
+      {{"--restart", "text.h5"}, "text.h5"},
+      {{"--restart", "truncated.h5"}, "truncated.h5"},
+      {{"--restart", "run.h5"}, "not a granmix checkpoint"},  // an output file
+      {{"--restart", "."}, "--restart"},
+      {{"--restart", "run.checkpoint.h5"}, "not later"},  // already at its duration
+      {{"--restart", "run.checkpoint.h5", "--set", "time.duration=0.01"}, "not later"},
+      {{"--restart", "run.checkpoint.h5", "--set", "material.friction=0.1"}, "material.friction"},
+      {{"--restart", "run.checkpoint.h5", "--set", "time.duration=abc"}, "time.duration"},
+      {{"--restart", "run.checkpoint.h5", "--initial", "run.h5"}, "--initial"},
+      {{"--restart", "run.checkpoint.h5", "--settle-only"}, "--settle-only"},
+      {{"--restart", "run.checkpoint.h5", "scene.toml"}, "scene"},
+      {{"--restart", "run.checkpoint.h5", "-o", "run.checkpoint.h5", "--set", "time.duration=1"}, "checkpoint"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args{"run", "--threads", "1"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const Result r = run_granmix(args, dir);
+    EXPECT_EQ(r.rc, 2) << c.args.back() << ": " << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args.back() << ": " << r.err;
+  }
+  // The output it continues is gone, or is another run's: refused, pointing to -o.
+  fs::rename(dir + "/run.h5", dir + "/moved.h5");
+  Result r = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.04", "-q"}, dir);
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("-o NEW.h5"), std::string::npos) << r.err;
+  ASSERT_EQ(run_granmix(small_run("0.03", {"--set", "particles.seed=2", "-o", "other.h5"}), dir).rc, 0);
+  fs::copy_file(dir + "/other.h5", dir + "/run.h5");
+  r = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.04", "-q"}, dir);
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("not the output this checkpoint belongs to"), std::string::npos) << r.err;
+  EXPECT_EQ(read_timeseries(dir + "/run.h5", "t").size(), 4u);  // refused before any change
+  // With -o it goes on into a new file.
+  r = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.04", "-q", "-o", "new.h5"}, dir);
+  EXPECT_EQ(r.rc, 0) << r.err;
+}
+
+}  // namespace
+}  // namespace granmix::apptest

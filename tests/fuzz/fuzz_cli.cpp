@@ -1,0 +1,653 @@
+// Bad-input fuzz test of the granmix program (see CMakeLists.txt). The cases are generated
+// from one valid scene (checked to run first) by deterministic mutations:
+//   missing    a required key or table deleted
+//   type       a key's value replaced by a value of a wrong type
+//   range      a key's value replaced by one outside its documented range (nan, inf, -0,
+//              1e308, 1e12, ...)
+//   truncated  the scene file cut at a random byte (the scene ends with [domain]'s required
+//              `max` array, so every cut leaves it invalid)
+//   unknown    unknown tables and keys
+//   set        malformed --set overrides (garbage syntax, random text)
+//   cli        malformed command lines
+//   files      unreadable scene / --initial / --restart / analyze files (missing, a folder,
+//              empty, text, random bytes, HDF5 files truncated at many sizes)
+// Each case runs the real binary in a scratch folder with a timeout; it must exit with 2 and
+// write a message on stderr. The "absurd" set (values the documented ranges allow, e.g.
+// domain.max = 1e308 or youngs_modulus = 1e308) must only exit normally (0, 1 or 2, a
+// message with a non-zero code) within the timeout. The counts are printed.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The valid base scene: small and quick (50 particles, 0.002 s). [domain] comes last with the
+// required array `max` as the very last line, so that any truncation before its closing bracket
+// is invalid (an unterminated array, a missing key, or a missing [domain] table).
+const char* const kBaseScene = R"([stirrer]
+size = [0.04, 0.05]
+start = [0.03, 0.0]
+stroke = 0.1
+period = 20.0
+
+[particles]
+count = 50
+radius_min = 0.005
+radius_max = 0.015
+distribution = "uniform"
+seed = 1
+
+[material]
+density = 700.0
+youngs_modulus = 1e7
+poisson_ratio = 0.2
+shear_modulus = 3e6
+damping_normal = 100.0
+damping_tangential = 100.0
+friction = 0.5
+
+[wall_material]
+youngs_modulus = 1e7
+poisson_ratio = 0.2
+shear_modulus = 3e6
+damping_normal = 100.0
+damping_tangential = 100.0
+friction = 0.5
+
+[contact]
+normal = "hooke"
+
+[integrator]
+scheme = "gear6"
+skin = 0.001
+
+[time]
+dt = 1e-5
+dt_safety = 0.05
+duration = 0.002
+settle = 0.0
+
+[physics]
+gravity = [0.0, -10.0, 0.0]
+
+[output]
+file = "fuzz.h5"
+snapshot_interval = 0.001
+timeseries_interval = 0.001
+checkpoint_interval = 0.001
+
+[analysis]
+rv = 0.03
+window = [0.0, 0.002]
+
+[domain]
+walls = ["x-", "x+", "y-", "z-", "z+"]
+min = [0.0, 0.0, 0.0]
+max = [0.2, 0.4, 0.2]
+)";
+
+struct Case {
+  std::string category;
+  std::string label;
+  std::vector<std::string> args;
+  std::string scene;      //!< written to the scene file first when non-empty
+  bool write_scene = false;
+};
+
+struct Outcome {
+  int rc = 0;         //!< exit status, or -signal
+  bool timed_out = false;
+  std::string err;
+  double seconds = 0;
+};
+
+std::string scratch() { return GRANMIX_FUZZ_SCRATCH; }
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f << text;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+Outcome run(const std::vector<std::string>& args, double timeout_s) {
+  const std::string out = scratch() + "/stdout.txt", err = scratch() + "/stderr.txt";
+  std::vector<std::string> text{GRANMIX_EXE};
+  text.insert(text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const std::string dir = scratch() + "/work";
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) ::_exit(127);
+    ::dup2(out_fd, 1);
+    ::dup2(err_fd, 2);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::close(out_fd);
+  ::close(err_fd);
+  Outcome o;
+  int status = 0;
+  while (true) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > timeout_s) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      o.timed_out = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  o.rc = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? -WTERMSIG(status) : -1000;
+  o.err = read_file(err);
+  return o;
+}
+
+// --- the scene as lines, to edit one key ---
+
+struct KeyLine {
+  std::string table, key, value;
+  std::size_t line;
+};
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+std::string join(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += l + "\n";
+  return s;
+}
+
+std::vector<KeyLine> keys_of(const std::vector<std::string>& lines) {
+  std::vector<KeyLine> keys;
+  std::string table;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& l = lines[i];
+    if (l.empty()) continue;
+    if (l[0] == '[') {
+      table = l.substr(1, l.find(']') - 1);
+      continue;
+    }
+    const auto eq = l.find(" = ");
+    keys.push_back({table, l.substr(0, eq), l.substr(eq + 3), i});
+  }
+  return keys;
+}
+
+std::string with_value(const std::vector<std::string>& lines, const KeyLine& k, const std::string& value) {
+  std::vector<std::string> copy = lines;
+  copy[k.line] = k.key + " = " + value;
+  return join(copy);
+}
+
+std::string without_line(const std::vector<std::string>& lines, std::size_t line) {
+  std::vector<std::string> copy = lines;
+  copy.erase(copy.begin() + static_cast<std::ptrdiff_t>(line));
+  return join(copy);
+}
+
+std::string without_table(const std::vector<std::string>& lines, const std::string& table) {
+  std::vector<std::string> copy;
+  bool skipping = false;
+  for (const auto& l : lines) {
+    if (!l.empty() && l[0] == '[') skipping = l == "[" + table + "]";
+    if (!skipping) copy.push_back(l);
+  }
+  return join(copy);
+}
+
+//! Values outside each key's documented range (apps/scenes/README.md): every one is invalid.
+const std::map<std::string, std::vector<std::string>>& out_of_range() {
+  static const std::vector<std::string> positive{"0", "-0.0", "-1", "nan", "inf", "-inf", "-1e308"};
+  static const std::vector<std::string> non_negative{"-1", "-1e-300", "-1e308", "nan", "inf", "-inf"};
+  static const std::map<std::string, std::vector<std::string>> m = {
+      {"domain.min", {"[nan, 0.0, 0.0]", "[0.0, inf, 0.0]", "[0.0, 0.0, -inf]", "[0.3, 0.0, 0.0]", "[0.0, 0.5, 0.0]",
+                      "[1e308, 1e308, 1e308]", "[0.0, 0.0, 0.2]"}},
+      {"domain.max", {"[0.0, 0.4, 0.2]", "[-1.0, 0.4, 0.2]", "[nan, 0.4, 0.2]", "[inf, 0.4, 0.2]", "[-1e308, 0.4, 0.2]",
+                      "[0.2, 0.4, -0.0]"}},
+      {"domain.walls", {"[\"x-\", \"x-\"]", "[\"top\"]", "[\"X-\"]", "[\"x-\", 1]", "[\"\"]"}},
+      {"stirrer.size", {"[0.0, 0.05]", "[-0.0, 0.05]", "[0.04, -1.0]", "[nan, 0.05]", "[0.04, 1e308]", "[0.04, inf]"}},
+      {"stirrer.start", {"[-1.0, 0.0]", "[0.2, 0.0]", "[1e308, 0.0]", "[0.03, nan]", "[-1e308, 0.0]", "[0.03, 0.4]"}},
+      {"stirrer.stroke", {"-1", "-1e-300", "1e308", "0.2", "nan", "inf"}},
+      {"stirrer.period", positive},
+      {"particles.count", {"0", "-1", "-0", "10000001", "1000000000000", "9223372036854775807",
+                           "-9223372036854775808"}},
+      {"particles.radius_min", {"0", "-0.0", "-1", "nan", "inf", "0.02", "1e308"}},
+      {"particles.radius_max", {"0.004", "0.1", "1e308", "nan", "inf", "-1", "-0.0"}},
+      {"particles.distribution", {"\"gaussian\"", "\"\"", "\"UNIFORM\"", "\"uniform \""}},
+      {"particles.seed", {"-1", "-9223372036854775808"}},
+      {"material.density", positive},
+      {"material.youngs_modulus", positive},
+      {"material.poisson_ratio", {"0.5", "-1", "1e308", "-1e308", "nan", "inf", "0.6", "-1.5"}},
+      {"material.shear_modulus", positive},
+      {"material.damping_normal", non_negative},
+      {"material.damping_tangential", non_negative},
+      {"material.friction", non_negative},
+      {"wall_material.youngs_modulus", positive},
+      {"wall_material.poisson_ratio", {"0.5", "-1", "1e308", "nan", "inf"}},
+      {"wall_material.shear_modulus", positive},
+      {"wall_material.damping_normal", non_negative},
+      {"wall_material.damping_tangential", non_negative},
+      {"wall_material.friction", non_negative},
+      {"contact.normal", {"\"hook\"", "\"\"", "\"linear\"", "\"Hooke\""}},
+      {"integrator.scheme", {"\"verlet\"", "\"\"", "\"gear5\""}},
+      {"integrator.skin", {"-1", "0.2", "1e308", "nan", "inf", "-1e-300"}},
+      {"time.dt", {"0", "-0.0", "-1", "nan", "inf", "\"fast\"", "\"AUTO\"", "1e308", "0.002"}},
+      {"time.dt_safety", {"0", "-0.0", "1.5", "1e308", "nan", "inf", "-1"}},
+      {"time.duration", {"0", "-0.0", "-1", "nan", "inf", "1e308", "1e12"}},
+      {"time.settle", {"-1", "-1e-300", "nan", "inf", "1e308", "1e12"}},
+      {"physics.gravity", {"[nan, 0.0, 0.0]", "[0.0, inf, 0.0]", "[0.0, -1e309, 0.0]", "[0.0, 0.0]"}},
+      {"output.file", {"\"\""}},
+      {"output.snapshot_interval", {"0", "-0.0", "-1", "nan", "inf", "1e-6", "1e308"}},
+      {"output.timeseries_interval", {"0", "-0.0", "-1", "nan", "inf", "1e-6", "1e308"}},
+      {"output.checkpoint_interval", {"0", "-0.0", "-1", "nan", "inf", "1e-6", "1e308"}},
+      {"analysis.rv", {"0", "-0.0", "-1", "nan", "inf"}},
+      {"analysis.window", {"[1.0, 0.0]", "[-1.0, 1.0]", "[0.0, 0.0]", "[nan, 1.0]", "[0.0, inf]", "[-0.0, -0.0]"}},
+  };
+  return m;
+}
+
+//! Values the documented ranges allow but no one means: no crash, no hang.
+const std::map<std::string, std::vector<std::string>>& absurd_in_range() {
+  static const std::map<std::string, std::vector<std::string>> m = {
+      {"domain.min", {"[-1e308, -1e308, -1e308]"}},
+      {"domain.max", {"[1e308, 1e308, 1e308]", "[1e300, 0.4, 0.2]"}},
+      {"stirrer.period", {"1e-308", "1e308"}},
+      {"stirrer.size", {"[1e-300, 1e-300]"}},
+      {"particles.radius_min", {"1e-300"}},
+      {"particles.seed", {"9223372036854775807"}},
+      {"material.density", {"1e-308", "1e308"}},
+      {"material.youngs_modulus", {"1e308", "1e-308"}},
+      {"material.shear_modulus", {"1e308", "1e-308"}},
+      {"material.poisson_ratio", {"-0.999999999"}},
+      {"material.damping_normal", {"1e308"}},
+      {"material.friction", {"1e308"}},
+      {"integrator.skin", {"1e-300", "0.0"}},
+      {"time.dt", {"\"auto\"", "1e-300"}},
+      {"time.dt_safety", {"1e-300"}},
+      {"physics.gravity", {"[0.0, 1e308, 0.0]", "[0.0, 10.0, 0.0]", "[1e-308, 0.0, 0.0]"}},
+      {"analysis.rv", {"1e308", "1e-300"}},
+      {"analysis.window", {"[0.0, 1e308]", "[1e307, 1e308]"}},
+  };
+  return m;
+}
+
+std::vector<Case> scene_cases() {
+  const std::vector<std::string> lines = lines_of(kBaseScene);
+  const std::vector<KeyLine> keys = keys_of(lines);
+  std::vector<Case> cases;
+  auto add = [&cases](const std::string& category, const std::string& label, const std::string& scene) {
+    cases.push_back({category, label, {}, scene, true});
+  };
+  // Required keys and tables, deleted.
+  const std::vector<std::string> required = {
+      "domain.min",        "domain.max",          "particles.count",         "particles.radius_min",
+      "particles.radius_max", "material.density", "material.youngs_modulus", "material.poisson_ratio",
+      "material.shear_modulus", "material.damping_normal", "material.damping_tangential", "material.friction",
+      "stirrer.size",      "stirrer.start",       "stirrer.stroke",          "stirrer.period"};
+  for (const KeyLine& k : keys)
+    if (std::find(required.begin(), required.end(), k.table + "." + k.key) != required.end())
+      add("missing", k.table + "." + k.key, without_line(lines, k.line));
+  for (const std::string t : {"domain", "particles", "material"}) add("missing", "[" + t + "]", without_table(lines, t));
+
+  // Wrong types for every key.
+  for (const KeyLine& k : keys) {
+    const bool text = k.value[0] == '"';
+    std::vector<std::string> wrong = {"{ a = 1 }", "1979-05-27", "[1, 2, 3, 4]", "true"};
+    if (text) {
+      wrong.insert(wrong.end(), {"5", "[\"a\"]", "1.5"});
+    } else if (k.value[0] == '[') {
+      wrong.insert(wrong.end(), {"\"text\"", "5"});
+    } else {
+      wrong.insert(wrong.end(), {"\"text\"", "[]"});
+    }
+    if (k.table + "." + k.key == "particles.count" || k.key == "seed") wrong.insert(wrong.end(), {"1.5", "1e12", "50.0"});
+    for (const std::string& w : wrong) add("type", k.table + "." + k.key + " = " + w, with_value(lines, k, w));
+  }
+  // Out-of-range values.
+  for (const KeyLine& k : keys) {
+    const auto it = out_of_range().find(k.table + "." + k.key);
+    if (it == out_of_range().end()) continue;
+    for (const std::string& v : it->second) add("range", it->first + " = " + v, with_value(lines, k, v));
+  }
+  // Truncations (before the final ']').
+  const std::string base = kBaseScene;
+  const std::size_t last = base.rfind(']');
+  std::mt19937_64 rng(20240611);
+  std::vector<std::size_t> cuts{0, 1, last, last - 1};
+  for (int i = 0; i < 150; ++i) cuts.push_back(static_cast<std::size_t>(rng() % last));
+  for (std::size_t c : cuts) add("truncated", "first " + std::to_string(c) + " bytes", base.substr(0, c));
+  // Unknown tables (prepended) and keys (inserted into their table).
+  for (const std::string t : {"[foo]\nx = 1\n", "[Domain]\nx = 1\n", "[domain.extra]\nx = 1\n", "x = 1\n",
+                              "[[extra]]\nx = 1\n", "[materials]\ndensity = 700.0\n", "[]\n", "[ ]\nx = 1\n"})
+    add("unknown", "table " + t.substr(0, t.find('\n')), t + "\n" + base);
+  const std::vector<std::pair<std::string, std::string>> unknown_keys = {
+      {"time", "durattion = 1.0"},  {"output", "files = \"a.h5\""},      {"physics", "g = [0.0, -10.0, 0.0]"},
+      {"analysis", "window2 = [0.0, 1.0]"}, {"domain", "walls2 = []"}, {"particles", "file = \"bed.csv\""},
+      {"material", "colour = \"red\""},   {"stirrer", "speed = 1.0"},  {"contact", "tangential = \"mindlin\""},
+      {"integrator", "order = 6"},         {"time", "dt.x = 1"},       {"output", "\"\" = 1"}};
+  for (const auto& [table, line] : unknown_keys) {
+    std::vector<std::string> copy = lines;
+    const auto at = std::find(copy.begin(), copy.end(), "[" + table + "]");
+    copy.insert(at + 1, line);
+    add("unknown", "[" + table + "] " + line, join(copy));
+  }
+  add("unknown", "duplicate key", base + "max = [0.2, 0.4, 0.2]\n");
+  add("unknown", "duplicate table", base + "[time]\nduration = 1.0\n");
+  return cases;
+}
+
+std::vector<Case> override_cases() {
+  std::vector<std::string> bad = {"",
+                                  "=",
+                                  "==",
+                                  "a",
+                                  "a=",
+                                  "=1",
+                                  ".=1",
+                                  "a.=1",
+                                  ".b=1",
+                                  "a.b.c=1",
+                                  "time.duration==1",
+                                  "time.duration=[1,",
+                                  "time.duration={",
+                                  "time.=5",
+                                  "time.duration=1 2",
+                                  "time.duration=\"x",
+                                  "nosuch.key=1",
+                                  "time.nosuch=1",
+                                  "time.duration=1e99999",
+                                  "time.duration=0x",
+                                  "time=5",
+                                  "time.duration=inf",
+                                  "time.duration=nan",
+                                  "time.duration=-0",
+                                  "time.duration=-0.0",
+                                  "domain.min=[0,0]",
+                                  "time.duration=\xc3\xa9",
+                                  "\xff\xfe=1",
+                                  "time.duration=5\nx=1",
+                                  "output.file=",
+                                  "time.dt=autox",
+                                  "particles.count=1e12",
+                                  "particles.count=1000000000000",
+                                  "particles.count=99999999999999999999",
+                                  "particles.count=-0",
+                                  "time.duration=1e308",
+                                  "material.friction=-1e-300",
+                                  "contact.normal=",
+                                  "contact.normal=[]",
+                                  "physics.gravity=[1e309,0,0]",
+                                  "analysis.window=[5,1]",
+                                  std::string(10000, 'k') + "=1",
+                                  "time.duration=" + std::string(100000, '1'),
+                                  "time." + std::string(5000, 'd') + "=1"};
+  std::mt19937_64 rng(7);
+  const std::string alphabet = "abcdefghijklmnopqrstuvwxyz.=[]{}\"'#,-+0123456789 \t\\";
+  for (int i = 0; i < 60; ++i) {
+    std::string s;
+    const std::size_t n = 1 + rng() % 40;
+    for (std::size_t k = 0; k < n; ++k) s += alphabet[rng() % alphabet.size()];
+    bad.push_back(s);
+  }
+  std::vector<Case> cases;
+  for (const std::string& b : bad) {
+    // On the built-in paper scene and on the base scene file.
+    cases.push_back({"set", "--set '" + b.substr(0, 60) + "'", {"run", "--set", b, "-q", "--threads", "1", "-o", "o.h5"}, "",
+                     false});
+    cases.push_back(
+        {"set", "scene + --set '" + b.substr(0, 60) + "'", {"run", "SCENE", "--set", b, "-q", "--threads", "1"}, "", false});
+  }
+  return cases;
+}
+
+std::vector<Case> cli_cases() {
+  const std::vector<std::vector<std::string>> bad = {
+      {},
+      {"frobnicate"},
+      {"-"},
+      {"--"},
+      {"--bogus"},
+      {"RUN"},
+      {"run", "--bogus"},
+      {"run", "--threads", "0"},
+      {"run", "--threads", "-1"},
+      {"run", "--threads", "abc"},
+      {"run", "--threads", "1e9"},
+      {"run", "--threads", "99999999999"},
+      {"run", "--threads", ""},
+      {"run", "--threads"},
+      {"run", "--backend", "cuda"},
+      {"run", "--backend", ""},
+      {"run", "--backend", "SERIAL"},
+      {"run", "--backend"},
+      {"run", "-o", ""},
+      {"run", "-o"},
+      {"run", "--set"},
+      {"run", "a.toml", "b.toml"},
+      {"run", "--initial"},
+      {"run", "--restart"},
+      {"run", "--restart", "x.h5", "--initial", "y.h5"},
+      {"run", "--restart", "x.h5", "--settle-only"},
+      {"run", "--restart", "x.h5", "SCENE"},
+      {"run", "--quiet=5"},
+      {"run", "--settle-only=2"},
+      {"info", "--threads", "0"},
+      {"info", "--bogus"},
+      {"info", "extra"},
+      {"analyze"},
+      {"analyze", "a.h5", "b.h5"},
+      {"analyze", "OUTPUT", "--window"},
+      {"analyze", "OUTPUT", "--window", "1"},
+      {"analyze", "OUTPUT", "--window", "a", "b"},
+      {"analyze", "OUTPUT", "--window", "2", "1"},
+      {"analyze", "OUTPUT", "--window", "-1", "1"},
+      {"analyze", "OUTPUT", "--window", "nan", "1"},
+      {"analyze", "OUTPUT", "--window", "0", "inf"},
+      {"analyze", "OUTPUT", "--window", "1e300", "1e301"},
+      {"analyze", "OUTPUT", "--rv"},
+      {"analyze", "OUTPUT", "--rv", "0"},
+      {"analyze", "OUTPUT", "--rv", "-0"},
+      {"analyze", "OUTPUT", "--rv", "nan"},
+      {"analyze", "OUTPUT", "--rv", "inf"},
+      {"analyze", "OUTPUT", "--rv", "x"},
+      {"analyze", "OUTPUT", "--bogus"},
+      {"run", "--restart", "CHECKPOINT", "--set", "material.friction=0.1"},
+      {"run", "--restart", "CHECKPOINT", "--set", "time.duration=0.001"},
+      {"run", "--restart", "CHECKPOINT", "--set", "time.duration=nan"},
+      {"run", "--restart", "CHECKPOINT", "--set", "time.duration=1e308"},
+      {"run", "--restart", "CHECKPOINT", "--set", "output.checkpoint_interval=-1"},
+      {"run", "--restart", "CHECKPOINT", "-o", "CHECKPOINT"},
+      {"run", "--restart", "CHECKPOINT"},  // already at its duration
+      {"run", "--initial", "OUTPUT", "-o", "OUTPUT"},
+      {"run", "--initial", "CHECKPOINT"},  // a checkpoint has no snapshots
+  };
+  std::vector<Case> cases;
+  for (const auto& b : bad) {
+    std::string label;
+    for (const auto& a : b) label += (label.empty() ? "" : " ") + (a.empty() ? std::string("''") : a);
+    cases.push_back({"cli", label.empty() ? "(no arguments)" : label, b, "", false});
+  }
+  return cases;
+}
+
+std::vector<Case> file_cases(const std::string& output, const std::string& checkpoint) {
+  const std::string w = scratch() + "/work/";
+  std::vector<Case> cases;
+  // Unreadable or broken files of every kind.
+  write_file(w + "empty.toml", "");
+  write_file(w + "text.h5", "x,y,z\n1,2,3\n");
+  write_file(w + "empty.h5", "");
+  std::mt19937_64 rng(99);
+  std::string bytes(4096, '\0');
+  for (char& c : bytes) c = static_cast<char>(rng() & 0xff);
+  write_file(w + "random.toml", bytes);
+  write_file(w + "random.h5", bytes);
+  write_file(w + "nul.toml", std::string("[domain]\0min = [0,0,0]\n", 24));
+  write_file(w + "long.toml", std::string(1 << 20, 'a'));
+  write_file(w + "latin1.toml", "[domain]\nmin = [0.0, 0.0, 0.0] # \xe9\xe8\n");
+  fs::create_directories(w + "folder.toml");
+  fs::create_directories(w + "folder.h5");
+  for (const std::string f : {"missing.toml", "no/such/dir/scene.toml", "folder.toml", "empty.toml", "random.toml",
+                              "nul.toml", "long.toml", "latin1.toml", "/dev/null", "/", "."})
+    cases.push_back({"files", "scene " + f, {"run", f, "-q", "--threads", "1"}, "", false});
+  std::vector<std::string> broken_h5 = {"missing.h5", "folder.h5", "empty.h5", "text.h5", "random.h5", "/dev/null"};
+  // HDF5 files truncated at many sizes.
+  for (const auto& [source, stem] : {std::pair{output, std::string("out")}, std::pair{checkpoint, std::string("ckpt")}}) {
+    const std::string data = read_file(source);
+    std::vector<std::size_t> sizes{0, 1, 7, 8, 96, 512, 2048};
+    for (int k = 1; k < 20; ++k) sizes.push_back(data.size() * static_cast<std::size_t>(k) / 20);
+    sizes.push_back(data.size() - 1);
+    for (std::size_t s : sizes) {
+      const std::string name = stem + "-" + std::to_string(s) + ".h5";
+      write_file(w + name, data.substr(0, s));
+      broken_h5.push_back(name);
+    }
+  }
+  for (const std::string& f : broken_h5) {
+    cases.push_back({"files", "--initial " + f, {"run", "SCENE", "--initial", f, "-q", "--threads", "1", "-o", "o.h5"}, "",
+                     false});
+    cases.push_back({"files", "--restart " + f, {"run", "--restart", f, "--set", "time.duration=1", "-q", "--threads", "1"},
+                     "", false});
+    cases.push_back({"files", "analyze " + f, {"analyze", f}, "", false});
+  }
+  return cases;
+}
+
+TEST(Fuzz, BadInputAlwaysEndsWithExitCode2AndAMessage) {
+  fs::remove_all(scratch());
+  fs::create_directories(scratch() + "/work");
+  const std::string scene = scratch() + "/work/scene.toml";
+  const auto t0 = std::chrono::steady_clock::now();
+
+  // The base scene is valid and runs (so the mutations are what makes the cases bad); its
+  // output and checkpoint are the valid HDF5 files the file cases truncate and misuse.
+  write_file(scene, kBaseScene);
+  const Outcome base = run({"run", "scene.toml", "-q", "--threads", "1"}, 60);
+  ASSERT_EQ(base.rc, 0) << base.err;
+  const std::string output = scratch() + "/work/fuzz.h5", checkpoint = scratch() + "/work/fuzz.checkpoint.h5";
+  ASSERT_TRUE(fs::exists(output) && fs::exists(checkpoint));
+  fs::copy_file(output, scratch() + "/work/good.h5");
+  fs::copy_file(checkpoint, scratch() + "/work/good.checkpoint.h5");
+
+  std::vector<Case> cases = scene_cases();
+  for (auto* more : {&override_cases, &cli_cases}) {
+    const std::vector<Case> c = (*more)();
+    cases.insert(cases.end(), c.begin(), c.end());
+  }
+  const std::vector<Case> files = file_cases(output, checkpoint);
+  cases.insert(cases.end(), files.begin(), files.end());
+
+  std::map<std::string, std::map<std::string, int>> table;  // category -> outcome -> count
+  std::vector<std::string> failures;
+  double slowest = 0;
+  std::string slowest_label;
+  for (Case& c : cases) {
+    if (c.write_scene) {
+      write_file(scene, c.scene);
+      c.args = {"run", "scene.toml", "-q", "--threads", "1", "-o", "o.h5"};
+    }
+    for (std::string& a : c.args) {
+      if (a == "SCENE") {
+        write_file(scratch() + "/work/base.toml", kBaseScene);
+        a = "base.toml";
+      } else if (a == "OUTPUT") {
+        a = "good.h5";
+      } else if (a == "CHECKPOINT") {
+        a = "good.checkpoint.h5";
+      }
+    }
+    const Outcome o = run(c.args, 20);
+    if (o.seconds > slowest) {
+      slowest = o.seconds;
+      slowest_label = c.category + ": " + c.label;
+    }
+    std::string outcome;
+    if (o.timed_out) outcome = "hang (timeout)";
+    else if (o.rc < 0) outcome = "crash (signal " + std::to_string(-o.rc) + ")";
+    else if (o.rc != 2) outcome = "exit " + std::to_string(o.rc);
+    else if (o.err.empty()) outcome = "exit 2, no message";
+    else outcome = "exit 2 + message";
+    ++table[c.category][outcome];
+    if (outcome != "exit 2 + message")
+      failures.push_back(c.category + ": " + c.label + " -> " + outcome + ": " + o.err.substr(0, 300));
+  }
+  // The good files were not harmed by any of it.
+  EXPECT_EQ(read_file(scratch() + "/work/good.h5"), read_file(output));
+
+  // Absurd values inside the documented ranges: a normal exit, never a crash or a hang.
+  const std::vector<std::string> lines = lines_of(kBaseScene);
+  std::map<std::string, int> absurd;
+  std::vector<std::string> absurd_failures;
+  int absurd_count = 0;
+  for (const KeyLine& k : keys_of(lines)) {
+    const auto it = absurd_in_range().find(k.table + "." + k.key);
+    if (it == absurd_in_range().end()) continue;
+    for (const std::string& v : it->second) {
+      write_file(scene, with_value(lines, k, v));
+      const Outcome o = run({"run", "scene.toml", "-q", "--threads", "1", "-o", "o.h5"}, 20);
+      ++absurd_count;
+      std::string outcome = o.timed_out ? "hang (timeout)"
+                            : o.rc < 0  ? "crash (signal " + std::to_string(-o.rc) + ")"
+                                        : "exit " + std::to_string(o.rc);
+      ++absurd[outcome];
+      if (o.timed_out || o.rc < 0 || o.rc > 2 || (o.rc != 0 && o.err.empty()))
+        absurd_failures.push_back(it->first + " = " + v + " -> " + outcome + ": " + o.err.substr(0, 300));
+      std::printf("  absurd %s = %s: %s%s%s\n", it->first.c_str(), v.c_str(), outcome.c_str(), o.rc ? ": " : "",
+                  o.rc ? o.err.substr(0, o.err.find('\n')).substr(0, 160).c_str() : "");
+    }
+  }
+
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("granmix fuzz: %zu bad-input cases in %.1f s (slowest %.2f s: %s)\n", cases.size(), total, slowest,
+              slowest_label.c_str());
+  for (const auto& [category, outcomes] : table) {
+    int n = 0;
+    for (const auto& [o, k] : outcomes) n += k;
+    std::printf("  %-10s %4d:", category.c_str(), n);
+    for (const auto& [o, k] : outcomes) std::printf("  %s %d", o.c_str(), k);
+    std::printf("\n");
+  }
+  std::printf("  absurd in-range values %d:", absurd_count);
+  for (const auto& [o, k] : absurd) std::printf("  %s %d", o.c_str(), k);
+  std::printf("\n");
+  for (const std::string& f : failures) ADD_FAILURE() << f;
+  for (const std::string& f : absurd_failures) ADD_FAILURE() << "absurd: " << f;
+  EXPECT_GE(cases.size(), 500u);
+  EXPECT_LT(total, 120.0) << "the fuzz test should stay quick";
+}
+
+}  // namespace
