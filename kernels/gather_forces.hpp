@@ -33,11 +33,7 @@ struct GatherForces {
         for (int d = 0; d < 3; ++d) wall_history(i, slot, d) = 0.0;
       return;
     }
-    if (h > p.guard_overlap * ri) {
-      Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorOverlap));
-      Kokkos::atomic_fetch_max(&guard.offender(2), gid(i));
-      Kokkos::atomic_fetch_max(&guard.worst_overlap(), h / ri);
-    }
+    guard.check_overlap(gid(i), h, ri, p.guard_overlap);
     const Vec3 lever = -(ri - 0.5 * h) * n;
     const Vec3 v_rel = (vi + cross(wi, lever)) - body_velocity;
     Vec3 delta{wall_history(i, slot, 0), wall_history(i, slot, 1), wall_history(i, slot, 2)};

@@ -41,11 +41,7 @@ struct PairForces {
       const Vec3 n = (1.0 / dist) * xij;
       const real h = sum_r - dist;
       const real r_eff = reduced(ri, rj);
-      if (h > guard_overlap * r_eff) {
-        Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorOverlap));
-        Kokkos::atomic_fetch_max(&guard.offender(2), gid(i));
-        Kokkos::atomic_fetch_max(&guard.worst_overlap(), h / r_eff);
-      }
+      guard.check_overlap(gid(i), h, r_eff, guard_overlap);
       // Both levers reach the same contact point, the middle of the overlap.
       const Vec3 lever_i = -(ri - 0.5 * h) * n;
       const Vec3 lever_j = (rj - 0.5 * h) * n;

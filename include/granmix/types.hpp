@@ -59,6 +59,16 @@ struct GuardViews {
   Kokkos::View<int, MemSpace> flags;
   Kokkos::View<GlobalId[3], MemSpace> offender;  //!< [0] non-finite, [1] outside, [2] overlap; -1 none
   Kokkos::View<real, MemSpace> worst_overlap;     //!< largest h / r_eff seen while tripped
+
+  //! Records an overlap h beyond limit * radius (the rare path of the force kernels; the
+  //! division only happens there).
+  KOKKOS_INLINE_FUNCTION void check_overlap(const GlobalId id, const real h, const real radius, const real limit) const {
+    if (h > limit * radius) {
+      Kokkos::atomic_fetch_or(&flags(), static_cast<int>(kErrorOverlap));
+      Kokkos::atomic_fetch_max(&offender(2), id);
+      Kokkos::atomic_fetch_max(&worst_overlap(), h / radius);
+    }
+  }
 };
 
 }  // namespace granmix
