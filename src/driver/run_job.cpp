@@ -274,7 +274,8 @@ RunJob<ExecSpace>::RunJob(Scene scene, const RunOptions& options, std::ostream* 
     r.last_snapshot_step = c.last_snapshot_step;
     r.row_columns = c.row_columns;
     r.last_row = c.last_row;
-    r.append = options_.output_file.empty() || same_file(options_.output_file, restart_output_path(options_.restart_file, c.output));
+    r.append = options_.output_file.empty() ||
+               same_file(options_.output_file, restart_output_path(options_.restart_file, c.output));
     restart_ = r;
     settled_.steps = c.settle_steps;
     settled_.time = c.settle_time;

@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <regex>
 
 namespace granmix::apptest {
 namespace {
@@ -96,12 +95,15 @@ TEST(AnalysisRun, AnalyzePrintsPBOfAFinishedRun) {
   ASSERT_EQ(run_granmix(small_run({"-q", "-o", "run.h5"}), dir).rc, 0);
   const Result r = run_granmix({"analyze", "run.h5"}, dir);
   ASSERT_EQ(r.rc, 0) << r.err;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.out, m, std::regex("P_B = ([0-9.]+) cm/s"))) << r.out;
+  const std::size_t at = r.out.find("P_B = ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  std::size_t used = 0;
+  const double printed = std::stod(r.out.substr(at + 6), &used);
+  EXPECT_EQ(r.out.substr(at + 6 + used, 5), " cm/s") << r.out;
   const std::string file = dir + "/run.h5";
   const double p_b = summary_attribute(file, "P_B");  // m/s, snapshot-based now
   EXPECT_EQ(summary_string(file, "source"), "snapshots");
-  EXPECT_NEAR(std::stod(m[1]), 100 * p_b, 1e-4) << r.out;
+  EXPECT_NEAR(printed, 100 * p_b, 1e-4) << r.out;
   EXPECT_GT(p_b, 0.0);
   EXPECT_EQ(summary_attribute(file, "samples"), 4.0);  // snapshots at 0, 0.02, 0.04, 0.05
   EXPECT_NE(r.out.find("4 snapshots"), std::string::npos) << r.out;

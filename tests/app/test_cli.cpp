@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <regex>
+#include <string>
 
 namespace granmix::apptest {
 namespace {
@@ -17,6 +17,24 @@ std::vector<std::string> small_run(std::vector<std::string> extra) {
   args.insert(args.end(), kSmallRun.begin(), kSmallRun.end());
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
+}
+
+//! text holds prefix followed by a version "N.N.N" (no <regex>: GCC 12's -Wmaybe-uninitialized
+//! false positive inside it breaks the warning-clean sanitizer build).
+bool has_version_after(const std::string& text, const std::string& prefix) {
+  for (std::size_t at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at + 1)) {
+    std::size_t i = at + prefix.size();
+    int parts = 0;
+    while (parts < 3) {
+      const std::size_t start = i;
+      while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
+      if (i == start) break;
+      ++parts;
+      if (parts < 3 && (i >= text.size() || text[i++] != '.')) break;
+    }
+    if (parts == 3) return true;
+  }
+  return false;
 }
 
 TEST(Cli, UnknownCommandIsBadInput) {
@@ -110,7 +128,7 @@ TEST(Cli, InfoPrintsVersions) {
   const Result r = run_granmix({"info"});
   EXPECT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.out.find("Kokkos " + kokkos_version()), std::string::npos) << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("Kokkos [0-9]+\\.[0-9]+\\.[0-9]+"))) << r.out;
+  EXPECT_TRUE(has_version_after(r.out, "Kokkos ")) << r.out;
   EXPECT_NE(r.out.find(std::string("granmix ") + granmix_version()), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(std::string("default backend: ") + to_string(default_backend())), std::string::npos) << r.out;
 }
