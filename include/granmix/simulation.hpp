@@ -39,7 +39,10 @@ struct EngineConfig {
   //! Stability guard, checked on the device at every step: an overlap above this fraction
   //! of the reduced radius, or a particle farther than guard_margin outside the binning
   //! region, or a NaN/Inf, raises an EngineError at the end of the advance() call.
-  real guard_overlap = 0.25;
+  //! 0.5: the paper's soft bed (E = 1e7 Pa, 0.38 m deep) pushed by the bar builds force
+  //! chains with overlaps of about 0.3 of the reduced radius before they slip (measured on
+  //! the default scene); an unstable step overshoots any such bound within a few steps.
+  real guard_overlap = 0.5;
   real guard_margin = 0.05;  //!< [m]
 };
 
