@@ -48,7 +48,7 @@ int main_or_throw(int argc, char** argv) {
       ->check(CLI::IsMember({"serial", "openmp"}));
   // disable_flag_override: a flag takes no value (CLI11 would read --quiet=5 as "on").
   run->add_flag("--settle-only", run_options.settle_only,
-                "Only settle: write the t = 0 snapshot and row, then stop (time.duration must be > 0 in a scene)")
+                "Only settle: write the t = 0 snapshot and row, then stop (the same as --set time.duration=0)")
       ->disable_flag_override();
   run->add_flag("-q,--quiet", run_options.quiet, "No progress lines")->disable_flag_override();
   CLI::Option* restart_opt =

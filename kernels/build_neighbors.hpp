@@ -3,6 +3,7 @@
 //! partner global id) and its reverse index (the same search for smaller ids, then each
 //! entry's slot in its owner's row by binary search).
 #include <granmix/cell_list.hpp>
+#include <granmix/contact_law.hpp>
 #include <granmix/neighbor_list.hpp>
 
 namespace granmix {
@@ -23,6 +24,8 @@ struct BuildNeighbors {
   Kokkos::View<int*, mem> count;
   Kokkos::View<int**, mem> partner;
   Kokkos::View<GlobalId**, mem> partner_gid;
+  ScalarView<mem> mass;
+  Kokkos::View<real** [2], mem> pair_reduced;
   Kokkos::View<int*, mem> rev_count;
   Kokkos::View<int**, mem> rev_owner, rev_slot;
   real skin;
@@ -96,6 +99,11 @@ struct BuildNeighbors {
           partner_gid(i, b - 1) = g;
           partner(i, b - 1) = p;
         });
+    for (int a = 0; a < n; ++a) {
+      const int j = partner(i, a);
+      pair_reduced(i, a, 0) = reduced(radius(i), radius(j));
+      pair_reduced(i, a, 1) = reduced(mass(i), mass(j));
+    }
   }
 
   //! Needs the upper rows filled: finds each owner's slot for i by binary search by gid.
@@ -133,6 +141,7 @@ template <class ExecSpace>
 void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::memory_space>& list,
                      const CellList<typename ExecSpace::memory_space>& cells, const VecView<typename ExecSpace::memory_space>& x,
                      const ScalarView<typename ExecSpace::memory_space>& radius,
+                     const ScalarView<typename ExecSpace::memory_space>& mass,
                      const GidView<typename ExecSpace::memory_space>& gid, int n) {
   using mem = typename ExecSpace::memory_space;
   using K = BuildNeighbors<ExecSpace>;
@@ -141,7 +150,7 @@ void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::me
     list.rev_count = Kokkos::View<int*, mem>("granmix::neighbors::rev_count", n);
   }
   K k{cells.grid, x, radius, gid, cells.cell_of, cells.cell_start, cells.particles, list.count, list.partner,
-      list.partner_gid, list.rev_count, list.rev_owner, list.rev_slot, list.skin, list.capacity, list.rev_capacity};
+      list.partner_gid, mass, list.pair_reduced, list.rev_count, list.rev_owner, list.rev_slot, list.skin, list.capacity, list.rev_capacity};
   int max_upper = 0, max_lower = 0;
   Kokkos::parallel_reduce("granmix::BuildNeighbors::count", Kokkos::RangePolicy<ExecSpace, typename K::TagCountUpper>(space, 0, n),
                           k, Kokkos::Max<int>(max_upper));
@@ -155,8 +164,10 @@ void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::me
     list.partner = Kokkos::View<int**, mem>("granmix::neighbors::partner", n, alloc);
     list.partner_gid = Kokkos::View<GlobalId**, mem>("granmix::neighbors::partner_gid", n, alloc);
     list.history = Kokkos::View<real** [3], mem>("granmix::neighbors::history", n, alloc);
-    list.pair_result = Kokkos::View<real** [9], mem>("granmix::neighbors::pair_result", n, alloc);
+    list.pair_result = Kokkos::View<real** [kPairResultWidth], mem>("granmix::neighbors::pair_result", n, alloc);
+    list.pair_reduced = Kokkos::View<real** [2], mem>("granmix::neighbors::pair_reduced", n, alloc);
     k.partner = list.partner;
+    k.pair_reduced = list.pair_reduced;
     k.partner_gid = list.partner_gid;
     k.capacity = cap;
   }

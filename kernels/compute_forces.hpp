@@ -1,8 +1,8 @@
 #pragma once
-//! Forces and torques of one step: contacts once per pair (pair_forces), then the per-particle
-//! sums with walls, bar and gravity (gather_forces).
+//! Forces and torques of one step: each particle's own contacts (its half row, walls, bar)
+//! and gravity (owned_forces), then the contacts it receives from smaller ids (gather_forces).
 #include "gather_forces.hpp"
-#include "pair_forces.hpp"
+#include "owned_forces.hpp"
 
 namespace granmix {
 
@@ -12,12 +12,11 @@ void compute_forces(const ExecSpace& space, const ParticleStore<typename ExecSpa
                     const VecView<typename ExecSpace::memory_space>& torque,
                     const GuardViews<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
   const int n = s.size();
-  Kokkos::parallel_for("granmix::PairForces", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
-                       PairForces<ExecSpace, Normal>{s.x, s.v, s.w, s.radius, s.mass, s.gid, list, guard, params.particle,
-                                                     params.dt, params.guard_overlap});
-  Kokkos::parallel_for(
-      "granmix::GatherForces", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
-      GatherForces<ExecSpace, Normal, WithBar>{s.x, s.v, s.w, s.radius, s.mass, s.gid, list, s.wall_history, force, torque, guard, params});
+  Kokkos::parallel_for("granmix::OwnedForces", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
+                       OwnedForces<ExecSpace, Normal, WithBar>{s.x, s.v, s.w, s.radius, s.mass, s.gid, list, s.wall_history,
+                                                               force, torque, guard, params});
+  Kokkos::parallel_for("granmix::GatherForces", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
+                       GatherForces<ExecSpace>{list, force, torque});
 }
 
 }  // namespace granmix

@@ -126,12 +126,12 @@ struct Fixture {
     guard_hi = h.config.grid_hi + margin;
     gear = GearFactors::make(h.config.dt, GearSecondOrder6::velocity_forces(), GearFirstOrder6::standard());
     list.skin = list2.skin = h.config.skin;
-    build_neighbors(space, list, cells, state.x, state.radius, state.gid, n);
+    build_neighbors(space, list, cells, state.x, state.radius, state.mass, state.gid, n);
     NeighborList<mem> none;
     remap_history(space, none, list, identity, n);
     // Fill the contact history (as after a step), so that the remap carries real values.
     compute_forces<Exec, HookeNormal, true>(space, state, list, force, torque, guard, params);
-    build_neighbors(space, list2, cells, state.x, state.radius, state.gid, n);
+    build_neighbors(space, list2, cells, state.x, state.radius, state.mass, state.gid, n);
     // The same rows with no partners: forces from gravity, planes and bar only.
     empty = list;
     empty.count = Kokkos::View<int*, mem>("empty_count", n);
@@ -189,7 +189,7 @@ template <class Exec>
 void BM_BuildNeighbors(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
   for (auto _ : st) {
-    build_neighbors(f.space, f.list2, f.cells, f.state.x, f.state.radius, f.state.gid, f.n);
+    build_neighbors(f.space, f.list2, f.cells, f.state.x, f.state.radius, f.state.mass, f.state.gid, f.n);
     f.space.fence();
   }
   st.counters["capacity"] = f.list2.capacity;
@@ -282,7 +282,7 @@ void BM_Rebuild(benchmark::State& st) {
     Kokkos::deep_copy(f.space, old_row, Kokkos::subview(cells.particles, std::make_pair(0, f.n)));
     permute_particles(f.space, s, old_row);
     bin_particles(f.space, cells, f.grid, s.x, f.n);
-    build_neighbors(f.space, b, cells, s.x, s.radius, s.gid, f.n);
+    build_neighbors(f.space, b, cells, s.x, s.radius, s.mass, s.gid, f.n);
     remap_history(f.space, a, b, old_row, f.n);
     std::swap(a, b);
     Kokkos::deep_copy(f.space, xb, s.x);

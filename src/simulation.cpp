@@ -119,7 +119,7 @@ void Simulation<ExecSpace>::rebuild() {
     Kokkos::parallel_for(
         "granmix::Simulation::identity", Kokkos::RangePolicy<ExecSpace>(space_, 0, n), KOKKOS_LAMBDA(const int i) { row(i) = i; });
   }
-  build_neighbors(space_, spare_, cells_, state_.x, state_.radius, state_.gid, n);
+  build_neighbors(space_, spare_, cells_, state_.x, state_.radius, state_.mass, state_.gid, n);
   remap_history(space_, list_, spare_, old_row_, n);
   std::swap(list_, spare_);
   Kokkos::deep_copy(space_, x_at_build_, state_.x);

@@ -59,7 +59,7 @@ struct ContactForce {
 //! (in/out) by one step of length dt.
 //! n: unit normal pointing toward i; v_rel: velocity of i relative to its partner at the contact point.
 template <class Normal>
-KOKKOS_INLINE_FUNCTION ContactForce evaluate_contact(const ContactParams& p, real h, const Vec3& n, real r_eff,
+KOKKOS_FORCEINLINE_FUNCTION ContactForce evaluate_contact(const ContactParams& p, real h, const Vec3& n, real r_eff,
                                                      real m_eff, const Vec3& v_rel, Vec3& delta, real dt) {
   const real vn = dot(v_rel, n);
   const Vec3 vt = v_rel - vn * n;

@@ -3,16 +3,18 @@
 //! reverse index.
 //!
 //! Row i holds every partner j within r_i + r_j + skin whose global id is larger than i's,
-//! sorted by that id: each contact appears once, is computed once (pair_forces) and owns the
-//! one record of its tangential history, history(i, k). The reverse rows list, for every j,
-//! the (owner, slot) pairs of the contacts in which j is the partner, sorted by the owner's
-//! id. Gathering a particle's force over its reverse row, then its own row, visits its
-//! partners in increasing id: a fixed summation order that depends neither on the storage
-//! order nor on when the list was built. History is carried by global id into the next list
-//! (remap_history), which is how it survives rebuilds and reordering.
+//! sorted by that id: each contact appears once, is computed once by its owner i
+//! (owned_forces) and owns the one record of its tangential history, history(i, k). The
+//! reverse rows list, for every j, the (owner, slot) pairs of the contacts in which j is the
+//! partner, sorted by the owner's id. A particle's force is summed in a fixed order: gravity,
+//! its own row, walls and bar, then its reverse row (gather_forces); the order depends
+//! neither on the storage order nor on when the list was built. History is carried by global
+//! id into the next list (remap_history), which is how it survives rebuilds and reordering.
 #include <granmix/types.hpp>
 
 namespace granmix {
+
+constexpr int kPairResultWidth = 6;
 
 template <class MemSpace>
 struct NeighborList {
@@ -27,10 +29,14 @@ struct NeighborList {
   Kokkos::View<int**, MemSpace> rev_slot;   //!< slot of that contact in the owner's row
   int rev_capacity = 0;
 
-  //! Per-contact results of pair_forces, read by gather_forces, interleaved per slot so that
-  //! a gather reads one cache line: [0..2] force on the owner, [3..5] torque on the owner,
-  //! [6..8] torque on the partner.
-  Kokkos::View<real** [9], MemSpace> pair_result;
+  //! What the partner of each contact receives, written by owned_forces, read by
+  //! gather_forces, interleaved per slot (one cache line per read): [0..2] the force on the
+  //! owner (the partner's is its negative), [3..5] the torque on the partner.
+  Kokkos::View<real** [kPairResultWidth], MemSpace> pair_result;
+  //! Reduced radius [0] and mass [1] of each slot's pair, set when the row is filled: they
+  //! change only with the pair, and two divisions per contact and step were a measured share
+  //! of the contact loop (the divider is its bottleneck).
+  Kokkos::View<real** [2], MemSpace> pair_reduced;
 
   real skin = 0;  //!< added to r_i + r_j for the cutoff
 };

@@ -13,8 +13,9 @@ constexpr int kPlaneSlots = 6;
 constexpr int kBarSlot = kPlaneSlots;
 constexpr int kWallSlots = kPlaneSlots + 1;
 
+// One particle's slots are contiguous: the force gather reads them all for each particle.
 template <class MemSpace>
-using WallHistoryView = Kokkos::View<real* [kWallSlots][3], Kokkos::LayoutLeft, MemSpace>;
+using WallHistoryView = Kokkos::View<real* [kWallSlots][3], Kokkos::LayoutRight, MemSpace>;
 
 template <class MemSpace>
 struct ParticleStore {

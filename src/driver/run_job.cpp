@@ -146,12 +146,13 @@ Scene resolve_restart_scene(const RunOptions& o) {
 Scene resolve_scene(const RunOptions& o) {
   if (!o.restart_file.empty()) return resolve_restart_scene(o);
   Scene s;
-  try {
-    s = o.scene_file.empty() ? default_scene(o.overrides) : load_scene_file(o.scene_file, o.overrides);
-  } catch (const InputError& e) {
-    // A scene needs duration > 0; "settle, then stop" is its own flag.
-    if (e.key() != "time.duration") throw;
-    throw InputError(e.key(), std::string(e.what()) + " (to only settle the bed, use --settle-only)");
+  s = o.scene_file.empty() ? default_scene(o.overrides) : load_scene_file(o.scene_file, o.overrides);
+  if (s.time.duration == 0) {
+    // time.duration = 0 means the same as --settle-only.
+    if (!o.initial_file.empty() || s.time.settle == 0)
+      throw InputError("time.duration", "scene error: time.duration = 0 only settles the bed, but " +
+                                            std::string(o.initial_file.empty() ? "time.settle = 0" : "--initial skips settling") +
+                                            ": nothing to run (allowed: time.duration > 0, or time.settle > 0 without --initial)");
   }
   if (!o.output_file.empty()) s.output.file = o.output_file;
   // Counts of steps for a given dt are checked in make_schedule; this catches absurd
@@ -246,6 +247,7 @@ template <class ExecSpace>
 RunJob<ExecSpace>::RunJob(Scene scene, const RunOptions& options, std::ostream* log, bool terminal)
     : scene_(std::move(scene)), options_(options), log_(log), terminal_(terminal),
       started_(std::chrono::steady_clock::now()) {
+  if (options_.restart_file.empty() && scene_.time.duration == 0) options_.settle_only = true;
   checkpoint_path_ = checkpoint_path(scene_.output.file);
   if (!options_.restart_file.empty()) {
     Checkpoint c;

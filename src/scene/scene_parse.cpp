@@ -385,7 +385,7 @@ void read_time_and_output(const Reader& r, Scene& s) {
   t.dt_safety = r.number("time", "dt_safety", t.dt_safety);
   r.check(t.dt_safety > 0 && t.dt_safety <= 1, "time", "dt_safety", "must be in (0, 1]");
   t.duration = r.number("time", "duration", t.duration);
-  r.check(t.duration > 0, "time", "duration", "must be > 0");
+  r.check(t.duration >= 0, "time", "duration", "must be >= 0 (0: only settle the bed)");
   t.settle = r.number("time", "settle", t.settle);
   r.check(t.settle >= 0, "time", "settle", "must be >= 0");
 
@@ -428,7 +428,9 @@ Scene read_scene(const Reader& r) {
   r.check(s.analysis.rv > 0, "analysis", "rv", "must be > 0");
   s.analysis.window = r.numbers<2>("analysis", "window", {0.0, s.time.duration});
   r.check(s.analysis.window[0] >= 0, "analysis", "window", "t1 must be >= 0");
-  r.check(s.analysis.window[1] > s.analysis.window[0], "analysis", "window", "must satisfy t1 < t2");
+  // A settle-only scene (duration 0) has no stirring to analyse: its default window is empty.
+  if (s.time.duration > 0 || r.has("analysis", "window"))
+    r.check(s.analysis.window[1] > s.analysis.window[0], "analysis", "window", "must satisfy t1 < t2");
   return s;
 }
 

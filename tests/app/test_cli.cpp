@@ -70,10 +70,12 @@ TEST(Cli, BadOverrideNamesTheKey) {
   }
 }
 
-TEST(Cli, ZeroDurationPointsToSettleOnly) {
-  const Result r = run_granmix({"run", "--set", "time.duration=0"});
+TEST(Cli, ZeroDurationWithNothingToSettleIsBadInput) {
+  // time.duration = 0 only settles: without settling (time.settle = 0, or --initial) there is nothing to run.
+  const Result r = run_granmix(small_run({"--set", "time.duration=0", "--set", "time.settle=0"}));
   EXPECT_EQ(r.rc, 2);
-  EXPECT_NE(r.err.find("--settle-only"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("time.duration"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("time.settle"), std::string::npos) << r.err;
 }
 
 TEST(Cli, MissingSceneFileIsBadInput) {

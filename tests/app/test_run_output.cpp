@@ -95,6 +95,25 @@ TEST(RunOutput, SettleOnlyWritesTheSettledBedAtTimeZero) {
   EXPECT_EQ(read_snapshot(dir + "/bed.h5", 0).t, 0.0);
 }
 
+TEST(RunOutput, ZeroDurationOnlySettlesLikeSettleOnly) {
+  const std::string dir = scratch_dir();
+  std::vector<std::string> args{"run"};
+  args.insert(args.end(), kSmallRun.begin(), kSmallRun.end());
+  std::vector<std::string> zero = args, flag = args;
+  zero.insert(zero.end(), {"--set", "time.duration=0", "-q", "-o", "zero.h5"});
+  flag.insert(flag.end(), {"--settle-only", "-q", "-o", "flag.h5"});
+  const Result a = run_granmix(zero, dir), b = run_granmix(flag, dir);
+  ASSERT_EQ(a.rc, 0) << a.err;
+  ASSERT_EQ(b.rc, 0) << b.err;
+  EXPECT_EQ(read_timeseries(dir + "/zero.h5", "t"), std::vector<double>{0.0});
+  ASSERT_EQ(count_snapshots(dir + "/zero.h5"), 1u);
+  EXPECT_TRUE(bitwise_equal(read_snapshot(dir + "/zero.h5", 0).x, read_snapshot(dir + "/flag.h5", 0).x));
+  // A run from that bed with time.duration = 0 would do nothing: refused, naming the key.
+  const Result c = run_granmix({"run", "--initial", "zero.h5", "--set", "time.duration=0", "-o", "c.h5"}, dir);
+  EXPECT_EQ(c.rc, 2) << c.err;
+  EXPECT_NE(c.err.find("time.duration"), std::string::npos) << c.err;
+}
+
 TEST(RunOutput, ImpactSceneRuns) {
   const std::string dir = scratch_dir();
   const Result r = run_granmix({"run", std::string(GRANMIX_SCENES_DIR) + "/impact.toml", "--backend", "serial", "-q"}, dir);

@@ -85,7 +85,6 @@ const std::vector<BadCase> kBadValues = {
     {"time.dt=[1e-5]", "time.dt"},
     {"time.dt_safety=0", "time.dt_safety"},
     {"time.dt_safety=1.5", "time.dt_safety"},
-    {"time.duration=0", "time.duration"},
     {"time.duration=-1", "time.duration"},
     {"time.duration=5s", "time.duration"},
     {"time.settle=-1", "time.settle"},
