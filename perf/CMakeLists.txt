@@ -22,3 +22,7 @@ if(benchmark_FOUND)
 else()
   message(WARNING "granmix: Google Benchmark not found (libbenchmark-dev): granmix_bench_kernels is not built")
 endif()
+
+# Binary-collision error against dt (the speed-against-error table; perf/speed_vs_error.py).
+add_executable(granmix_impact_error impact_error.cpp)
+target_link_libraries(granmix_impact_error PRIVATE granmix_scene granmix_core CLI11::CLI11 granmix_warnings)
