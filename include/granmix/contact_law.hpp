@@ -64,12 +64,19 @@ KOKKOS_FORCEINLINE_FUNCTION ContactForce evaluate_contact(const ContactParams& p
   const real vn = dot(v_rel, n);
   const Vec3 vt = v_rel - vn * n;
 
-  // Keep the history in the current tangent plane, preserving its length.
+  // Keep the history in the current tangent plane, preserving its length: d = f (delta - s n)
+  // with s = delta.n and f = sqrt(|delta|^2 / (|delta|^2 - s^2)) = 1 / sqrt(1 - x), x = s^2 / |delta|^2.
+  // The normal turns little per step, so x is tiny in a lasting contact; there the series
+  // 1 + x/2 + 3x^2/8 (error 5x^3/16 < 1e-16 for x < 1e-5) replaces the square root, which was
+  // the longest dependency chain of the contact loop (profile in perf/RESULTS.md).
   const real delta_len2 = norm2(delta);
-  Vec3 d = delta - dot(delta, n) * n;
+  const real s = dot(delta, n);
+  Vec3 d = delta - s * n;
   const real proj_len2 = norm2(d);
   if (proj_len2 > 0 && proj_len2 != delta_len2) {
-    d = Kokkos::Experimental::sqrt(delta_len2 / proj_len2) * d;
+    const real x = (s * s) / delta_len2;
+    const real f = x < 1e-5 ? 1 + x * (0.5 + 0.375 * x) : Kokkos::Experimental::sqrt(delta_len2 / proj_len2);
+    d = f * d;
   }
   d = d + dt * vt;
 
