@@ -33,6 +33,7 @@ struct GearCorrect {
     const GearFactors gl = g;  // local: stores to double arrays could alias a member
     const int begin = chunk * kGearChunk, end = begin + kGearChunk < n ? begin + kGearChunk : n;
     real disp2[kGearChunk] = {};
+    real speed2[kGearChunk] = {};  // corrected |v|^2: the speed guard costs one multiply-add per component
     const real lo[3] = {guard_lo.x, guard_lo.y, guard_lo.z}, hi[3] = {guard_hi.x, guard_hi.y, guard_hi.z};
     int tripped = 0;
     for (int d = 0; d < 3; ++d) {
@@ -43,6 +44,7 @@ struct GearCorrect {
         gear_correct_column(r, gl.gw, torque(i, d) / s.inertia(i) - r.q[1]);
         // A NaN position also fails the inside test; report() tells the two apart.
         tripped |= !(inside(t.q[0], lo[d], hi[d]) && is_finite(t.q[1]) && is_finite(r.q[0]));
+        speed2[i - begin] += t.q[1] * t.q[1];
         if (PredictNext) {
           gear_predict_column(t, gl);
           gear_predict_column(r, gl);
@@ -53,15 +55,18 @@ struct GearCorrect {
         store_rotation(s, i, d, r);
       }
     }
-    if (tripped) report(begin, end);
+    const real max_speed_sq = guard.max_speed_sq;
+    for (int l = 0; l < kGearChunk; ++l) tripped |= speed2[l] > max_speed_sq;
+    if (tripped) report(begin, end, speed2);
     real worst = 0;
     for (int l = 0; l < kGearChunk; ++l)
       if (disp2[l] > worst) worst = disp2[l];
     return worst;
   }
 
-  //! The rare path: find which particles of the chunk tripped, after the fact.
-  KOKKOS_INLINE_FUNCTION void report(const int begin, const int end) const {
+  //! The rare path: find which particles of the chunk tripped, after the fact. speed2 holds
+  //! the corrected |v|^2 the trip test saw (the store may already hold the next prediction).
+  KOKKOS_INLINE_FUNCTION void report(const int begin, const int end, const real* speed2) const {
     for (int i = begin; i < end; ++i) {
       bool finite = true, in = true;
       for (int d = 0; d < 3; ++d) {
@@ -76,6 +81,10 @@ struct GearCorrect {
       } else if (!in) {
         Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorOutside));
         Kokkos::atomic_fetch_max(&guard.offender(1), s.gid(i));
+      }
+      if (finite && speed2[i - begin] > guard.max_speed_sq) {
+        Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorSpeed));
+        Kokkos::atomic_fetch_max(&guard.speed_offender(), s.gid(i));
       }
     }
   }

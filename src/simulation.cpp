@@ -45,6 +45,9 @@ Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostStore& i
   guard_.offender = Kokkos::View<GlobalId[3], mem>("granmix::guard::offender");
   guard_.worst_overlap = Kokkos::View<real, mem>("granmix::guard::worst_overlap");
   Kokkos::deep_copy(guard_.offender, GlobalId(-1));
+  guard_.speed_offender = Kokkos::View<GlobalId, mem>("granmix::guard::speed_offender");
+  Kokkos::deep_copy(guard_.speed_offender, GlobalId(-1));
+  if (config.guard_speed > 0) guard_.max_speed_sq = config.guard_speed * config.guard_speed;
   const Vec3 margin{config.guard_margin, config.guard_margin, config.guard_margin};
   guard_lo_ = config.grid_lo - margin;
   guard_hi_ = config.grid_hi + margin;
@@ -172,6 +175,14 @@ void Simulation<ExecSpace>::check_errors() {
   auto ids = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), guard_.offender);
   real worst = 0;
   Kokkos::deep_copy(worst, guard_.worst_overlap);
+  GlobalId speed_id = -1;
+  Kokkos::deep_copy(speed_id, guard_.speed_offender);
+  real speed = 0;
+  if (flags & kErrorSpeed) {
+    const HostStore h = host_state();
+    for (int i = 0; i < h.size(); ++i)
+      if (h.gid(i) == speed_id) speed = std::sqrt(h.v(i, 0) * h.v(i, 0) + h.v(i, 1) * h.v(i, 1) + h.v(i, 2) * h.v(i, 2));
+  }
   std::ostringstream msg;
   msg << "stability guard tripped within the " << last_advance_ << " steps before step " << step_ << " (t = " << time()
       << " s, dt = " << config_.dt << " s):";
@@ -180,6 +191,8 @@ void Simulation<ExecSpace>::check_errors() {
   if (flags & kErrorOverlap)
     msg << " overlap of " << worst << " x the reduced radius (limit " << config_.guard_overlap << ") at particle id " << ids(2)
         << ";";
+  if (flags & kErrorSpeed)
+    msg << " particle id " << speed_id << " moves at " << speed << " m/s (limit " << config_.guard_speed << " m/s);";
   // Overlap grows with the impact speed, not with dt, once dt resolves the contact; halving dt
   // is the first remedy when the contact is under-resolved (see the time-step check).
   const real suggested = 0.5 * config_.dt;
@@ -188,10 +201,16 @@ void Simulation<ExecSpace>::check_errors() {
   e.nonfinite_id = ids(0);
   e.outside_id = ids(1);
   e.overlap_id = ids(2);
+  e.speed_id = speed_id;
   e.worst_overlap = worst;
+  e.speed = speed;
   e.suggested_dt = suggested;
+  e.step = step_;
+  e.time = time();
+  e.dt = config_.dt;
   Kokkos::deep_copy(guard_.flags, 0);
   Kokkos::deep_copy(guard_.offender, GlobalId(-1));
+  Kokkos::deep_copy(guard_.speed_offender, GlobalId(-1));
   Kokkos::deep_copy(guard_.worst_overlap, 0.0);
   throw e;
 }

@@ -81,3 +81,37 @@ TEST(Guard, NonFiniteStateTrips) {
     }
   });
 }
+
+TEST(Guard, ParticleAboveTheSpeedLimitTrips) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    EngineConfig c = open_space();
+    c.guard_speed = 20;
+    // Particle 1 at 25 m/s, particle 0 at 15 m/s: only 1 is over the limit.
+    Simulation<Space> sim(c, make_store({{{-0.05, 0, 0}, {15, 0, 0}, {0, 0, 0}, 0.01}, {{0.05, 0.05, 0}, {0, 0, 25}, {0, 0, 0}, 0.01}}, 700));
+    try {
+      sim.advance(2);
+      FAIL() << "the guard did not trip";
+    } catch (const EngineError& e) {
+      EXPECT_EQ(e.flags, kErrorSpeed) << e.what();
+      EXPECT_EQ(e.speed_id, 1);
+      EXPECT_NEAR(e.speed, 25, 1e-9);
+      EXPECT_EQ(e.step, 2);
+      EXPECT_NE(std::string(e.what()).find("moves at 25 m/s (limit 20 m/s)"), std::string::npos) << e.what();
+    }
+  });
+}
+
+TEST(Guard, SpeedBelowTheLimitOrLimitOffDoesNotTrip) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    EngineConfig c = open_space();
+    const auto bed = make_store({{{-0.05, 0, 0}, {15, 0, 0}, {0, 0, 0}, 0.01}, {{0.05, 0.05, 0}, {0, 0, 19.9}, {0, 0, 0}, 0.01}}, 700);
+    c.guard_speed = 20;
+    Simulation<Space> limited(c, bed);
+    EXPECT_NO_THROW(limited.advance(10));
+    c.guard_speed = 0;  // off
+    Simulation<Space> off(c, make_store({{{0, 0, 0}, {0, 0, 1000}, {0, 0, 0}, 0.01}}, 700));
+    EXPECT_NO_THROW(off.advance(2));
+  });
+}

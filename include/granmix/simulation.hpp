@@ -44,6 +44,10 @@ struct EngineConfig {
   //! the default scene); an unstable step overshoots any such bound within a few steps.
   real guard_overlap = 0.5;
   real guard_margin = 0.05;  //!< [m]
+  //! A particle faster than this [m/s] after a corrector pass trips the guard (kErrorSpeed):
+  //! the cheap per-step sign of an energy blow-up. 0 = off (the default here; a scene's
+  //! [guard] max_speed sets it, see make_engine_config).
+  real guard_speed = 0;
 };
 
 //! Host copy of the particle-particle history, one row per contact (owner: the smaller id).
@@ -55,8 +59,11 @@ struct PairHistory {
 //! Device error found by check_errors(): the flag bits and the largest offending ids.
 struct EngineError : std::runtime_error {
   int flags;
-  GlobalId nonfinite_id = -1, outside_id = -1, overlap_id = -1;
+  GlobalId nonfinite_id = -1, outside_id = -1, overlap_id = -1, speed_id = -1;
   real worst_overlap = 0;  //!< largest overlap / reduced radius seen (overlap trips)
+  real speed = 0;          //!< speed of speed_id at the end of the advance [m/s] (speed trips)
+  std::int64_t step = 0;   //!< the step count when the error was raised
+  real time = 0, dt = 0;   //!< [s]
   real suggested_dt = 0;
   EngineError(const std::string& what, int f) : std::runtime_error(what), flags(f) {}
 };

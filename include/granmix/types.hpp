@@ -50,6 +50,8 @@ enum ErrorFlag : int {
   kErrorNonFinite = 2,         //!< NaN or Inf in a force or state
   kErrorOutside = 4,           //!< a particle left the guard region (box, insertion column and margin)
   kErrorOverlap = 8,           //!< an overlap above the guard fraction of the reduced radius
+  kErrorSpeed = 16,            //!< a particle faster than the guard's speed limit
+  kErrorEnergyJump = 32,       //!< host side (run driver): the bed's kinetic energy jumped between two rows
 };
 
 //! What the stability guard records on the device: error bits and, per kind, the largest
@@ -59,6 +61,10 @@ struct GuardViews {
   Kokkos::View<int, MemSpace> flags;
   Kokkos::View<GlobalId[3], MemSpace> offender;  //!< [0] non-finite, [1] outside, [2] overlap; -1 none
   Kokkos::View<real, MemSpace> worst_overlap;     //!< largest h / r_eff seen while tripped
+  Kokkos::View<GlobalId, MemSpace> speed_offender;  //!< largest id faster than the speed limit; -1 none
+  //! The corrector flags |v|^2 above this (a value, not a View: it travels with the functor).
+  //! 1e300 is "off" (a speed of 1e150 m/s), the default for code that sets up no limit.
+  real max_speed_sq = 1e300;
 
   //! Records an overlap h beyond limit * radius (the rare path of the force kernels; the
   //! division only happens there).
