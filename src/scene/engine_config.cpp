@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <sstream>
 
 namespace granmix {
 
@@ -13,6 +15,12 @@ namespace {
 ContactParams params(const SurfaceMaterial& m) {
   return ContactParams::from_material(m.youngs_modulus, m.poisson_ratio, m.shear_modulus, m.damping_normal,
                                       m.damping_tangential, m.friction);
+}
+
+std::string format(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
 }
 
 void require_bed(const BedExtent& bed) {
@@ -48,6 +56,36 @@ double resolve_dt(const Scene& s, const BedExtent& bed) {
   return s.time.dt_auto ? s.time.dt_safety * shortest_contact_time(s, bed) : s.time.dt;
 }
 
+TimeStepCheck check_time_step(const Scene& s, const BedExtent& bed, double dt) {
+  require_bed(bed);
+  TimeStepCheck c;
+  c.dt = dt;
+  c.contact_time = shortest_contact_time(s, bed);
+  c.rayleigh_time = contact_time::rayleigh(bed.rmin, s.material.density, s.material.shear_modulus, s.material.poisson_ratio);
+  c.limit_time = std::min(c.contact_time, c.rayleigh_time);
+  c.key = s.time.dt_auto ? "time.dt_safety" : "time.dt";
+  const double ratio = dt / c.limit_time;
+  // NaN (an absurd material) counts as too large.
+  c.verdict = ratio <= kDtWarnFraction ? TimeStepCheck::ok : ratio <= kDtRefuseFraction ? TimeStepCheck::warn : TimeStepCheck::refuse;
+  if (c.verdict == TimeStepCheck::ok) return c;
+  std::ostringstream m;
+  m << (s.time.dt_auto ? "time.dt_safety = " + format(s.time.dt_safety) + " gives dt = " : "time.dt = ") << format(dt)
+    << " s, " << format(ratio) << " x min(t_c, t_R) of the smallest particle (r = " << format(bed.rmin)
+    << " m: " << to_string(s.contact_normal) << " contact time t_c = " << format(c.contact_time)
+    << " s, Rayleigh time t_R = " << format(c.rayleigh_time) << " s); "
+    << (c.verdict == TimeStepCheck::refuse ? "allowed" : "recommended") << ": dt <= "
+    << format((c.verdict == TimeStepCheck::refuse ? kDtRefuseFraction : kDtWarnFraction) * c.limit_time) << " s ("
+    << (c.verdict == TimeStepCheck::refuse ? kDtRefuseFraction : kDtWarnFraction)
+    << " x min(t_c, t_R); the Gear-6 integrator is unstable above about 0.28 t_c)";
+  if (c.verdict == TimeStepCheck::refuse) m << "; to run it anyway set time.dt_check = \"warn\" or \"off\"";
+  c.message = m.str();
+  return c;
+}
+
+double guard_speed_limit(const Scene& s, const BedExtent& bed) {
+  return s.guard.max_speed_auto ? kMaxSpeedFactor * characteristic_speed(s, bed) : s.guard.max_speed;
+}
+
 EngineConfig make_engine_config(const Scene& s, const BedExtent& bed) {
   require_bed(bed);
   EngineConfig c;
@@ -74,6 +112,8 @@ EngineConfig make_engine_config(const Scene& s, const BedExtent& bed) {
   c.grid_lo = {lo[0], lo[1], lo[2]};
   c.grid_hi = {hi[0], hi[1], hi[2]};
   c.skin = s.integrator.skin;
+  c.guard_overlap = s.guard.max_overlap;
+  c.guard_speed = guard_speed_limit(s, bed);
   return c;
 }
 

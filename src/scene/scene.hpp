@@ -76,10 +76,15 @@ struct IntegratorSpec {
   double skin = 1e-3;  //!< Verlet skin [m]
 };
 
+//! What the run does with a time step that is large against the contact and Rayleigh times
+//! (time_step_check.hpp): refuse it (exit 2), only warn, or not check at all.
+enum class DtCheck { refuse, warn, off };
+
 struct TimeSpec {
   bool dt_auto = true;     //!< dt = "auto": dt = dt_safety * shortest contact time
   double dt = 0;           //!< [s], meaningful when !dt_auto (0 otherwise)
   double dt_safety = 0.05;
+  DtCheck dt_check = DtCheck::refuse;
   double duration = 1.0;   //!< simulated time after settling [s]
   double settle = 0.0;     //!< settling time with the bar at rest [s]; 0 = start from the given state
 };
@@ -96,6 +101,14 @@ struct AnalysisSpec {
   std::array<double, 2> window{0, 0};   //!< [t1, t2] for P_B [s]; default [0, duration]
 };
 
+//! The stability guard's limits (apps/scenes/README.md, [guard]).
+struct GuardSpec {
+  double max_overlap = 0.5;     //!< trip above this fraction of the reduced radius
+  bool max_speed_auto = true;   //!< max_speed = "auto": kMaxSpeedFactor * characteristic_speed()
+  double max_speed = 0;         //!< [m/s] when !max_speed_auto; 0 = off
+  double energy_jump = 1000;    //!< trip when the bed's kinetic energy grows more than this from one row to the next; 0 = off
+};
+
 struct Scene {
   DomainSpec domain;
   std::optional<StirrerSpec> stirrer;  //!< no [stirrer] table: no bar
@@ -108,6 +121,7 @@ struct Scene {
   std::array<double, 3> gravity{0, -10, 0};  //!< [m/s^2]
   OutputSpec output;
   AnalysisSpec analysis;
+  GuardSpec guard;
 };
 
 bool operator==(const Scene& a, const Scene& b);
@@ -136,5 +150,6 @@ std::string to_toml(const Scene& s);
 const char* to_string(NormalLaw law);
 const char* to_string(Distribution d);
 const char* to_string(IntegratorScheme s);
+const char* to_string(DtCheck c);
 
 }  // namespace granmix

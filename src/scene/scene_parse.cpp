@@ -35,10 +35,11 @@ const std::vector<TableSchema>& schema() {
        {"youngs_modulus", "poisson_ratio", "shear_modulus", "damping_normal", "damping_tangential", "friction"}},
       {"contact", {"normal"}},
       {"integrator", {"scheme", "skin"}},
-      {"time", {"dt", "dt_safety", "duration", "settle"}},
+      {"time", {"dt", "dt_safety", "dt_check", "duration", "settle"}},
       {"physics", {"gravity"}},
       {"output", {"file", "snapshot_interval", "timeseries_interval", "checkpoint_interval"}},
       {"analysis", {"rv", "window"}},
+      {"guard", {"max_overlap", "max_speed", "energy_jump"}},
   };
   return s;
 }
@@ -263,6 +264,7 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
 const std::vector<const char*> kLawNames = {"hooke", "hertz"};
 const std::vector<const char*> kDistributionNames = {"uniform", "uniform_volume"};
 const std::vector<const char*> kSchemeNames = {"gear6"};
+const std::vector<const char*> kDtCheckNames = {"refuse", "warn", "off"};
 
 void read_domain(const Reader& r, Scene& s) {
   s.domain.min = r.numbers<3>("domain", "min");
@@ -384,6 +386,7 @@ void read_time_and_output(const Reader& r, Scene& s) {
   }
   t.dt_safety = r.number("time", "dt_safety", t.dt_safety);
   r.check(t.dt_safety > 0 && t.dt_safety <= 1, "time", "dt_safety", "must be in (0, 1]");
+  t.dt_check = static_cast<DtCheck>(r.choice("time", "dt_check", kDtCheckNames, 0));
   t.duration = r.number("time", "duration", t.duration);
   r.check(t.duration > 0, "time", "duration", "must be > 0");
   t.settle = r.number("time", "settle", t.settle);
@@ -400,6 +403,26 @@ void read_time_and_output(const Reader& r, Scene& s) {
     r.check(t.dt_auto || *values[i] >= t.dt, "output", intervals[i],
             "must be >= time.dt = " + format_double(t.dt) + " (one sample per step at most)");
   }
+}
+
+void read_guard(const Reader& r, GuardSpec& g) {
+  g.max_overlap = r.number("guard", "max_overlap", g.max_overlap);
+  r.check(g.max_overlap > 0 && g.max_overlap <= 1, "guard", "max_overlap", "must be in (0, 1] (a fraction of the reduced radius)");
+  if (r.has("guard", "max_speed")) {
+    const toml::node* n = r.node("guard", "max_speed");
+    if (const auto* str = n->as_string()) {
+      if (str->get() != "auto") r.fail("guard.max_speed", n, "expected a number >= 0 [m/s] (0 = off) or \"auto\"");
+      g.max_speed_auto = true;
+      g.max_speed = 0;
+    } else {
+      if (!n->is_number()) r.fail("guard.max_speed", n, "expected a number >= 0 [m/s] (0 = off) or \"auto\"");
+      g.max_speed_auto = false;
+      g.max_speed = r.number("guard", "max_speed");
+      r.check(g.max_speed >= 0, "guard", "max_speed", "must be >= 0 [m/s] (0 = off) or \"auto\"");
+    }
+  }
+  g.energy_jump = r.number("guard", "energy_jump", g.energy_jump);
+  r.check(g.energy_jump == 0 || g.energy_jump > 1, "guard", "energy_jump", "must be 0 (off) or > 1");
 }
 
 Scene read_scene(const Reader& r) {
@@ -429,6 +452,7 @@ Scene read_scene(const Reader& r) {
   s.analysis.window = r.numbers<2>("analysis", "window", {0.0, s.time.duration});
   r.check(s.analysis.window[0] >= 0, "analysis", "window", "t1 must be >= 0");
   r.check(s.analysis.window[1] > s.analysis.window[0], "analysis", "window", "must satisfy t1 < t2");
+  read_guard(r, s.guard);
   return s;
 }
 

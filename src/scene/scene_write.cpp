@@ -69,6 +69,7 @@ using scene_detail::quote;
 const char* to_string(NormalLaw law) { return law == NormalLaw::hooke ? "hooke" : "hertz"; }
 const char* to_string(Distribution d) { return d == Distribution::uniform ? "uniform" : "uniform_volume"; }
 const char* to_string(IntegratorScheme) { return "gear6"; }
+const char* to_string(DtCheck c) { return c == DtCheck::refuse ? "refuse" : c == DtCheck::warn ? "warn" : "off"; }
 
 namespace {
 
@@ -132,14 +133,18 @@ std::string to_toml(const Scene& s) {
      << "\n[integrator]\nscheme = \"" << to_string(s.integrator.scheme) << "\"\nskin = "
      << format_double(s.integrator.skin) << "\n"
      << "\n[time]\ndt = " << (s.time.dt_auto ? std::string("\"auto\"") : format_double(s.time.dt))
-     << "\ndt_safety = " << format_double(s.time.dt_safety) << "\nduration = " << format_double(s.time.duration)
+     << "\ndt_safety = " << format_double(s.time.dt_safety) << "\ndt_check = \"" << to_string(s.time.dt_check)
+     << "\"\nduration = " << format_double(s.time.duration)
      << "\nsettle = " << format_double(s.time.settle) << "\n"
      << "\n[physics]\ngravity = " << list(s.gravity) << "\n"
      << "\n[output]\nfile = " << quote(s.output.file)
      << "\nsnapshot_interval = " << format_double(s.output.snapshot_interval)
      << "\ntimeseries_interval = " << format_double(s.output.timeseries_interval)
      << "\ncheckpoint_interval = " << format_double(s.output.checkpoint_interval) << "\n"
-     << "\n[analysis]\nrv = " << format_double(s.analysis.rv) << "\nwindow = " << list(s.analysis.window) << "\n";
+     << "\n[analysis]\nrv = " << format_double(s.analysis.rv) << "\nwindow = " << list(s.analysis.window) << "\n"
+     << "\n[guard]\nmax_overlap = " << format_double(s.guard.max_overlap)
+     << "\nmax_speed = " << (s.guard.max_speed_auto ? std::string("\"auto\"") : format_double(s.guard.max_speed))
+     << "\nenergy_jump = " << format_double(s.guard.energy_jump) << "\n";
   return os.str();
 }
 
@@ -153,8 +158,10 @@ bool operator==(const Scene& a, const Scene& b) {
          a.material.density == b.material.density && surface_tie(a.material) == surface_tie(b.material) &&
          surface_tie(a.wall_material) == surface_tie(b.wall_material) && a.contact_normal == b.contact_normal &&
          a.integrator.scheme == b.integrator.scheme && a.integrator.skin == b.integrator.skin &&
-         std::tie(a.time.dt_auto, a.time.dt, a.time.dt_safety, a.time.duration, a.time.settle) ==
-             std::tie(b.time.dt_auto, b.time.dt, b.time.dt_safety, b.time.duration, b.time.settle) &&
+         std::tie(a.time.dt_auto, a.time.dt, a.time.dt_safety, a.time.dt_check, a.time.duration, a.time.settle) ==
+             std::tie(b.time.dt_auto, b.time.dt, b.time.dt_safety, b.time.dt_check, b.time.duration, b.time.settle) &&
+         std::tie(a.guard.max_overlap, a.guard.max_speed_auto, a.guard.max_speed, a.guard.energy_jump) ==
+             std::tie(b.guard.max_overlap, b.guard.max_speed_auto, b.guard.max_speed, b.guard.energy_jump) &&
          a.gravity == b.gravity && a.output.file == b.output.file &&
          a.output.snapshot_interval == b.output.snapshot_interval &&
          a.output.timeseries_interval == b.output.timeseries_interval &&
