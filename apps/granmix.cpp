@@ -3,7 +3,9 @@
 //   0    success
 //   2    bad input: command line, scene (InputError), --initial file, --restart checkpoint,
 //        the file given to analyze
-//   1    anything else: output or checkpoint file (IoError), engine (EngineError), other errors
+//   3    the stability guard tripped (EngineError): diagnostic on stderr, output flushed to its
+//        last row, the last good state saved as the checkpoint
+//   1    anything else: output or checkpoint file (IoError), other errors
 //   130  run stopped by SIGINT, 143 by SIGTERM (128 + signal): a checkpoint was written
 #include <driver/backend.hpp>
 #include <driver/run_analysis.hpp>
@@ -64,8 +66,10 @@ int main_or_throw(int argc, char** argv) {
       "to whole timeseries rows. A checkpoint <output stem>.checkpoint.h5 is written every\n"
       "output.checkpoint_interval (whole rows), at the end and on SIGINT/SIGTERM (then the run stops\n"
       "between two rows, flushes the output and exits with 130/143). Exit codes: 0 success, 2 bad\n"
-      "input (command line, scene, --initial file, --restart checkpoint), 1 other failures (output\n"
-      "or checkpoint file, engine error), 130/143 stopped by SIGINT/SIGTERM.");
+      "input (command line, scene, --initial file, --restart checkpoint, a time step refused by\n"
+      "time.dt_check), 3 the stability guard tripped ([guard]: overlap, speed, energy jump, particle\n"
+      "out of the domain, NaN; the output holds the rows before the trip and the checkpoint the last\n"
+      "good state), 1 other failures (output or checkpoint file), 130/143 stopped by SIGINT/SIGTERM.");
 
   granmix::AnalyzeOptions analyze_options;
   std::vector<double> window;
@@ -121,7 +125,7 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const granmix::EngineError& e) {
     std::cerr << "granmix: the simulation failed: " << e.what() << "\n";
-    return 1;
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "granmix: error: " << e.what() << "\n";
     return 1;

@@ -72,6 +72,17 @@ void check_bed_masses(const ParticleStore<Kokkos::HostSpace>& p, const Scene& s)
                                                " kg m^2: both must be finite and > 0");
 }
 
+//! time.dt_check applied to check_time_step's verdict: InputError (exit 2) naming time.dt (or
+//! time.dt_safety), a warning on log (stderr without one), or nothing.
+void apply_time_step_check(const Scene& s, const BedExtent& bed, double dt, std::ostream* log) {
+  if (s.time.dt_check == DtCheck::off) return;
+  const TimeStepCheck c = check_time_step(s, bed, dt);
+  if (c.verdict == TimeStepCheck::ok) return;
+  if (c.verdict == TimeStepCheck::refuse && s.time.dt_check == DtCheck::refuse)
+    throw InputError(c.key, "scene error: " + c.message);
+  (log ? *log : std::cerr) << "warning: " << c.message << "\n";
+}
+
 const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
 //! The overrides a restart accepts: the rest of the scene is the checkpoint's.
@@ -282,6 +293,7 @@ RunJob<ExecSpace>::RunJob(Scene scene, const RunOptions& options, std::ostream* 
     settled_.energy = c.settle_energy;
     settled_.threshold = c.settle_threshold;
     settled_.at_rest = c.settle_at_rest;
+    apply_time_step_check(scene_, extent_, config.dt, log_);
     sim_ = std::make_unique<Simulation<ExecSpace>>(config, c.particles, StartMode::resume);
     sim_->import_history(c.history);
     sim_->reset_clock(c.step);
@@ -309,6 +321,7 @@ RunJob<ExecSpace>::RunJob(Scene scene, const RunOptions& options, std::ostream* 
     note_rounding(log_, "output.timeseries_interval", scene_.output.timeseries_interval, schedule_.steps_per_row, config.dt);
     note_rounding(log_, "output.snapshot_interval", scene_.output.snapshot_interval, schedule_.steps_per_snapshot, config.dt);
     if (!options_.settle_only) note_rounding(log_, "time.duration", scene_.time.duration, schedule_.total_steps, config.dt);
+    apply_time_step_check(scene_, extent_, config.dt, log_);
     sim_ = std::make_unique<Simulation<ExecSpace>>(config, bed.particles);
   }
   note_rounding(log_, "output.checkpoint_interval", scene_.output.checkpoint_interval, schedule_.steps_per_checkpoint,
@@ -316,6 +329,9 @@ RunJob<ExecSpace>::RunJob(Scene scene, const RunOptions& options, std::ostream* 
 
   // The analysis columns' parameters, once: the radius range and the floor do not change.
   const auto host = sim_->host_state();
+  const double bed_mass = bed_energies(host).mass, g = gravity_norm(scene_);
+  energy_rule_.energy_jump = scene_.guard.energy_jump;
+  energy_rule_.floor = g > 0 ? bed_mass * g * extent_.rmax : 0.5 * bed_mass * 1.0 * 1.0;
   std::vector<double> radii(static_cast<std::size_t>(host.size()));
   for (int i = 0; i < host.size(); ++i) radii[static_cast<std::size_t>(i)] = host.radius(i);
   try {
@@ -342,15 +358,49 @@ void RunJob<ExecSpace>::advance(std::int64_t n) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     sim_->advance(n);
-  } catch (const EngineError&) {
-    // Keep what was produced: every row so far goes to disk before the error is reported.
-    if (out_) {
-      out_->flush();
-      if (log_) *log_ << (terminal_ ? "\n" : "") << "the output " << out_->path() << " holds the run up to the last row\n";
-    }
-    throw;
+  } catch (const EngineError& e) {
+    tripped(e);
   }
   stepping_seconds_ += seconds_since(t0);
+}
+
+template <class ExecSpace>
+void RunJob<ExecSpace>::keep_good_state(const ParticleStore<Kokkos::HostSpace>& host) {
+  // host is a fresh copy made for this row; keeping it costs nothing but its memory. The
+  // history export is one copy of the neighbor list per row.
+  good_.particles = host;
+  good_.history = sim_->export_history();
+  good_.step = sim_->step_count();
+  good_.bar_moving = sim_->bar_moving();
+}
+
+template <class ExecSpace>
+void RunJob<ExecSpace>::tripped(const EngineError& e) {
+  if (log_ && terminal_) *log_ << "\n";
+  std::ostringstream m;
+  m << e.what();
+  std::string saved;
+  if (out_) {
+    // Keep what was produced: every row so far goes to disk before the error is reported.
+    out_->flush();
+    m << "; the output " << out_->path() << " holds the run up to its last row";
+    if (!last_row_.empty()) m << " (t = " << last_row_[0] << " s)";
+    if (!settling_ && good_.step >= 0) {
+      try {
+        saved = write_checkpoint_of(good_.particles, good_.history, good_.step, good_.bar_moving);
+      } catch (const IoError& io) {
+        m << "; the last good state could not be saved: " << io.what();
+      }
+    }
+  }
+  if (!saved.empty())
+    m << "; the last good state (step " << good_.step << ", t = " << static_cast<double>(good_.step) * schedule_.dt
+      << " s) is saved in " << saved << " (granmix run --restart " << saved << " continues from it)";
+  else if (settling_)
+    m << "; tripped while settling: no checkpoint (nothing to resume)";
+  EngineError rethrown = e;
+  static_cast<std::runtime_error&>(rethrown) = std::runtime_error(m.str());
+  throw rethrown;
 }
 
 template <class ExecSpace>
@@ -364,6 +414,7 @@ void RunJob<ExecSpace>::settle() {
   const std::int64_t chunk = whole_steps(rule_.check_interval, schedule_.dt);
   Progress progress(log_, terminal_, "settling", scene_.time.settle, schedule_.settle_steps);
   int quiet_checks = 0;
+  settling_ = true;
   while (settled_.steps < schedule_.settle_steps) {
     if (stop_signal() != 0) {
       settle_interrupted_ = true;
@@ -381,6 +432,7 @@ void RunJob<ExecSpace>::settle() {
       break;
     }
   }
+  settling_ = false;
   settled_.time = sim_->time();
   std::ostringstream note;
   note << (settle_interrupted_ ? "interrupted" : settled_.at_rest ? "at rest" : "settle time over") << ", energy "
@@ -406,6 +458,8 @@ void RunJob<ExecSpace>::write_row(const ParticleStore<Kokkos::HostSpace>& host, 
   }
   out_->append_row(row);
   last_row_ = std::move(row);
+  row_energy_ = e.kinetic + e.rotational;
+  keep_good_state(host);
 }
 
 template <class ExecSpace>
@@ -417,6 +471,14 @@ void RunJob<ExecSpace>::write_snapshot(const Snapshot& snap) {
 
 template <class ExecSpace>
 std::string RunJob<ExecSpace>::write_checkpoint() {
+  return write_checkpoint_of(sim_->host_state(), sim_->export_history(), sim_->step_count(), sim_->bar_moving());
+}
+
+//! The state given is the one of the last row written (last_row_, out_'s counts): the current
+//! one, or the last good one after a trip (no row is written between the two).
+template <class ExecSpace>
+std::string RunJob<ExecSpace>::write_checkpoint_of(const ParticleStore<Kokkos::HostSpace>& particles,
+                                                   const PairHistory& history, std::int64_t step, bool bar_moving) {
   out_->flush();  // the rows and snapshots the checkpoint counts are on disk before it exists
   Checkpoint c;
   c.scene = to_toml(scene_);
@@ -424,9 +486,9 @@ std::string RunJob<ExecSpace>::write_checkpoint() {
   c.version = granmix_version();
   c.backend = backend_name<ExecSpace>();
   c.threads = ExecSpace().concurrency();
-  c.step = sim_->step_count();
+  c.step = step;
   c.dt = schedule_.dt;
-  c.bar_moving = sim_->bar_moving();
+  c.bar_moving = bar_moving;
   c.next_row = static_cast<std::int64_t>(out_->row_count());
   c.next_snapshot = static_cast<std::int64_t>(out_->snapshot_count());
   c.last_snapshot_step = last_snapshot_step_;
@@ -438,8 +500,8 @@ std::string RunJob<ExecSpace>::write_checkpoint() {
   c.settle_energy = settled_.energy;
   c.settle_threshold = settled_.threshold;
   c.settle_at_rest = settled_.at_rest;
-  c.particles = sim_->host_state();
-  c.history = sim_->export_history();
+  c.particles = particles;
+  c.history = history;
   c.row_columns = out_->columns();
   c.last_row = last_row_;
   granmix::write_checkpoint(checkpoint_path_, c);
@@ -465,6 +527,9 @@ void RunJob<ExecSpace>::start_restart() {
     snapshots_ = out_->snapshot_count();
     last_snapshot_step_ = r.last_snapshot_step;
     last_row_ = r.last_row;
+    // Columns 1 and 2 are kinetic_energy and rotational_energy (timeseries_column_names()).
+    row_energy_ = last_row_.size() > 2 ? last_row_[1] + last_row_[2] : 0;
+    keep_good_state(sim_->host_state());
     if (log_)
       *log_ << "granmix " << granmix_version() << ": " << sim_->device_state().size() << " particles on "
             << backend_name<ExecSpace>() << ", dt = " << schedule_.dt << " s; continuing " << path << " after row "
@@ -531,6 +596,7 @@ void RunJob<ExecSpace>::step() {
   if (n <= 0 || settle_interrupted_) return;
   advance(n);
   const auto host = sim_->host_state();
+  check_energy_jump(host);
   const Snapshot snap = make_snapshot(sim_->time(), host);
   write_row(host, snap);
   const std::int64_t step = sim_->step_count();
@@ -538,6 +604,24 @@ void RunJob<ExecSpace>::step() {
   // The end of the run writes its own checkpoint (finish), after a last snapshot.
   if (step % schedule_.steps_per_checkpoint == 0 && step < schedule_.total_steps) write_checkpoint();
   progress_->update(sim_->time(), step - (restart_ ? restart_->step : 0));
+}
+
+template <class ExecSpace>
+void RunJob<ExecSpace>::check_energy_jump(const ParticleStore<Kokkos::HostSpace>& host) {
+  const BedEnergies e = bed_energies(host);
+  const double now = e.kinetic + e.rotational;
+  if (!energy_rule_.tripped(row_energy_, now)) return;
+  std::ostringstream m;
+  m << "stability guard tripped at step " << sim_->step_count() << " (t = " << sim_->time() << " s, dt = " << schedule_.dt
+    << " s): the bed's kinetic energy jumped from " << row_energy_ << " J to " << now << " J within one row (limit "
+    << energy_rule_.energy_jump << " x max(previous, floor " << energy_rule_.floor << " J)); fastest particle "
+    << e.max_speed << " m/s; suggested dt <= " << 0.5 * schedule_.dt << " s";
+  EngineError err(m.str(), kErrorEnergyJump);
+  err.step = sim_->step_count();
+  err.time = sim_->time();
+  err.dt = schedule_.dt;
+  err.suggested_dt = 0.5 * schedule_.dt;
+  tripped(err);
 }
 
 template <class ExecSpace>

@@ -16,8 +16,18 @@
 //!     and at the end.
 //!  6. At the end, /summary: P_B over analysis.window from the /timeseries rows (see
 //!     write_timeseries_summary in run_analysis.hpp).
-//! Intervals are rounded to whole steps (Schedule). An EngineError leaves the output flushed
-//! up to the last row written, and is rethrown.
+//! Intervals are rounded to whole steps (Schedule).
+//!
+//! Stability guard (README.md, "Stability guard and exit codes"): the engine's device checks
+//! (overlap, speed, domain, NaN: EngineError) and, at each /timeseries row, the host's
+//! energy-jump check (EnergyJumpRule). On a trip the row at the tripped state is not written;
+//! the output is flushed up to its last row, the last good state (the engine state at that
+//! last row, with its pair history) is written as the checkpoint, so that `--restart` from it
+//! works, and the EngineError is rethrown with the checkpoint named in its message. A trip
+//! while settling writes no checkpoint (there is no row yet).
+//!
+//! Time-step check (check_time_step in scene/engine_config.hpp), when the job is built: a
+//! warning on the log (stderr without a log), or InputError per time.dt_check.
 //!
 //! /timeseries columns (timeseries_column_names()): t [s], kinetic_energy, rotational_energy
 //! [J], max_overlap_ratio [1], bar_x [m] (NaN without a stirrer), then the analysis of the
@@ -41,6 +51,7 @@
 #include <io/output_file.hpp>
 #include <scene/engine_config.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -95,6 +106,22 @@ Schedule make_schedule(const Scene& scene, double dt, bool settle, bool settle_o
 struct SettleRule {
   double energy_fraction = 1e-6;
   double check_interval = 0.01;  //!< [s]
+};
+
+//! The host-side whole-bed check, at every /timeseries row: the bed's kinetic energy
+//! (translational + rotational) E_k trips the guard (kErrorEnergyJump) when
+//!   E_k > energy_jump * max(E_k at the previous row, floor),
+//! floor = M |g| r_max (the potential energy of lifting the whole bed by one largest radius,
+//! i.e. an rms speed of sqrt(2 |g| r_max), 0.55 m/s for the paper's particles: far above any
+//! stirred-bed motion, so waking from rest never trips), or 0.5 M (1 m/s)^2 without gravity
+//! (the characteristic speed's lower bound). energy_jump = guard.energy_jump; 0 = off.
+struct EnergyJumpRule {
+  double energy_jump = 0;
+  double floor = 0;  //!< [J]
+  //! True when `now` is a jump over `before`.
+  bool tripped(double before, double now) const {
+    return energy_jump > 0 && !(now <= energy_jump * std::max(before, floor));
+  }
 };
 
 struct SettleResult {
@@ -166,6 +193,7 @@ class RunJob {
   const Scene& scene() const { return scene_; }
   const Schedule& schedule() const { return schedule_; }
   const SettleResult& settle_result() const { return settled_; }
+  const EnergyJumpRule& energy_rule() const { return energy_rule_; }
   Simulation<ExecSpace>& simulation() { return *sim_; }
   //! Snapshots written so far (the index of the next one).
   std::size_t snapshots_written() const { return snapshots_; }
@@ -176,6 +204,14 @@ class RunJob {
  private:
   void settle();
   void advance(std::int64_t n);
+  //! Saves the engine state of the row just written: what a trip checkpoints.
+  void keep_good_state(const ParticleStore<Kokkos::HostSpace>& host);
+  //! A trip: flush, checkpoint the last good state (not while settling), rethrow with it named.
+  [[noreturn]] void tripped(const EngineError& e);
+  //! The energy-jump rule on the state of the row about to be written (tripped() if it fails).
+  void check_energy_jump(const ParticleStore<Kokkos::HostSpace>& host);
+  std::string write_checkpoint_of(const ParticleStore<Kokkos::HostSpace>& particles, const PairHistory& history,
+                                  std::int64_t step, bool bar_moving);
   void write_row(const ParticleStore<Kokkos::HostSpace>& host, const Snapshot& snap);
   void write_snapshot(const Snapshot& snap);
   void start_restart();
@@ -204,6 +240,16 @@ class RunJob {
   bool settle_interrupted_ = false;
   Schedule schedule_;
   SettleRule rule_;
+  EnergyJumpRule energy_rule_;
+  double row_energy_ = 0;  //!< E_k at the last row written
+  bool settling_ = false;
+  //! The engine state at the last row written (a trip's checkpoint).
+  struct GoodState {
+    ParticleStore<Kokkos::HostSpace> particles;
+    PairHistory history;
+    std::int64_t step = -1;
+    bool bar_moving = false;
+  } good_;
   SettleResult settled_;
   std::unique_ptr<OutputFile> out_;
   std::unique_ptr<Progress> progress_;
@@ -216,7 +262,7 @@ class RunJob {
 //! print the summary on stdout and progress on stderr. SIGINT/SIGTERM stop it between rows
 //! (stop_signal.hpp): a checkpoint is written and 128 + signal returned (130, 143). Returns 0
 //! at the end of the run; throws InputError (bad input), IoError (output, checkpoint),
-//! EngineError or std::exception otherwise.
+//! EngineError (a guard trip; the CLI exits with 3) or std::exception otherwise.
 int run_job(const RunOptions& options);
 
 }  // namespace granmix

@@ -109,12 +109,15 @@ TEST(Cli, UnwritableOutputIsAFailure) {
 }
 
 TEST(Cli, EngineErrorIsAFailureAndKeepsTheRowsSoFar) {
-  // dt = 3 contact times: the contacts blow up and the engine raises an EngineError.
+  // dt = 3 contact times: the contacts blow up and the engine raises an EngineError. The
+  // start-up time-step check would refuse it; "warn" lets it run into the guard.
   const std::string dir = scratch_dir();
-  const Result r = run_granmix(small_run({"--set", "time.dt=1e-3", "--set", "time.settle=0", "--set",
-                                          "time.duration=5", "--set", "output.timeseries_interval=0.01", "-o", "x.h5"}),
+  const Result r = run_granmix(small_run({"--set", "time.dt=1e-3", "--set", "time.dt_check=warn", "--set",
+                                          "time.settle=0", "--set", "time.duration=5", "--set",
+                                          "output.timeseries_interval=0.01", "-o", "x.h5"}),
                                dir);
-  EXPECT_EQ(r.rc, 1) << r.err;
+  EXPECT_EQ(r.rc, 3) << r.err;
+  EXPECT_NE(r.err.find("warning: time.dt = 0.001 s"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("the simulation failed"), std::string::npos) << r.err;
   // The rows before the failure are on disk (they were buffered, not yet written in a block).
   const auto t = read_timeseries(dir + "/x.h5", "t");
@@ -122,6 +125,26 @@ TEST(Cli, EngineErrorIsAFailureAndKeepsTheRowsSoFar) {
   EXPECT_EQ(t[0], 0.0);
   EXPECT_EQ(t[1], 0.01);
   EXPECT_GE(count_snapshots(dir + "/x.h5"), 1u);
+}
+
+TEST(Cli, TimeStepAboveTheHardLimitIsRefused) {
+  // dt = 3.4 contact times of the paper's smallest particles: exit 2 naming time.dt, its
+  // value and the limit, before any output is made.
+  const std::string dir = scratch_dir();
+  const Result r = run_granmix(small_run({"--set", "time.dt=1e-3", "--set", "time.settle=0", "-o", "x.h5"}), dir);
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("time.dt = 0.001 s"), std::string::npos) << r.err;
+  // 0.2 x t_R = 5.28e-5 s for the smallest radius drawn (just above radius_min).
+  EXPECT_NE(r.err.find("allowed: dt <= 5.28"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("time.dt_check"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.h5"));
+}
+
+TEST(Cli, PaperTimeStepPassesSilently) {
+  const Result r = run_granmix(small_run({"--set", "time.settle=0", "--set", "time.duration=0.001", "-o",
+                                          scratch_dir() + "/x.h5"}));
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
 }
 
 TEST(Cli, InfoPrintsVersions) {
