@@ -190,5 +190,44 @@ TEST(AutoDt, CharacteristicSpeed) {
   EXPECT_EQ(characteristic_speed(default_scene({"physics.gravity=[0,0,0]", "stirrer.period=0.01"}), e), 20.0);
 }
 
+TEST(GuardConfig, LimitsReachTheEngine) {
+  const BedExtent e = paper_extent();  // height 0.8 m: characteristic speed sqrt(2 g 0.8) = 4 m/s
+  const EngineConfig c = make_engine_config(default_scene(), e);
+  EXPECT_EQ(c.guard_overlap, 0.5);
+  EXPECT_DOUBLE_EQ(c.guard_speed, kMaxSpeedFactor * 4.0);
+  const EngineConfig d = make_engine_config(default_scene({"guard.max_overlap=0.3", "guard.max_speed=7"}), e);
+  EXPECT_EQ(d.guard_overlap, 0.3);
+  EXPECT_EQ(d.guard_speed, 7.0);
+  EXPECT_EQ(make_engine_config(default_scene({"guard.max_speed=0"}), e).guard_speed, 0.0);
+}
+
+TEST(TimeStepCheck, PaperStepPassesAndTheFractionsHold) {
+  const Scene s = default_scene();
+  const BedExtent e = paper_extent();
+  // Rayleigh time of r = 5 mm, rho = 700, G = 3e6, nu = 0.2, by hand.
+  const double t_r = kPi * 0.005 * std::sqrt(700.0 / 3e6) / (0.1631 * 0.2 + 0.8766);
+  const TimeStepCheck paper = check_time_step(s, e, 1e-5);
+  EXPECT_NEAR(paper.rayleigh_time, t_r, 1e-15);
+  EXPECT_NEAR(paper.contact_time, 2.946e-4, 1e-7);
+  EXPECT_EQ(paper.limit_time, std::min(paper.contact_time, paper.rayleigh_time));
+  EXPECT_EQ(paper.verdict, TimeStepCheck::ok);
+  EXPECT_LT(1e-5 / paper.limit_time, 0.04);
+  EXPECT_EQ(check_time_step(s, e, 0.099 * t_r).verdict, TimeStepCheck::ok);
+  const TimeStepCheck warn = check_time_step(s, e, 0.15 * t_r);
+  EXPECT_EQ(warn.verdict, TimeStepCheck::warn);
+  EXPECT_EQ(warn.key, "time.dt");
+  const TimeStepCheck refuse = check_time_step(s, e, 0.21 * t_r);
+  EXPECT_EQ(refuse.verdict, TimeStepCheck::refuse);
+  EXPECT_NE(refuse.message.find("time.dt = "), std::string::npos) << refuse.message;
+  EXPECT_NE(refuse.message.find("time.dt_check"), std::string::npos) << refuse.message;
+  // dt = "auto" names dt_safety: 1 x t_c is refused.
+  const Scene a = default_scene({"time.dt=auto", "time.dt_safety=1"});
+  const TimeStepCheck full = check_time_step(a, e, resolve_dt(a, e));
+  EXPECT_EQ(full.verdict, TimeStepCheck::refuse);
+  EXPECT_EQ(full.key, "time.dt_safety");
+  EXPECT_EQ(check_time_step(default_scene({"time.dt=auto"}), e, resolve_dt(default_scene({"time.dt=auto"}), e)).verdict,
+            TimeStepCheck::ok);
+}
+
 }  // namespace
 }  // namespace granmix::test

@@ -279,12 +279,34 @@ TEST(SceneRoundTrip, EqualityNoticesEveryChange) {
                         "particles.distribution=uniform_volume", "material.shear_modulus=3.1e6",
                         "wall_material.friction=0.6", "contact.normal=hertz", "integrator.skin=0.002", "time.dt=auto",
                         "time.dt_safety=0.1", "time.settle=0", "physics.gravity=[0,-9.81,0]", "output.file=x.h5",
-                        "output.checkpoint_interval=5", "analysis.window=[0,50]", "analysis.rv=0.02"}) {
+                        "output.checkpoint_interval=5", "analysis.window=[0,50]", "analysis.rv=0.02",
+                        "time.dt_check=warn", "guard.max_overlap=0.4", "guard.max_speed=0", "guard.energy_jump=0"}) {
     EXPECT_FALSE(default_scene({o}) == base) << o;
   }
   Scene no_bar = base;
   no_bar.stirrer.reset();
   EXPECT_FALSE(no_bar == base);
+}
+
+TEST(SceneRoundTrip, GuardAndTimeStepCheck) {
+  // Defaults: max_overlap 0.5, max_speed "auto", energy_jump 1000, dt_check "refuse".
+  const Scene d = default_scene();
+  EXPECT_EQ(d.guard.max_overlap, 0.5);
+  EXPECT_TRUE(d.guard.max_speed_auto);
+  EXPECT_EQ(d.guard.energy_jump, 1000.0);
+  EXPECT_EQ(d.time.dt_check, DtCheck::refuse);
+  EXPECT_NE(to_toml(d).find("\n[guard]\nmax_overlap = 0.5\nmax_speed = \"auto\"\nenergy_jump = 1000.0\n"), std::string::npos)
+      << to_toml(d);
+  const Scene s = default_scene({"guard.max_overlap=0.25", "guard.max_speed=12.5", "guard.energy_jump=0",
+                                 "time.dt_check=off"});
+  EXPECT_EQ(s.guard.max_overlap, 0.25);
+  EXPECT_FALSE(s.guard.max_speed_auto);
+  EXPECT_EQ(s.guard.max_speed, 12.5);
+  EXPECT_EQ(s.guard.energy_jump, 0.0);
+  EXPECT_EQ(s.time.dt_check, DtCheck::off);
+  const Scene back = parse_scene(to_toml(s), {}, "round trip");
+  EXPECT_TRUE(back == s) << to_toml(s);
+  EXPECT_TRUE(default_scene({"guard.max_speed=12.5", "guard.max_speed=auto"}).guard.max_speed_auto);
 }
 
 TEST(SceneBuiltin, DefaultSceneIsPaperToml) {
