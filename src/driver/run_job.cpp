@@ -309,6 +309,7 @@ RunJob<ExecSpace>::RunJob(Scene scene, const RunOptions& options, std::ostream* 
         throw InputError("-o", "the output " + scene_.output.file + " is the --initial file; it would be overwritten");
       bed.particles = read_initial_bed(options_.initial_file, scene_);
       bed.extent = measure_bed(scene_, bed.particles);
+      check_domain_scale(scene_, bed.extent.rmax);
       if (log_ && scene_.time.settle > 0 && !options_.settle_only)
         *log_ << "note: --initial: starting from " << options_.initial_file << " as it is (time.settle ignored)\n";
     } else {

@@ -204,9 +204,38 @@ BedExtent measure_bed(const Scene& s, const HostParticles& p) {
   return e;
 }
 
+void check_domain_scale(const Scene& s, double rmax) {
+  const UpAxis up = up_axis(s.gravity);
+  const double diameter = 2 * rmax;
+  double floor_cells = 1;
+  std::ostringstream extents;
+  for (int a = 0; a < 3; ++a) {
+    const double n = (s.domain.max[a] - s.domain.min[a]) / diameter;
+    extents << (a ? ", " : "") << scene_detail::format_double(s.domain.max[a] - s.domain.min[a]);
+    if (a != up.axis) floor_cells *= std::max(1.0, n);
+    if (!(n <= kMaxDiametersPerAxis) || !(floor_cells <= kMaxFloorCells)) {
+      std::ostringstream what;
+      what << "scene error: domain.max = [" << scene_detail::format_double(s.domain.max[0]) << ", "
+           << scene_detail::format_double(s.domain.max[1]) << ", " << scene_detail::format_double(s.domain.max[2])
+           << "] (domain.min = [" << scene_detail::format_double(s.domain.min[0]) << ", "
+           << scene_detail::format_double(s.domain.min[1]) << ", " << scene_detail::format_double(s.domain.min[2])
+           << "], extents " << extents.str() << " m so far): the domain must span at most "
+           << kMaxDiametersPerAxis << " largest particle diameters (2 r_max = " << scene_detail::format_double(diameter)
+           << " m) per axis and its floor at most " << kMaxFloorCells << " diameters squared";
+      throw InputError("domain.max", what.str());
+    }
+  }
+}
+
 PreparedBed make_initial_bed(const Scene& s) {
   PreparedBed bed;
+  if (s.particles.file.empty()) check_domain_scale(s, s.particles.radius_max);
   bed.particles = s.particles.file.empty() ? generate_bed(s) : read_bed_csv(s.particles.file, s);
+  if (!s.particles.file.empty() && bed.particles.size() > 0) {
+    double rmax = 0;
+    for (int i = 0; i < bed.particles.size(); ++i) rmax = std::max(rmax, bed.particles.radius(i));
+    check_domain_scale(s, rmax);
+  }
   bed.extent = measure_bed(s, bed.particles);
   return bed;
 }

@@ -41,6 +41,16 @@ struct PreparedBed {
 //! Throws InputError when the file is bad or the particles cannot be placed.
 PreparedBed make_initial_bed(const Scene& scene);
 
+//! The domain's size in largest diameters is bounded so that the grids over it stay small and
+//! their integer cell counts cannot overflow: every extent at most kMaxDiametersPerAxis
+//! diameters 2 rmax, and the floor (the two axes across "up", what the insertion grid covers
+//! per layer) at most kMaxFloorCells cells of one diameter. Throws InputError naming
+//! domain.max (for a generated bed with radius_key = "particles.radius_max", the bound is
+//! stated in it too).
+constexpr double kMaxDiametersPerAxis = 1e6;
+constexpr double kMaxFloorCells = 1e6;
+void check_domain_scale(const Scene& scene, double rmax);
+
 //! Radius, reach and speed bounds of any bed (e.g. one restored from a checkpoint).
 BedExtent measure_bed(const Scene& scene, const HostParticles& particles);
 

@@ -80,6 +80,8 @@ HostParticles read_bed_csv(const std::string& path, const Scene& s) {
   while (std::getline(in, line)) {
     ++line_no;
     if (trim(line).empty()) continue;
+    // The same bound as particles.count, before the rows take the memory.
+    if (rows.size() >= 1'000'000) fail(line_no, "more than 1000000 particles (the limit of particles.count)");
     const auto cells = split(line);
     if (cells.size() != width)
       fail(line_no, "expected " + std::to_string(width) + " values, found " + std::to_string(cells.size()));

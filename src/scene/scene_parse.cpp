@@ -332,7 +332,9 @@ void read_particles(const Reader& r, Scene& s) {
     return;
   }
   p.count = r.integer("particles", "count");
-  r.check(p.count >= 1 && p.count <= 10'000'000, "particles", "count", "must be in [1, 10000000]");
+  // About 2.3 kB per particle at the loose insertion packing (measured: 454 MB for 200000; a
+  // settled bed's longer Verlet rows need more): 1e6 particles are 2-3 GB.
+  r.check(p.count >= 1 && p.count <= 1'000'000, "particles", "count", "must be in [1, 1000000]");
   p.radius_min = r.number("particles", "radius_min");
   p.radius_max = r.number("particles", "radius_max");
   r.check(p.radius_min > 0, "particles", "radius_min", "must be > 0");

@@ -13,8 +13,8 @@
 //              empty, text, random bytes, HDF5 files truncated at many sizes)
 // Each case runs the real binary in a scratch folder with a timeout; it must exit with 2 and
 // write a message on stderr. The "absurd" set (values the documented ranges allow, e.g.
-// domain.max = 1e308 or youngs_modulus = 1e308) must only exit normally (0, 1 or 2, a
-// message with a non-zero code) within the timeout. The counts are printed.
+// domain.max = 1e308 or youngs_modulus = 1e308) must only exit normally (0, 1, 2 or 3 for a
+// guard trip, a message with a non-zero code) within the timeout. The counts are printed.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -80,6 +80,7 @@ skin = 0.001
 [time]
 dt = 1e-5
 dt_safety = 0.05
+dt_check = "refuse"
 duration = 0.002
 settle = 0.0
 
@@ -95,6 +96,11 @@ checkpoint_interval = 0.001
 [analysis]
 rv = 0.03
 window = [0.0, 0.002]
+
+[guard]
+max_overlap = 0.5
+max_speed = 100.0
+energy_jump = 1000.0
 
 [domain]
 walls = ["x-", "x+", "y-", "z-", "z+"]
@@ -234,16 +240,18 @@ const std::map<std::string, std::vector<std::string>>& out_of_range() {
   static const std::vector<std::string> positive{"0", "-0.0", "-1", "nan", "inf", "-inf", "-1e308"};
   static const std::vector<std::string> non_negative{"-1", "-1e-300", "-1e308", "nan", "inf", "-inf"};
   static const std::map<std::string, std::vector<std::string>> m = {
-      {"domain.min", {"[nan, 0.0, 0.0]", "[0.0, inf, 0.0]", "[0.0, 0.0, -inf]", "[0.3, 0.0, 0.0]", "[0.0, 0.5, 0.0]",
+      {"domain.min", {"[-1e30, 0.0, 0.0]", "[nan, 0.0, 0.0]", "[0.0, inf, 0.0]", "[0.0, 0.0, -inf]", "[0.3, 0.0, 0.0]", "[0.0, 0.5, 0.0]",
                       "[1e308, 1e308, 1e308]", "[0.0, 0.0, 0.2]"}},
-      {"domain.max", {"[0.0, 0.4, 0.2]", "[-1.0, 0.4, 0.2]", "[nan, 0.4, 0.2]", "[inf, 0.4, 0.2]", "[-1e308, 0.4, 0.2]",
+      // Absurd sizes (1e30 m: more than 1e6 largest diameters per axis) are bounded too.
+      {"domain.max", {"[1e30, 0.4, 0.2]", "[1e30, 1e30, 1e30]", "[0.2, 1e30, 0.2]", "[1e4, 0.4, 1e4]",
+                      "[0.0, 0.4, 0.2]", "[-1.0, 0.4, 0.2]", "[nan, 0.4, 0.2]", "[inf, 0.4, 0.2]", "[-1e308, 0.4, 0.2]",
                       "[0.2, 0.4, -0.0]"}},
       {"domain.walls", {"[\"x-\", \"x-\"]", "[\"top\"]", "[\"X-\"]", "[\"x-\", 1]", "[\"\"]"}},
       {"stirrer.size", {"[0.0, 0.05]", "[-0.0, 0.05]", "[0.04, -1.0]", "[nan, 0.05]", "[0.04, 1e308]", "[0.04, inf]"}},
       {"stirrer.start", {"[-1.0, 0.0]", "[0.2, 0.0]", "[1e308, 0.0]", "[0.03, nan]", "[-1e308, 0.0]", "[0.03, 0.4]"}},
       {"stirrer.stroke", {"-1", "-1e-300", "1e308", "0.2", "nan", "inf"}},
       {"stirrer.period", positive},
-      {"particles.count", {"0", "-1", "-0", "10000001", "1000000000000", "9223372036854775807",
+      {"particles.count", {"0", "-1", "-0", "1000001", "10000000", "10000001", "1000000000000", "9223372036854775807",
                            "-9223372036854775808"}},
       {"particles.radius_min", {"0", "-0.0", "-1", "nan", "inf", "0.02", "1e308"}},
       {"particles.radius_max", {"0.004", "0.1", "1e308", "nan", "inf", "-1", "-0.0"}},
@@ -265,7 +273,12 @@ const std::map<std::string, std::vector<std::string>>& out_of_range() {
       {"contact.normal", {"\"hook\"", "\"\"", "\"linear\"", "\"Hooke\""}},
       {"integrator.scheme", {"\"verlet\"", "\"\"", "\"gear5\""}},
       {"integrator.skin", {"-1", "0.2", "1e308", "nan", "inf", "-1e-300"}},
-      {"time.dt", {"0", "-0.0", "-1", "nan", "inf", "\"fast\"", "\"AUTO\"", "1e308", "0.002"}},
+      // 1e-4 s and 6e-5 s: above the time-step check's hard limit 0.2 t_R = 5.3e-5 s.
+      {"time.dt", {"0", "-0.0", "-1", "nan", "inf", "\"fast\"", "\"AUTO\"", "1e308", "0.002", "1e-4", "6e-5"}},
+      {"time.dt_check", {"\"no\"", "\"\"", "\"Refuse\"", "\"warning\"", "1", "true"}},
+      {"guard.max_overlap", {"0", "-0.0", "-0.5", "1.0000001", "2", "nan", "inf", "1e308", "\"auto\""}},
+      {"guard.max_speed", {"-1", "-1e-300", "nan", "inf", "-inf", "\"Auto\"", "\"off\"", "\"\""}},
+      {"guard.energy_jump", {"-1", "0.5", "1", "1.0", "nan", "inf", "-inf", "1e-300"}},
       {"time.dt_safety", {"0", "-0.0", "1.5", "1e308", "nan", "inf", "-1"}},
       {"time.duration", {"0", "-0.0", "-1", "nan", "inf", "1e308", "1e12"}},
       {"time.settle", {"-1", "-1e-300", "nan", "inf", "1e308", "1e12"}},
@@ -624,7 +637,8 @@ TEST(Fuzz, BadInputAlwaysEndsWithExitCode2AndAMessage) {
                             : o.rc < 0  ? "crash (signal " + std::to_string(-o.rc) + ")"
                                         : "exit " + std::to_string(o.rc);
       ++absurd[outcome];
-      if (o.timed_out || o.rc < 0 || o.rc > 2 || (o.rc != 0 && o.err.empty()))
+      // 3: the stability guard stopped a run the values make unstable (gravity = 1e308).
+      if (o.timed_out || o.rc < 0 || o.rc > 3 || (o.rc != 0 && o.err.empty()))
         absurd_failures.push_back(it->first + " = " + v + " -> " + outcome + ": " + o.err.substr(0, 300));
       std::printf("  absurd %s = %s: %s%s%s\n", it->first.c_str(), v.c_str(), outcome.c_str(), o.rc ? ": " : "",
                   o.rc ? o.err.substr(0, o.err.find('\n')).substr(0, 160).c_str() : "");
