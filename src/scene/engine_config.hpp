@@ -28,13 +28,14 @@ double guard_speed_limit(const Scene& scene, const BedExtent& bed);
 //! check"): dt against t_lim = min(t_c, t_R) of the smallest particle, t_c the shortest contact
 //! time (shortest_contact_time) and t_R its Rayleigh time (contact_time::rayleigh, particle
 //! material). Above kDtWarnFraction t_lim a warning, above kDtRefuseFraction t_lim a refusal.
-//! Why these: for a linear spring, the Gear-6 corrector (c0 = 3/20) is stable up to
-//! omega dt ~ 0.87, i.e. dt ~ 0.28 t_c (t_c = pi / omega); below that its energy error per
-//! contact is a weak growth, 0.1 % per contact at dt = 0.16 t_c, 5 % at 0.27 t_c, which the
-//! damping offsets. 0.2 t_c keeps a margin of 1.4 to the limit (for Hertz contacts faster than
-//! the characteristic speed, t_c ~ v^(-1/5)); 0.1 t_c is where the error stops being negligible
-//! (1e-5 per contact). The paper's dt = 1e-5 s is 0.038 t_lim (t_R = 2.64e-4 s), dt = "auto"
-//! with the default dt_safety 0.05 t_c: both pass silently.
+//! Why these: for a linear spring the Gear-6 corrector (c0 = 3/20), undamped, amplifies the
+//! amplitude per contact (t_c = pi / omega) by 6e-5 at dt = 0.1 t_c, 0.6 % at 0.2 t_c, 5 % at
+//! 0.27 t_c, 21 % at 0.28 t_c and 2x at 0.32 t_c (spectral radius of the step matrix,
+//! computed): the stability limit is dt ~ 0.28 t_c. At 0.2 t_c the growth is below the loss
+//! the paper's damping gives per contact (gamma_n t_c / 2 = 1.5 %) and 1.4 below the limit
+//! (a Hertz contact faster than the characteristic speed is shorter, t_c ~ v^(-1/5)); at
+//! 0.1 t_c it is negligible. The paper's dt = 1e-5 s is 0.038 t_lim (t_R = 2.64e-4 s), dt =
+//! "auto" with the default dt_safety 0.05 t_c: both pass silently.
 constexpr double kDtWarnFraction = 0.1;
 constexpr double kDtRefuseFraction = 0.2;
 struct TimeStepCheck {
