@@ -612,11 +612,20 @@ void RunJob<ExecSpace>::check_energy_jump(const ParticleStore<Kokkos::HostSpace>
   const BedEnergies e = bed_energies(host);
   const double now = e.kinetic + e.rotational;
   if (!energy_rule_.tripped(row_energy_, now)) return;
+  GlobalId fastest = -1;
+  double fastest_v2 = -1;
+  for (int i = 0; i < host.size(); ++i) {
+    const double v2 = host.v(i, 0) * host.v(i, 0) + host.v(i, 1) * host.v(i, 1) + host.v(i, 2) * host.v(i, 2);
+    if (v2 > fastest_v2 || (v2 == fastest_v2 && host.gid(i) < fastest)) {
+      fastest_v2 = v2;
+      fastest = host.gid(i);
+    }
+  }
   std::ostringstream m;
   m << "stability guard tripped at step " << sim_->step_count() << " (t = " << sim_->time() << " s, dt = " << schedule_.dt
     << " s): the bed's kinetic energy jumped from " << row_energy_ << " J to " << now << " J within one row (limit "
-    << energy_rule_.energy_jump << " x max(previous, floor " << energy_rule_.floor << " J)); fastest particle "
-    << e.max_speed << " m/s; suggested dt <= " << 0.5 * schedule_.dt << " s";
+    << energy_rule_.energy_jump << " x max(previous, floor " << energy_rule_.floor << " J)); fastest particle id "
+    << fastest << " at " << std::sqrt(fastest_v2) << " m/s; suggested dt <= " << 0.5 * schedule_.dt << " s";
   EngineError err(m.str(), kErrorEnergyJump);
   err.step = sim_->step_count();
   err.time = sim_->time();

@@ -445,6 +445,7 @@ TEST(Hard, EnergyJumpRuleTrips) {
   const Result r = run_granmix(with({"run", "-q", "--threads", "1", "-o", "jump.h5"}, sets), dir);
   ASSERT_EQ(r.rc, 3) << r.err;
   EXPECT_NE(r.err.find("kinetic energy jumped"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fastest particle id "), std::string::npos) << r.err;
   const auto t = read_timeseries(dir + "/jump.h5", "t");
   ASSERT_EQ(t.size(), 2u) << r.err;
   EXPECT_EQ(t[1], 0.05);
