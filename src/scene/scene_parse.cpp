@@ -35,10 +35,11 @@ const std::vector<TableSchema>& schema() {
        {"youngs_modulus", "poisson_ratio", "shear_modulus", "damping_normal", "damping_tangential", "friction"}},
       {"contact", {"normal"}},
       {"integrator", {"scheme", "skin"}},
-      {"time", {"dt", "dt_safety", "duration", "settle"}},
+      {"time", {"dt", "dt_safety", "dt_check", "duration", "settle"}},
       {"physics", {"gravity"}},
       {"output", {"file", "snapshot_interval", "timeseries_interval", "checkpoint_interval"}},
       {"analysis", {"rv", "window"}},
+      {"guard", {"max_overlap", "max_speed", "energy_jump"}},
   };
   return s;
 }
@@ -263,6 +264,7 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
 const std::vector<const char*> kLawNames = {"hooke", "hertz"};
 const std::vector<const char*> kDistributionNames = {"uniform", "uniform_volume"};
 const std::vector<const char*> kSchemeNames = {"gear6"};
+const std::vector<const char*> kDtCheckNames = {"refuse", "warn", "off"};
 
 void read_domain(const Reader& r, Scene& s) {
   s.domain.min = r.numbers<3>("domain", "min");
@@ -330,7 +332,9 @@ void read_particles(const Reader& r, Scene& s) {
     return;
   }
   p.count = r.integer("particles", "count");
-  r.check(p.count >= 1 && p.count <= 10'000'000, "particles", "count", "must be in [1, 10000000]");
+  // About 2.3 kB per particle at the loose insertion packing (measured: 454 MB for 200000; a
+  // settled bed's longer Verlet rows need more): 1e6 particles are 2-3 GB.
+  r.check(p.count >= 1 && p.count <= 1'000'000, "particles", "count", "must be in [1, 1000000]");
   p.radius_min = r.number("particles", "radius_min");
   p.radius_max = r.number("particles", "radius_max");
   r.check(p.radius_min > 0, "particles", "radius_min", "must be > 0");
@@ -384,6 +388,7 @@ void read_time_and_output(const Reader& r, Scene& s) {
   }
   t.dt_safety = r.number("time", "dt_safety", t.dt_safety);
   r.check(t.dt_safety > 0 && t.dt_safety <= 1, "time", "dt_safety", "must be in (0, 1]");
+  t.dt_check = static_cast<DtCheck>(r.choice("time", "dt_check", kDtCheckNames, 0));
   t.duration = r.number("time", "duration", t.duration);
   r.check(t.duration >= 0, "time", "duration", "must be >= 0 (0: only settle the bed)");
   t.settle = r.number("time", "settle", t.settle);
@@ -400,6 +405,26 @@ void read_time_and_output(const Reader& r, Scene& s) {
     r.check(t.dt_auto || *values[i] >= t.dt, "output", intervals[i],
             "must be >= time.dt = " + format_double(t.dt) + " (one sample per step at most)");
   }
+}
+
+void read_guard(const Reader& r, GuardSpec& g) {
+  g.max_overlap = r.number("guard", "max_overlap", g.max_overlap);
+  r.check(g.max_overlap > 0 && g.max_overlap <= 1, "guard", "max_overlap", "must be in (0, 1] (a fraction of the reduced radius)");
+  if (r.has("guard", "max_speed")) {
+    const toml::node* n = r.node("guard", "max_speed");
+    if (const auto* str = n->as_string()) {
+      if (str->get() != "auto") r.fail("guard.max_speed", n, "expected a number >= 0 [m/s] (0 = off) or \"auto\"");
+      g.max_speed_auto = true;
+      g.max_speed = 0;
+    } else {
+      if (!n->is_number()) r.fail("guard.max_speed", n, "expected a number >= 0 [m/s] (0 = off) or \"auto\"");
+      g.max_speed_auto = false;
+      g.max_speed = r.number("guard", "max_speed");
+      r.check(g.max_speed >= 0, "guard", "max_speed", "must be >= 0 [m/s] (0 = off) or \"auto\"");
+    }
+  }
+  g.energy_jump = r.number("guard", "energy_jump", g.energy_jump);
+  r.check(g.energy_jump == 0 || g.energy_jump > 1, "guard", "energy_jump", "must be 0 (off) or > 1");
 }
 
 Scene read_scene(const Reader& r) {
@@ -431,6 +456,7 @@ Scene read_scene(const Reader& r) {
   // A settle-only scene (duration 0) has no stirring to analyse: its default window is empty.
   if (s.time.duration > 0 || r.has("analysis", "window"))
     r.check(s.analysis.window[1] > s.analysis.window[0], "analysis", "window", "must satisfy t1 < t2");
+  read_guard(r, s.guard);
   return s;
 }
 
