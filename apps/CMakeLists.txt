@@ -1,3 +1,7 @@
-# The command-line program: build/apps/granmix (run, info).
+# The command-line program: build/apps/granmix (run, analyze, plot, study, info).
+include(GNUInstallDirs)
 add_executable(granmix granmix.cpp)
-target_link_libraries(granmix PRIVATE granmix_driver CLI11::CLI11 granmix_warnings)
+target_link_libraries(granmix PRIVATE granmix_driver granmix_study CLI11::CLI11 granmix_warnings)
+# An installed granmix finds the plot script in <prefix>/share/granmix (see src/study/plot_script.hpp).
+install(TARGETS granmix RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS scripts/plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/granmix)

@@ -10,6 +10,8 @@
 #include <driver/run_job.hpp>
 #include <io/io_error.hpp>
 #include <scene/scene.hpp>
+#include <study/plot_script.hpp>
+#include <study/study_job.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -86,10 +88,31 @@ int main_or_throw(int argc, char** argv) {
   CLI::App* info_cmd = app.add_subcommand("info", "Versions, Kokkos backends and thread count");
   info_cmd->add_option("--threads", info_threads, "OpenMP threads to start")->check(CLI::Range(1, 4096));
 
+  std::vector<std::string> plot_files;
+  std::string plot_dir;
+  std::vector<double> plot_times;
+  CLI::App* plot = app.add_subcommand("plot", "Figures of granmix output files (apps/scripts/plot.py): pi.png, Y.png, particles_<stem>.png");
+  plot->add_option("files", plot_files, "granmix output files (.h5)")->required();
+  plot->add_option("-o,--output", plot_dir, "Folder for the PNGs (created)")->required();
+  plot->add_option("--times", plot_times, "Times of the particle views [s] (nearest snapshot)")->expected(1, 64);
+  plot->footer("Needs /usr/bin/python3 with h5py, numpy, matplotlib ($GRANMIX_PYTHON, $GRANMIX_PLOT_SCRIPT change the paths). Exit codes: 0 success, 1 no Python/script or the script failed, 2 bad command line.");
+
+  granmix::study::StudyOptions study_options;
+  CLI::App* study = app.add_subcommand("study", "A study (apps/studies/README.md): settle one bed, run every case from it, summary.csv and figures");
+  study->add_option("study_file", study_options.study_file, "Study file (TOML)")->required();
+  study->add_option("-o,--output", study_options.out_dir, "Output folder (default: study_<name>)");
+  study->add_option("--jobs", study_options.jobs, "Runs at a time (child processes)")->check(CLI::Range(1, 4096));
+  study->add_option("--threads-per-job", study_options.threads_per_job, "OpenMP threads of each run")->check(CLI::Range(1, 4096));
+  study->add_option("--set", study_options.overrides, "Override a scene key of the settle and every run, e.g. --set time.duration=10")
+      ->type_name("KEY=VALUE")->allow_extra_args(false)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  study->add_option("--emit-slurm", study_options.emit_slurm, "Write a Slurm job-array script instead of running")->type_name("FILE");
+  study->add_flag("--no-figures", study_options.no_figures, "Skip the plot script")->disable_flag_override();
+  study->footer("Exit codes: 0 every run finished and the figures were drawn, 1 a run or the figures failed, 2 bad study file or option, 130/143 stopped (run again to resume).");
+
   // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !run->check_name(argv[1]) && !info_cmd->check_name(argv[1]) &&
-      !analyze->check_name(argv[1])) {
-    std::cerr << "granmix: unknown command '" << argv[1] << "' (commands: run, analyze, info; see granmix --help)\n";
+      !analyze->check_name(argv[1]) && !plot->check_name(argv[1]) && !study->check_name(argv[1])) {
+    std::cerr << "granmix: unknown command '" << argv[1] << "' (commands: run, analyze, plot, study, info; see granmix --help)\n";
     return 2;
   }
   try {
@@ -100,6 +123,8 @@ int main_or_throw(int argc, char** argv) {
     return 2;
   }
   if (*info_cmd) return info(info_threads);
+  if (*plot) return granmix::study::plot_files(plot_files, plot_dir, plot_times);
+  if (*study) return granmix::study::run_study(study_options, std::cout);
   if (*analyze) {
     if (*window_opt) analyze_options.window = std::array<double, 2>{window[0], window[1]};
     if (*rv_opt) analyze_options.rv = rv;

@@ -10,7 +10,7 @@ if(GRANMIX_NATIVE)
   target_compile_options(granmix_core PUBLIC -march=native)
 endif()
 
-foreach(part scene io driver analysis)
+foreach(part scene io driver analysis study)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

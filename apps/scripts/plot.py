@@ -8,6 +8,16 @@
                         coloured by radius, with the bar and H_PB (Fig. 2)
 
     plot.py RUN.h5 [RUN.h5 ...] -o DIR [--times 0 10 400]
+    plot.py --manifest DIR/figures.toml -o DIR/figures     (what `granmix study` calls)
+
+A manifest (written by `granmix study`) maps run names to files ([runs]) and lists the
+figures ([[figure]]: name, kind, runs, and per kind: Y columns; fit x; particles times; table
+row_key, column_key). Kinds:
+  pi         Pi(t) of the runs                                   -> NAME.png
+  Y          <Y>(t) of the runs, the chosen columns              -> NAME.png
+  fit        P_B against a scene key, least-squares line and R^2 -> NAME.png, NAME_fit.csv
+  particles  particle views of one run at the given times        -> NAME.png
+  table      P_B [cm/s], rows and columns by two scene keys      -> NAME.csv, NAME.md
 
 Pi and <Y> come from /timeseries when the run recorded them there (finer), else from
 /analysis (written by granmix's analysis::write_analysis). Several files share the line
@@ -93,10 +103,19 @@ def labels(runs):
     def short(key):
         return key.split(".")[-1]
 
-    return [", ".join(f"{short(k)} = {f.get(k)}" for k in differ[:3]) for f in flat]
+    def label(f):
+        # wall_material.* follows material.* unless set: the same "friction = 0.2" once only
+        parts = []
+        for k in differ:
+            part = f"{short(k)} = {f.get(k)}"
+            if part not in parts:
+                parts.append(part)
+        return ", ".join(parts[:3])
+
+    return [label(f) for f in flat]
 
 
-def plot_pi(runs, names, out):
+def plot_pi(runs, names, out, title="Mixing parameter"):
     fig, ax = plt.subplots(figsize=(7, 4))
     for run, name in zip(runs, names):
         s = run.series["Pi"]
@@ -107,7 +126,7 @@ def plot_pi(runs, names, out):
         ax.plot(s[0], 100 * s[1], label=label)
     ax.set_xlabel("t [s]")
     ax.set_ylabel(r"$\Pi$ [cm/s]")
-    ax.set_title("Mixing parameter")
+    ax.set_title(title)
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()
@@ -115,9 +134,10 @@ def plot_pi(runs, names, out):
     plt.close(fig)
 
 
-def plot_y(runs, names, out):
+def plot_y(runs, names, out, columns=("small", "large", "all"), title="Normalised mean height by particle size"):
     fig, ax = plt.subplots(figsize=(8.5, 4))
     styles = {"Y_small": ("-", "small"), "Y_large": ("--", "large"), "Y_all": (":", "all")}
+    styles = {k: v for k, v in styles.items() if v[1] in columns}
     for k, (run, name) in enumerate(zip(runs, names)):
         colour = f"C{k}"
         for column, (style, _) in styles.items():
@@ -129,7 +149,7 @@ def plot_y(runs, names, out):
         ax.plot([], [], style, color="0.4", label=what)
     ax.set_xlabel("t [s]")
     ax.set_ylabel(r"$\langle Y \rangle = \langle y \rangle / H_{PB}$")
-    ax.set_title("Normalised mean height by particle size")
+    ax.set_title(title)
     ax.grid(alpha=0.3)
     ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize="small")
     fig.tight_layout()
@@ -148,7 +168,7 @@ def bar_at(run, t):
     return (x, bar["start"][1]), bar["size"]
 
 
-def plot_particles(run, times, out):
+def plot_particles(run, times, out, suptitle=None):
     domain = run.scene["domain"]
     lo, hi = domain["min"], domain["max"]
     radii = run.scene["particles"]
@@ -189,20 +209,139 @@ def plot_particles(run, times, out):
         ax.set_xlabel("x [m]")
     axes[0][0].set_ylabel("y [m]")
     fig.colorbar(circles, ax=axes[0].tolist(), label="radius [mm]", shrink=0.8)
-    fig.suptitle(run.path.stem)
+    fig.suptitle(suptitle or run.path.stem)
     fig.savefig(out, dpi=120)
     plt.close(fig)
 
 
+def scene_value(run, key):
+    """A scene key's value in a run's stored scene (None when absent)."""
+    return flatten(run.scene).get(key)
+
+
+def plot_fit(runs, key, out, title=None):
+    """P_B against a scene key with the least-squares straight line and its R^2 (Fig. 6)."""
+    points = sorted((float(scene_value(r, key)), 100 * r.p_b) for r in runs if r.p_b is not None)
+    if len(points) < 2:
+        print(f"plot.py: {out.name}: fewer than two runs with P_B, no fit", file=sys.stderr)
+        return None
+    x, y = np.array(points).T
+    slope, intercept = np.polyfit(x, y, 1)
+    residual = y - (slope * x + intercept)
+    total = y - y.mean()
+    r2 = 1 - residual @ residual / (total @ total) if total @ total > 0 else float("nan")
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(x, y, "o", label="runs")
+    xs = np.linspace(x.min(), x.max(), 50)
+    ax.plot(xs, slope * xs + intercept, "-", label=f"least squares: {slope:.3g} x + {intercept:.3g}, $R^2$ = {r2:.3f}")
+    ax.set_xlabel(key)
+    ax.set_ylabel(r"$P_B$ [cm/s]")
+    ax.set_title(title or f"P_B against {key}")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    fit = out.with_name(out.stem + "_fit.csv")
+    fit.write_text("key,slope_cm_s_per_unit,intercept_cm_s,r2,runs\n"
+                   f"{key},{slope:.8g},{intercept:.8g},{r2:.8g},{len(x)}\n")
+    return fit
+
+
+def write_table(runs, row_key, column_key, out_stem, title=None):
+    """P_B [cm/s] with one row per value of row_key and one column per value of column_key
+    (Table 2); with two columns, also their relative difference."""
+    cells = {}
+    for r in runs:
+        if r.p_b is not None:
+            cells[(scene_value(r, row_key), scene_value(r, column_key))] = 100 * r.p_b
+    rows = sorted({k[0] for k in cells}, key=lambda v: (str(type(v)), v))
+    cols = sorted({k[1] for k in cells}, key=lambda v: (str(type(v)), v))
+    header = [row_key] + [f"P_B [cm/s], {column_key} = {c}" for c in cols]
+    if len(cols) == 2:
+        header.append(f"({cols[1]} - {cols[0]}) / {cols[0]} [%]")
+    lines = []
+    for rv in rows:
+        vals = [cells.get((rv, c)) for c in cols]
+        line = [str(rv)] + ["" if v is None else f"{v:.4g}" for v in vals]
+        if len(cols) == 2:
+            line.append(f"{100 * (vals[1] - vals[0]) / vals[0]:+.2f}" if None not in vals and vals[0] else "")
+        lines.append(line)
+    csv = out_stem.with_suffix(".csv")
+    csv.write_text("\n".join(",".join(f'"{c}"' if "," in c else c for c in row) for row in [header] + lines) + "\n")
+    md = out_stem.with_suffix(".md")
+    text = (f"**{title}**\n\n" if title else "") + "| " + " | ".join(header) + " |\n|" + "---|" * len(header) + "\n"
+    text += "".join("| " + " | ".join(row) + " |\n" for row in lines)
+    md.write_text(text)
+    return csv, md
+
+
+def from_manifest(path, out):
+    """The figures a `granmix study` manifest asks for; returns the files written."""
+    with open(path, "rb") as f:
+        manifest = tomllib.load(f)
+    files = manifest.get("runs", {})
+    loaded = {}
+
+    def run(name):
+        if name not in files:
+            print(f"plot.py: run {name} did not finish, left out", file=sys.stderr)
+            return None
+        if files[name] not in loaded:
+            loaded[files[name]] = Run(files[name])
+        return loaded[files[name]]
+
+    figures = manifest.get("figure", [])
+    if not figures:  # no figures asked for: every run's Pi and <Y>
+        figures = [{"name": "pi", "kind": "pi", "runs": list(files)}, {"name": "Y", "kind": "Y", "runs": list(files)}]
+    written = []
+    for fig in figures:
+        runs = [r for r in (run(n) for n in fig["runs"]) if r is not None]
+        if not runs:
+            print(f"plot.py: {fig['name']}: none of its runs finished, not drawn", file=sys.stderr)
+            continue
+        target = out / f"{fig['name']}.png"
+        title = fig.get("title")
+        kind = fig["kind"]
+        if kind == "pi":
+            plot_pi(runs, labels(runs), target, title or "Mixing parameter")
+        elif kind == "Y":
+            plot_y(runs, labels(runs), target, fig.get("columns") or ("small", "large", "all"),
+                   title or "Normalised mean height by particle size")
+        elif kind == "fit":
+            fit = plot_fit(runs, fig["x"], target, title)
+            if fit is None:
+                continue
+            written.append(fit)
+        elif kind == "particles":
+            times = fig.get("times") or [t for t, _ in runs[0].snapshots][:: max(1, len(runs[0].snapshots) // 3)]
+            plot_particles(runs[0], times, target, title)
+        elif kind == "table":
+            written.extend(write_table(runs, fig["row_key"], fig["column_key"], out / fig["name"], title))
+            continue
+        else:
+            print(f"plot.py: {fig['name']}: unknown kind {kind}", file=sys.stderr)
+            continue
+        written.append(target)
+    return written
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("files", nargs="+", help="granmix output files (.h5)")
+    parser.add_argument("files", nargs="*", help="granmix output files (.h5)")
+    parser.add_argument("--manifest", help="figures.toml of `granmix study` (instead of files)")
     parser.add_argument("-o", "--out", required=True, help="folder for the PNGs (created)")
     parser.add_argument("--times", type=float, nargs="*",
                         help="times of the particle views [s] (nearest snapshot; default first, middle, last)")
     args = parser.parse_args(argv)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    if args.manifest:
+        written = from_manifest(args.manifest, out)
+        print("wrote " + ", ".join(str(w) for w in written))
+        return
+    if not args.files:
+        parser.error("give granmix output files, or --manifest")
 
     runs = [Run(p) for p in args.files]
     names = labels(runs)

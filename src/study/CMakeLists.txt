@@ -1,0 +1,16 @@
+# granmix_study: `granmix study` (a study file -> one settled bed -> every run as a child
+# process of the granmix binary -> summary.csv -> figures) and `granmix plot` (runs the plot
+# script). Host code only. Headers are included as "study/...".
+add_library(granmix_study STATIC
+  study_file.cpp
+  process_pool.cpp
+  plot_script.cpp
+  study_job.cpp
+)
+target_include_directories(granmix_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(granmix_study PUBLIC granmix_driver PRIVATE granmix_warnings)
+# Where the plot script is: the source tree (a build used in place) and the install prefix.
+include(GNUInstallDirs)
+target_compile_definitions(granmix_study PRIVATE
+  GRANMIX_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/apps/scripts"
+  GRANMIX_INSTALL_SCRIPTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/granmix")
