@@ -29,7 +29,7 @@ function(granmix_add_backend_tests exe)
 endfunction()
 granmix_add_backend_tests(granmix_kernel_tests)
 
-foreach(part scene io app analysis fuzz)
+foreach(part scene io app analysis fuzz study)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

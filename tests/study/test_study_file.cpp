@@ -1,0 +1,125 @@
+// The study file: sweep expansion, duplicate removal, and bad files (exit code 2 naming the key).
+#include "app_test_support.hpp"
+#include "study_test_support.hpp"
+
+#include <scene/scene.hpp>
+#include <study/study_file.hpp>
+#include <study/study_job.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace granmix {
+namespace {
+
+using apptest::run_granmix;
+using apptest::scratch_dir;
+using apptest::write_text;
+
+std::vector<std::string> names(const study::StudySpec& s) {
+  std::vector<std::string> out;
+  for (const auto& r : s.runs) out.push_back(r.name);
+  return out;
+}
+
+TEST(StudyFile, SweepsExpandToOneRunPerValueAndPerCombination) {
+  const auto s = study::parse_study(R"(
+[[run]]
+name = "base"
+[[sweep]]
+name = "mu"
+set = { "material.density" = 900 }
+vary = { "material.friction" = [0.2, 0.35] }
+[[sweep]]
+name = "law"
+vary = { contact = { normal = ["hooke", "hertz"] }, "material.friction" = [0.5, 0.8] }
+)",
+                                    "inline.toml", ".");
+  EXPECT_EQ(names(s), (std::vector<std::string>{"base", "mu_0.2", "mu_0.35", "law_hooke_0.5", "law_hooke_0.8",
+                                                "law_hertz_0.5", "law_hertz_0.8"}));
+  // The sweep's fixed keys come first, then the swept one.
+  ASSERT_EQ(s.runs[2].overrides.size(), 2u);
+  EXPECT_EQ(s.runs[2].overrides[0].text(), "material.density=900");
+  EXPECT_EQ(s.runs[2].overrides[1].text(), "material.friction=0.35");
+  // Nested tables and dotted keys name the same scene key; strings stay TOML strings.
+  EXPECT_EQ(s.runs[5].overrides[0].text(), "contact.normal=\"hertz\"");
+  EXPECT_EQ(s.runs[5].overrides[1].text(), "material.friction=0.5");
+  EXPECT_TRUE(s.scene_file.empty());  // the built-in paper scene
+}
+
+TEST(StudyFile, IdenticalScenesRunOnceUnderTheFirstName) {
+  const std::string dir = scratch_dir();
+  write_text(dir + "/tiny.toml", studytest::kTinyStudy);
+  study::StudyOptions o;
+  o.study_file = dir + "/tiny.toml";
+  o.out_dir = dir + "/out";
+  const study::StudyPlan plan = study::plan_study(o);
+  ASSERT_EQ(plan.runs.size(), 4u);  // 5 named: law_hooke_0.5 is mu_0.5
+  EXPECT_EQ(plan.runs[1].name, "mu_0.5");
+  EXPECT_EQ(plan.runs[1].aliases, (std::vector<std::string>{"law_hooke_0.5"}));
+  EXPECT_EQ(plan.runs[3].name, "law_hertz_0.5");
+  // A value equal to the base scene's is the base run too: density 700 is paper.toml's.
+  write_text(dir + "/base.toml", R"(
+[[run]]
+name = "base"
+[[sweep]]
+name = "rho"
+vary = { "material.density" = [500, 700.0] }
+[[sweep]]
+name = "mu"
+vary = { "material.friction" = [0.5] }
+)");
+  o.study_file = dir + "/base.toml";
+  const study::StudyPlan base = study::plan_study(o);
+  ASSERT_EQ(base.runs.size(), 2u);
+  EXPECT_EQ(base.runs[0].name, "base");
+  EXPECT_EQ(base.runs[0].aliases, (std::vector<std::string>{"rho_700.0", "mu_0.5"}));
+  EXPECT_EQ(base.runs[1].name, "rho_500");
+  EXPECT_NE(base.runs[0].fingerprint, base.runs[1].fingerprint);
+  EXPECT_EQ(base.parameter_keys, (std::vector<std::string>{"material.density", "material.friction"}));
+}
+
+struct BadStudy {
+  const char* what;
+  const char* text;
+  const char* key;  // the message must name it
+};
+
+TEST(StudyFile, BadStudyFilesExitWith2NamingTheKey) {
+  const std::string dir = scratch_dir();
+  const std::vector<BadStudy> cases{
+      {"unknown key in a run", "[[run]]\nname = \"a\"\nsett = { \"material.friction\" = 0.2 }\n", "run[0].sett"},
+      {"unknown table", "[runs]\nname = \"a\"\n", "runs"},
+      {"run without a name", "[[run]]\nset = { \"material.friction\" = 0.2 }\n", "run[0].name"},
+      {"bad scene value", "[[run]]\nname = \"a\"\nset = { \"material.friction\" = -1.0 }\n", "material.friction"},
+      {"not a scene key", "[[run]]\nname = \"a\"\nset = { friction = 0.2 }\n", "run[0].set.friction"},
+      {"unknown scene key", "[[run]]\nname = \"a\"\nset = { \"material.frction\" = 0.2 }\n", "material.frction"},
+      {"empty sweep", "[[sweep]]\nname = \"mu\"\nvary = { \"material.friction\" = [] }\n", "sweep[0].vary.material.friction"},
+      {"repeated name", "[[run]]\nname = \"mu_0.2\"\n[[sweep]]\nname = \"mu\"\nvary = { \"material.friction\" = [0.2] }\n",
+       "mu_0.2"},
+      {"figure of an unknown run", "[[run]]\nname = \"a\"\n[[figure]]\nname = \"f\"\nkind = \"pi\"\nruns = [\"b\"]\n",
+       "figure[0].runs"},
+      {"figure kind", "[[run]]\nname = \"a\"\n[[figure]]\nname = \"f\"\nkind = \"pie\"\nruns = [\"a\"]\n", "figure[0].kind"},
+      {"no settle", "[settle]\nset = { \"time.settle\" = 0.0 }\n[[run]]\nname = \"a\"\n", "time.settle"},
+      {"no runs", "[study]\nname = \"x\"\n", "run"},
+      {"TOML syntax", "[[run]\nname = \"a\"\n", "bad.toml:1"},
+  };
+  for (const BadStudy& c : cases) {
+    SCOPED_TRACE(c.what);
+    write_text(dir + "/bad.toml", c.text);
+    const auto r = run_granmix({"study", dir + "/bad.toml", "-o", dir + "/out"});
+    EXPECT_EQ(r.rc, 2) << r.err;
+    EXPECT_NE(r.err.find(c.key), std::string::npos) << r.err;
+  }
+  const auto missing = run_granmix({"study", dir + "/none.toml"});
+  EXPECT_EQ(missing.rc, 2);
+  EXPECT_NE(missing.err.find("none.toml"), std::string::npos) << missing.err;
+  // Nothing was run for a bad file.
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/bed.h5"));
+}
+
+}  // namespace
+}  // namespace granmix
