@@ -62,8 +62,11 @@ std::map<std::string, std::map<std::string, std::string>> read_csv(const std::st
   return rows;
 }
 
-std::vector<std::string> study_args(const std::string& dir) {
-  return {"study", dir + "/tiny.toml", "--jobs", "2", "--threads-per-job", "1", "-o", dir + "/out"};
+//! The tiny study in dir/out; figures only where a test looks at them (Python costs seconds).
+std::vector<std::string> study_args(const std::string& dir, bool figures = false) {
+  std::vector<std::string> args{"study", dir + "/tiny.toml", "--jobs", "2", "--threads-per-job", "1", "-o", dir + "/out"};
+  if (!figures) args.push_back("--no-figures");
+  return args;
 }
 
 //! Whether out has a line "... <what> <run>" with the run name as a whole word.
@@ -80,7 +83,7 @@ bool line_with(const std::string& out, const std::string& what, const std::strin
 TEST(StudyRun, TinyStudyEndToEndWritesTheCsvAndTheFigures) {
   const std::string dir = scratch_dir();
   write_text(dir + "/tiny.toml", studytest::kTinyStudy);
-  const auto r = run_granmix(study_args(dir));
+  const auto r = run_granmix(study_args(dir, true));
   ASSERT_EQ(r.rc, 0) << r.out << r.err;
   // A progress line per run start and finish; the duplicate ran once.
   for (const char* run : {"mu_0.2", "mu_0.5", "mu_1.0", "law_hertz_0.5"}) {
@@ -171,7 +174,7 @@ TEST(StudyRun, FailedRunIsReportedTheOthersFinishAndItIsTriedAgain) {
 name = "broken"
 set = { "domain.min" = [0.0, 0.02, 0.0], "stirrer.start" = [0.03, 0.02] }
 )");
-  const auto r = run_granmix(study_args(dir));
+  const auto r = run_granmix(study_args(dir, true));
   EXPECT_EQ(r.rc, 1) << r.out << r.err;
   EXPECT_TRUE(line_with(r.out, "FAILED", "broken")) << r.out;
   EXPECT_TRUE(line_with(r.out, "done", "mu_0.5")) << r.out;
