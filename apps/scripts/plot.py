@@ -173,7 +173,11 @@ def plot_particles(run, times, out, suptitle=None):
     lo, hi = domain["min"], domain["max"]
     radii = run.scene["particles"]
     rmin, rmax = radii.get("radius_min", 0), radii.get("radius_max", 0)
-    shown = [run.snapshot(t) for t in times]
+    shown = []
+    for t in times:  # each snapshot once: times past the run's end all map to its last one
+        snap = run.snapshot(t)
+        if all(snap[0] != s[0] for s in shown):
+            shown.append(snap)
     if not rmax > 0:  # a bed from a CSV file: take the range from the data
         rmin = min(r.min() for _, _, r in shown)
         rmax = max(r.max() for _, _, r in shown)
