@@ -186,6 +186,7 @@ def plot_particles(run, times, out, suptitle=None):
     # Only the bed's part of the box: up to the highest particle top, with a margin.
     top = max(float((x[:, 1] + r).max()) for _, x, r in shown)
     y_hi = min(hi[1], top + 0.1 * width)
+    y_hi = max(y_hi, top + 0.02 * width)  # an open top: particles above the box stay in view
     panel = 3.0  # inches per panel width; the height follows the bed's aspect ratio
     fig, axes = plt.subplots(1, len(shown), figsize=(panel * len(shown) + 1.2, panel * (y_hi - lo[1]) / width + 1.2),
                              squeeze=False, sharey=True, layout="constrained")
