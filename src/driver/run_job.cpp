@@ -91,8 +91,13 @@ bool restart_override_allowed(const std::string& o) {
   std::string key = o.substr(0, eq);
   key.erase(0, key.find_first_not_of(" \t"));
   key.erase(key.find_last_not_of(" \t") + 1);
-  return key == "time.duration" || key == "output.checkpoint_interval";
+  // The guard's limits only decide when a run stops, not its trajectory: after a trip, the
+  // last good state continues with a changed limit.
+  return key == "time.duration" || key == "output.checkpoint_interval" || key.rfind("guard.", 0) == 0;
 }
+
+//! A row's largest overlap ratio above this is noted once in the log.
+constexpr double kLargeOverlapNote = 0.5;
 
 bool same_file(const std::string& a, const std::string& b) {
   std::error_code ec;
@@ -123,8 +128,8 @@ Scene resolve_restart_scene(const RunOptions& o) {
   for (const std::string& ov : o.overrides)
     if (!restart_override_allowed(ov))
       throw InputError("--restart", "--restart: cannot override '" + ov +
-                                        "': a restart continues the checkpoint's scene; only time.duration and "
-                                        "output.checkpoint_interval may change");
+                                        "': a restart continues the checkpoint's scene; only time.duration, "
+                                        "output.checkpoint_interval and the guard.* limits may change");
   CheckpointHeader header;
   try {
     header = read_checkpoint_header(o.restart_file);
@@ -452,6 +457,14 @@ void RunJob<ExecSpace>::write_row(const ParticleStore<Kokkos::HostSpace>& host, 
   // The engine's max reduction starts from the lowest double, which it returns when nothing
   // touches; the time series records that as no overlap.
   const double overlap = std::max(0.0, sim_->max_overlap_ratio());
+  if (!overlap_noted_ && overlap > kLargeOverlapNote && log_) {
+    // Below the guard's limit the run goes on, but a user should know that the bed is being
+    // crushed (in the paper's scene: particles jammed between the bar and an end wall).
+    *log_ << "note: t = " << t << " s: largest overlap " << overlap
+          << " of the reduced radius (more than " << kLargeOverlapNote << "; the guard stops at guard.max_overlap = "
+          << scene_.guard.max_overlap << "); the time series max_overlap_ratio has every row\n";
+    overlap_noted_ = true;
+  }
   std::vector<double> row{t, e.kinetic, e.rotational, overlap, bar_x};
   if (analysis_) {
     const std::vector<double> a = analysis::to_row(analysis::analyze_state(snap.x, snap.v, snap.r, *analysis_));

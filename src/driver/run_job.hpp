@@ -242,6 +242,7 @@ class RunJob {
   SettleRule rule_;
   EnergyJumpRule energy_rule_;
   double row_energy_ = 0;  //!< E_k at the last row written
+  bool overlap_noted_ = false;  //!< the note on a large overlap was printed (once per run)
   bool settling_ = false;
   //! The engine state at the last row written (a trip's checkpoint).
   struct GoodState {

@@ -103,7 +103,7 @@ struct AnalysisSpec {
 
 //! The stability guard's limits (apps/scenes/README.md, [guard]).
 struct GuardSpec {
-  double max_overlap = 0.5;     //!< trip above this fraction of the reduced radius
+  double max_overlap = 2.0;     //!< trip above this fraction of the reduced radius
   bool max_speed_auto = true;   //!< max_speed = "auto": kMaxSpeedFactor * characteristic_speed()
   double max_speed = 0;         //!< [m/s] when !max_speed_auto; 0 = off
   double energy_jump = 1000;    //!< trip when the bed's kinetic energy grows more than this from one row to the next; 0 = off

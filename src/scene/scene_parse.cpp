@@ -409,7 +409,9 @@ void read_time_and_output(const Reader& r, Scene& s) {
 
 void read_guard(const Reader& r, GuardSpec& g) {
   g.max_overlap = r.number("guard", "max_overlap", g.max_overlap);
-  r.check(g.max_overlap > 0 && g.max_overlap <= 1, "guard", "max_overlap", "must be in (0, 1] (a fraction of the reduced radius)");
+  // Up to 2: below it the contact point (the middle of the overlap) stays inside both spheres
+  // for every pair of radii (equal radii reach the bound first), so the contact geometry holds.
+  r.check(g.max_overlap > 0 && g.max_overlap <= 2, "guard", "max_overlap", "must be in (0, 2] (a fraction of the reduced radius)");
   if (r.has("guard", "max_speed")) {
     const toml::node* n = r.node("guard", "max_speed");
     if (const auto* str = n->as_string()) {

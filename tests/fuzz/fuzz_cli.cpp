@@ -98,7 +98,7 @@ rv = 0.03
 window = [0.0, 0.002]
 
 [guard]
-max_overlap = 0.5
+max_overlap = 2.0
 max_speed = 100.0
 energy_jump = 1000.0
 
@@ -276,7 +276,7 @@ const std::map<std::string, std::vector<std::string>>& out_of_range() {
       // 1e-4 s and 6e-5 s: above the time-step check's hard limit 0.2 t_R = 5.3e-5 s.
       {"time.dt", {"0", "-0.0", "-1", "nan", "inf", "\"fast\"", "\"AUTO\"", "1e308", "0.002", "1e-4", "6e-5"}},
       {"time.dt_check", {"\"no\"", "\"\"", "\"Refuse\"", "\"warning\"", "1", "true"}},
-      {"guard.max_overlap", {"0", "-0.0", "-0.5", "1.0000001", "2", "nan", "inf", "1e308", "\"auto\""}},
+      {"guard.max_overlap", {"0", "-0.0", "-0.5", "2.0000001", "3", "nan", "inf", "1e308", "\"auto\""}},
       {"guard.max_speed", {"-1", "-1e-300", "nan", "inf", "-inf", "\"Auto\"", "\"off\"", "\"\""}},
       {"guard.energy_jump", {"-1", "0.5", "1", "1.0", "nan", "inf", "-inf", "1e-300"}},
       {"time.dt_safety", {"0", "-0.0", "1.5", "1e308", "nan", "inf", "-1"}},

@@ -165,7 +165,7 @@ TEST(Hard, StiffMaterialAutoDt) {
 
 // A 10 m/s head-on impact of two r = 0.01 m spheres (5 m/s each, no gravity), dt = "auto"
 // (dt_safety 0.05). Checks: no guard trip (the peak overlap, 0.36 of the reduced radius, is
-// below guard.max_overlap = 0.5 and 10 m/s below 10 x the characteristic speed), the
+// below guard.max_overlap = 2 and 10 m/s below 10 x the characteristic speed), the
 // coefficient of restitution is the analytic Hooke value e = exp(-gamma_n t_c / 2) within
 // 0.2 %, and the peak overlap matches the analytic damped oscillator within 3 % (rows every
 // step; the sampled peak is within 0.3 % of the true one at 20 steps per contact).

@@ -289,13 +289,13 @@ TEST(SceneRoundTrip, EqualityNoticesEveryChange) {
 }
 
 TEST(SceneRoundTrip, GuardAndTimeStepCheck) {
-  // Defaults: max_overlap 0.5, max_speed "auto", energy_jump 1000, dt_check "refuse".
+  // Defaults: max_overlap 2, max_speed "auto", energy_jump 1000, dt_check "refuse".
   const Scene d = default_scene();
-  EXPECT_EQ(d.guard.max_overlap, 0.5);
+  EXPECT_EQ(d.guard.max_overlap, 2.0);
   EXPECT_TRUE(d.guard.max_speed_auto);
   EXPECT_EQ(d.guard.energy_jump, 1000.0);
   EXPECT_EQ(d.time.dt_check, DtCheck::refuse);
-  EXPECT_NE(to_toml(d).find("\n[guard]\nmax_overlap = 0.5\nmax_speed = \"auto\"\nenergy_jump = 1000.0\n"), std::string::npos)
+  EXPECT_NE(to_toml(d).find("\n[guard]\nmax_overlap = 2.0\nmax_speed = \"auto\"\nenergy_jump = 1000.0\n"), std::string::npos)
       << to_toml(d);
   const Scene s = default_scene({"guard.max_overlap=0.25", "guard.max_speed=12.5", "guard.energy_jump=0",
                                  "time.dt_check=off"});
