@@ -348,5 +348,26 @@ TEST(Restart, BadRestartIsBadInput) {
   EXPECT_EQ(r.rc, 0) << r.err;
 }
 
+// After a guard trip the last good state continues with a changed limit: the guard's keys are
+// the overrides a restart accepts besides time.duration and output.checkpoint_interval (they
+// decide when a run stops, not its trajectory).
+TEST(Restart, AfterAGuardTripTheGuardLimitsMayChange) {
+  const std::string dir = scratch_dir();
+  Result r = run_granmix(small_run("0.08", {"--set", "guard.max_overlap=0.01", "-o", "run.h5"}), dir);
+  ASSERT_EQ(r.rc, 3) << r.err;
+  ASSERT_NE(r.err.find("overlap"), std::string::npos) << r.err;
+  const double t_trip = read_timeseries(dir + "/run.h5", "t").back();
+  ASSERT_LT(t_trip, 0.08);
+  r = run_granmix({"run", "--threads", "1", "-q", "--restart", "run.checkpoint.h5", "--set", "guard.max_overlap=2"}, dir);
+  EXPECT_EQ(r.rc, 0) << r.err;
+  const auto t = read_timeseries(dir + "/run.h5", "t");
+  EXPECT_NEAR(t.back(), 0.08, 1e-9);
+  // Without the change it trips again at once.
+  r = run_granmix({"run", "--threads", "1", "-q", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.2", "--set",
+                   "guard.max_overlap=0.01", "-o", "again.h5"},
+                  dir);
+  EXPECT_EQ(r.rc, 3) << r.err;
+}
+
 }  // namespace
 }  // namespace granmix::apptest

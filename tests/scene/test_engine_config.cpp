@@ -193,7 +193,7 @@ TEST(AutoDt, CharacteristicSpeed) {
 TEST(GuardConfig, LimitsReachTheEngine) {
   const BedExtent e = paper_extent();  // height 0.8 m: characteristic speed sqrt(2 g 0.8) = 4 m/s
   const EngineConfig c = make_engine_config(default_scene(), e);
-  EXPECT_EQ(c.guard_overlap, 0.5);
+  EXPECT_EQ(c.guard_overlap, 2.0);
   EXPECT_DOUBLE_EQ(c.guard_speed, kMaxSpeedFactor * 4.0);
   const EngineConfig d = make_engine_config(default_scene({"guard.max_overlap=0.3", "guard.max_speed=7"}), e);
   EXPECT_EQ(d.guard_overlap, 0.3);
