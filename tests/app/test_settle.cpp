@@ -16,19 +16,20 @@
 namespace granmix::apptest {
 namespace {
 
-//! The paper scene with 400 particles, settled for 2.5 s once for all tests of the suite
-//! (about 17 s on one core). Particles land by about 0.5 s (they are inserted up to 0.25 m);
-//! with the paper's weak damping (restitution about 0.97) the bed then needs about 2 s more
-//! to come to rest (measured: largest speed 3.4 cm/s at 1.2 s, 0.6 cm/s at 2.4 s). A few
-//! particles may keep rolling or spinning on the spot: the model has no rolling or twisting
-//! resistance, so such motion is not damped.
+//! The paper scene with 400 particles, settled once for all tests of the suite until the
+//! settle rule finds it at rest, within at most 5 s (measured: at rest at t = 3.59 s, about
+//! 22 s on one core). Particles land by about 0.5 s (they are inserted up to 0.25 m); with the
+//! paper's weak damping (restitution about 0.97) the bed then needs 2 to 3 s more to come to
+//! rest, how long depends on the last rattlers (a 2.5 s settle once left one at 7 cm/s). A
+//! few particles may keep rolling or spinning on the spot: the model has no rolling or
+//! twisting resistance, so such motion is not damped.
 class PaperBox400 : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const std::string dir = std::string(GRANMIX_APP_SCRATCH) + "/PaperBox400";
     std::filesystem::create_directories(dir);
     RunOptions o;
-    o.overrides = {"particles.count=400", "time.settle=2.5"};
+    o.overrides = {"particles.count=400", "time.settle=5"};
     o.settle_only = true;
     o.output_file = dir + "/bed.h5";
     scene_ = std::make_unique<Scene>(resolve_scene(o));
@@ -37,6 +38,7 @@ class PaperBox400 : public ::testing::Test {
     bed_ = std::make_unique<Snapshot>(make_snapshot(0, job.simulation().host_state()));
     energies_ = bed_energies(job.simulation().host_state());
     overlap_ = job.simulation().max_overlap_ratio();
+    at_rest_ = job.settle_result().at_rest;
     job.finish();
   }
   static void TearDownTestSuite() {
@@ -47,11 +49,13 @@ class PaperBox400 : public ::testing::Test {
   static std::unique_ptr<Snapshot> bed_;
   static BedEnergies energies_;
   static double overlap_;
+  static bool at_rest_;
 };
 std::unique_ptr<Scene> PaperBox400::scene_;
 std::unique_ptr<Snapshot> PaperBox400::bed_;
 BedEnergies PaperBox400::energies_;
 double PaperBox400::overlap_ = 0;
+bool PaperBox400::at_rest_ = false;
 
 TEST_F(PaperBox400, NoParticleOutsideTheBoxOrInTheBar) {
   const DomainSpec& d = scene_->domain;
@@ -75,6 +79,7 @@ TEST_F(PaperBox400, BedIsAtRest) {
   // The bed as a whole: rms speed below 1 mm/s (the speed gained in a free fall of 50 nm).
   // Single particles may still roll or spin on the spot (no rolling resistance in the
   // model), so the largest speed gets a looser bound, 3 cm/s.
+  EXPECT_TRUE(at_rest_) << "the settle rule did not find the bed at rest within 5 s";
   const double rms = std::sqrt(2 * energies_.kinetic / energies_.mass);
   EXPECT_LT(rms, 1e-3);
   EXPECT_LT(energies_.max_speed, 0.03);
