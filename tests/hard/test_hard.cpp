@@ -34,6 +34,12 @@ bool reduced() {
   return e != nullptr && std::string(e) == "1";
 }
 
+//! "2" where the binary has OpenMP, "1" in a Serial-only build (which refuses --threads 2).
+std::string two_threads_if_openmp() {
+  const Result info = run_granmix({"info"});
+  return info.out.find("openmp") != std::string::npos ? "2" : "1";
+}
+
 std::string num(double x) {
   std::ostringstream s;
   s.precision(17);
@@ -305,8 +311,9 @@ TEST(Hard, FlushBarReturnStroke) {
   }
 }
 
-// A 20000-particle column (paper radii) settling on 2 threads for 0.05 s in a 1 m x 1 m box,
-// so that the column is short (about 0.4 m) and the whole of it is landing at once. dt =
+// A 20000-particle column (paper radii) settling on 2 threads (1 in a Serial-only build) for
+// 0.05 s in a 1 m x 1 m box, so that the column is short (about 0.4 m) and the whole of it is
+// landing at once. dt =
 // "auto" with dt_safety 0.08 (0.089 of the Rayleigh time: no warning), skin 2 mm (fewer
 // rebuilds of the falling bed). Cost: 2100 steps x 20000 particles, about a minute of CPU on
 // this machine (0.1 s was 2.5 CPU minutes: over the suite's budget). Checks: the run ends
@@ -322,7 +329,7 @@ TEST(Hard, TwentyThousandColumnSettling) {
   const int count = reduced() ? 2000 : 20000;
   const double side = reduced() ? 0.32 : 1.0;
   const Result r = run_granmix(
-      with({"run", "-q", "--threads", "2", "-o", "column.h5"},
+      with({"run", "-q", "--threads", two_threads_if_openmp(), "-o", "column.h5"},
            {"particles.count=" + std::to_string(count), "domain.max=[" + num(side) + ",0.4," + num(side) + "]",
             "stirrer.start=[0.03,0.0]", "stirrer.stroke=0.0", "time.dt=auto", "time.dt_safety=0.08", "time.settle=0",
             "integrator.skin=0.002", "time.duration=0.05", "output.snapshot_interval=0.025",
