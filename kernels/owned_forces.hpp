@@ -96,7 +96,7 @@ struct OwnedForces {
         for (int d = 0; d < 3; ++d) wall_history(i, slot, d) = 0.0;
       return;
     }
-    guard.check_overlap(gid(i), h, ri, p.guard_overlap);
+    guard.check_overlap(gid(i), h, ri, p.guard_body_overlap);
     const Vec3 lever = -(ri - 0.5 * h) * n;
     const Vec3 v_rel = (vi + cross(wi, lever)) - body_velocity;
     Vec3 delta{wall_history(i, slot, 0), wall_history(i, slot, 1), wall_history(i, slot, 2)};

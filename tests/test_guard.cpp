@@ -27,6 +27,9 @@ TEST(Guard, UnderResolvedImpactTripsOverlap) {
     using Space = decltype(space);
     EngineConfig c = open_space();
     c.dt = 2e-4;  // about t_c / 1.5 at 10 m/s: the spheres pass deep into each other
+    // A limit below the default 2: at the default the spheres pass through each other within
+    // three steps and it is the domain check that trips (seen); this test is about the overlap.
+    c.guard_overlap = 0.5;
     Simulation<Space> sim(c, make_store({{{-0.0105, 0, 0}, {10, 0, 0}, {0, 0, 0}, 0.01}, {{0.0105, 0, 0}, {-10, 0, 0}, {0, 0, 0}, 0.01}}, 700));
     try {
       sim.advance(50);

@@ -14,6 +14,9 @@ struct ForceParams {
   PlaneWalls planes;
   BarState bar;
   real guard_overlap = 1e300;  //!< overlap / reduced radius that trips the guard
+  //! overlap / radius of a wall or bar contact that trips the guard: at most 1, where the
+  //! centre reaches the plane or the bar's face and a particle would be on its way through
+  real guard_body_overlap = 1.0;
 };
 
 }  // namespace granmix

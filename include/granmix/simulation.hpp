@@ -39,10 +39,11 @@ struct EngineConfig {
   //! Stability guard, checked on the device at every step: an overlap above this fraction
   //! of the reduced radius, or a particle farther than guard_margin outside the binning
   //! region, or a NaN/Inf, raises an EngineError at the end of the advance() call.
-  //! 0.5: the paper's soft bed (E = 1e7 Pa, 0.38 m deep) pushed by the bar builds force
-  //! chains with overlaps of about 0.3 of the reduced radius before they slip (measured on
-  //! the default scene); an unstable step overshoots any such bound within a few steps.
-  real guard_overlap = 0.5;
+  //! 2: up to it the contact point stays inside both spheres; the paper's scene wedges
+  //! particles between the bar and an end wall at 1.3-1.4 of the reduced radius (measured,
+  //! apps/scenes/README.md); an unstable step overshoots any such bound within a few steps.
+  //! Wall and bar contacts trip at min(guard_overlap, 1) of the radius: the centre at the face.
+  real guard_overlap = 2.0;
   real guard_margin = 0.05;  //!< [m]
   //! A particle faster than this [m/s] after a corrector pass trips the guard (kErrorSpeed):
   //! the cheap per-step sign of an energy blow-up. 0 = off (the default here; a scene's
