@@ -58,7 +58,7 @@ def main():
         f"{v['row']['run']} {v['t_end']:.2f} s{' (failed)' if v['partial'] else ''}" for v in distinct))
     print("check, finished runs: P_B recomputed over their own window vs /summary (cm/s):")
     for v in distinct:
-        if not v["partial"]:
+        if not v["partial"] and v["row"]["t2"] != "nan":  # a running study has no t2 yet
             print(f"  {v['row']['run']}: {p_b(v['ts']['t'], v['ts'], float(v['row']['t2'])):.6f} vs {float(v['row']['P_B_cm_s']):.6f}")
 
     def p_b_over(name, t2):
