@@ -75,7 +75,7 @@ ForceParams Simulation<ExecSpace>::force_params(real t, real history_dt) const {
   p.planes = config_.planes;
   p.bar = bar_state(t);
   p.guard_overlap = config_.guard_overlap > 0 ? config_.guard_overlap : 1e300;
-  p.guard_body_overlap = p.guard_overlap < 1.0 ? p.guard_overlap : 1.0;
+  p.guard_body_overlap = body_overlap_limit(config_.guard_overlap);
   return p;
 }
 
@@ -191,7 +191,7 @@ void Simulation<ExecSpace>::check_errors() {
   if (flags & kErrorOutside) msg << " particle id " << ids(1) << " left the domain (beyond " << config_.guard_margin << " m);";
   if (flags & kErrorOverlap)
     msg << " overlap of " << worst << " x the reduced radius (limit " << config_.guard_overlap << ") at particle id "
-        << ids(2) << " (walls and bar: x the radius, limit " << (config_.guard_overlap < 1.0 ? config_.guard_overlap : 1.0)
+        << ids(2) << " (walls and bar: x the radius, limit " << body_overlap_limit(config_.guard_overlap)
         << ");";
   if (flags & kErrorSpeed)
     msg << " particle id " << speed_id << " moves at " << speed << " m/s (limit " << config_.guard_speed << " m/s);";

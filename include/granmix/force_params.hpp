@@ -14,9 +14,14 @@ struct ForceParams {
   PlaneWalls planes;
   BarState bar;
   real guard_overlap = 1e300;  //!< overlap / reduced radius that trips the guard
-  //! overlap / radius of a wall or bar contact that trips the guard: at most 1, where the
-  //! centre reaches the plane or the bar's face and a particle would be on its way through
-  real guard_body_overlap = 1.0;
+  real guard_body_overlap = 1e300;  //!< overlap / radius of a wall or bar contact that trips it
 };
+
+//! The wall and bar limit that goes with a pair limit (<= 0: the overlap check is off): at
+//! most 1 of the radius, where the centre reaches the plane or the bar's face and the particle
+//! is on its way through.
+inline real body_overlap_limit(real pair_limit) {
+  return pair_limit <= 0 ? 1e300 : (pair_limit < 1.0 ? pair_limit : 1.0);
+}
 
 }  // namespace granmix

@@ -313,9 +313,8 @@ TEST(Hard, FlushBarReturnStroke) {
 
 // A 20000-particle column (paper radii) settling on 2 threads (1 in a Serial-only build) for
 // 0.05 s in a 1 m x 1 m box, so that the column is short (about 0.4 m) and the whole of it is
-// landing at once. dt =
-// "auto" with dt_safety 0.08 (0.089 of the Rayleigh time: no warning), skin 2 mm (fewer
-// rebuilds of the falling bed). Cost: 2100 steps x 20000 particles, about a minute of CPU on
+// landing at once. dt = "auto" with dt_safety 0.08 (0.089 of the Rayleigh time: no warning),
+// skin 2 mm (fewer rebuilds of the falling bed). Cost: 2100 steps x 20000 particles, about a minute of CPU on
 // this machine (0.1 s was 2.5 CPU minutes: over the suite's budget). Checks: the run ends
 // normally, no particle is lost or outside the box in any snapshot (every 0.025 s), and the
 // largest overlap stays below 0.15 of the reduced radius.
