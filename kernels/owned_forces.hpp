@@ -3,10 +3,11 @@
 //! gravity, then the contacts of its half row (partners with larger global ids, in increasing
 //! id: each particle contact is computed once, by its owner), then the box's plane walls and,
 //! when the scene has one, the stirrer bar. For each row contact it also leaves in the
-//! contact's slot what the partner receives (the force on the owner, negated there, and the
-//! torque on the partner); gather_forces adds those afterwards. One thread per particle
-//! writes only that particle's force, torque, histories and slots: no atomics, bitwise
-//! independent of the backend and the thread count.
+//! partner's reverse row what the partner receives (the force on the owner, negated there, and
+//! the torque on the partner); gather_forces adds those afterwards. One thread per particle
+//! writes only that particle's force, torque, histories and the reverse-row slots of its own
+//! contacts (each slot has one owner): no atomics, bitwise independent of the backend and the
+//! thread count.
 #include <granmix/force_params.hpp>
 #include <granmix/neighbor_list.hpp>
 #include <granmix/particles.hpp>
@@ -33,21 +34,41 @@ struct OwnedForces {
     Vec3 t{0, 0, 0};
     row_contacts(i, xi, vi, wi, ri, f, t);
 
-    const Vec3 still{0, 0, 0};
+    // Most particles touch no wall and carry no wall history: one branch-free test finds
+    // them, and they skip the per-slot work below (which would do nothing for them).
+    real plane_h[kPlaneSlots];
+    bool touching = false;
     for (int s = 0; s < kPlaneSlots; ++s) {
-      if (!p.planes.active[s]) continue;
-      wall_contact(i, s, ri - p.planes.distance(s, xi), PlaneWalls::normal(s), still, vi, wi, ri, mi, f, t);
+      plane_h[s] = p.planes.active[s] ? ri - p.planes.distance(s, xi) : 0.0;
+      touching |= plane_h[s] > 0;
     }
-    if constexpr (WithBar) {
-      if (p.bar.may_touch(xi, ri)) {
-        const BodyContact b = p.bar.closest(xi);
-        wall_contact(i, kBarSlot, ri - b.distance, b.normal, p.bar.velocity, vi, wi, ri, mi, f, t);
-      } else {
-        wall_contact(i, kBarSlot, 0.0, Vec3{0, 0, 0}, p.bar.velocity, vi, wi, ri, mi, f, t);  // clears the slot
+    bool near_bar = false;
+    if constexpr (WithBar) near_bar = p.bar.may_touch(xi, ri);
+    if (touching || near_bar || has_wall_history(i)) {
+      const Vec3 still{0, 0, 0};
+      for (int s = 0; s < kPlaneSlots; ++s) {
+        if (!p.planes.active[s]) continue;
+        wall_contact(i, s, plane_h[s], PlaneWalls::normal(s), still, vi, wi, ri, mi, f, t);
+      }
+      if constexpr (WithBar) {
+        if (near_bar) {
+          const BodyContact b = p.bar.closest(xi);
+          wall_contact(i, kBarSlot, ri - b.distance, b.normal, p.bar.velocity, vi, wi, ri, mi, f, t);
+        } else {
+          wall_contact(i, kBarSlot, 0.0, Vec3{0, 0, 0}, p.bar.velocity, vi, wi, ri, mi, f, t);  // clears the slot
+        }
       }
     }
     store(force, i, f);
     store(torque, i, t);
+  }
+
+  //! Whether any wall or bar slot of i holds a tangential displacement (branch-free).
+  KOKKOS_FORCEINLINE_FUNCTION bool has_wall_history(const int i) const {
+    int nonzero = 0;
+    for (int s = 0; s < kWallSlots; ++s)
+      for (int d = 0; d < 3; ++d) nonzero |= wall_history(i, s, d) != 0;
+    return nonzero != 0;
   }
 
   //! The particle contacts of i's half row, added to f and t in increasing partner id.
@@ -61,8 +82,9 @@ struct OwnedForces {
       const Vec3 xij = xi - load(x, j);
       const real dist2 = norm2(xij);
       const real sum_r = ri + rj;
+      const int m = list.partner_slot(i, k);
       if (dist2 >= sum_r * sum_r) {
-        for (int d = 0; d < kPairResultWidth; ++d) list.pair_result(i, k, d) = 0.0;
+        for (int d = 0; d < kPairResultWidth; ++d) list.received(j, m, d) = 0.0;
         if (list.history(i, k, 0) != 0 || list.history(i, k, 1) != 0 || list.history(i, k, 2) != 0)
           list.history(i, k, 0) = list.history(i, k, 1) = list.history(i, k, 2) = 0.0;
         continue;
@@ -79,8 +101,8 @@ struct OwnedForces {
       Vec3 delta{list.history(i, k, 0), list.history(i, k, 1), list.history(i, k, 2)};
       const ContactForce c = evaluate_contact<Normal>(pp, h, n, r_eff, list.pair_reduced(i, k, 1), v_rel, delta, step);
       store3(list.history, i, k, 0, delta);
-      store3(list.pair_result, i, k, 0, c.force);
-      store3(list.pair_result, i, k, 3, cross(lever_j, -c.tangential));
+      store3(list.received, j, m, 0, c.force);
+      store3(list.received, j, m, 3, cross(lever_j, -c.tangential));
       f = f + c.force;
       t = t + cross(lever_i, c.tangential);
     }

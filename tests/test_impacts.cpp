@@ -113,14 +113,18 @@ TEST(Impact, HertzElasticMaxOverlapAndDuration) {
 
 namespace {
 template <class Space>
-HostStore wall_impact(EngineConfig c, real vt, real vn, real r, ImpactRecord* out = nullptr) {
+HostStore wall_impact(EngineConfig c, real vt, real vn, real r, ImpactRecord* out = nullptr, int steps_after = 0) {
   c.gravity = {0, 0, 0};
   c.planes.position[2] = 0;  // floor y-
   c.planes.active[2] = true;
   c.grid_lo = {-0.5, -0.1, -0.5};
   c.grid_hi = {0.5, 0.5, 0.5};
   Simulation<Space> sim(c, make_store({{{0, r + 1e-5, 0}, {vt, -vn, 0}, {0, 0, 0}, r}}, 700));
-  const ImpactRecord rec = run_impact(sim, [](const HostStore& s) { return s.radius(0) - s.x(0, 1); }, 100000);
+  ImpactRecord rec = run_impact(sim, [](const HostStore& s) { return s.radius(0) - s.x(0, 1); }, 100000);
+  if (steps_after > 0) {
+    sim.advance(steps_after);
+    rec.after = sim.host_state();
+  }
   if (out) *out = rec;
   return rec.after;
 }
@@ -185,6 +189,25 @@ TEST(Impact, SphereOnWallObliqueStickingRollsAway) {
     EXPECT_LT(std::abs(slip), 0.35 * vt);
     EXPECT_GT(after.v(0, 0), 0.0);
     EXPECT_LT(after.v(0, 0), vt);
+  });
+}
+
+TEST(Impact, WallHistoryIsErasedWhenTheSphereLeaves) {
+  // A sticking oblique impact winds up the floor slot's tangential spring; once the sphere has
+  // bounced off, far from every wall and the bar, nothing of it may remain (a later contact
+  // would start pre-loaded). The force kernel skips particles with no wall work, and must not
+  // skip this one on the step it leaves.
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    EngineConfig c = paper_config();
+    c.wall.mu = 0.8;
+    ImpactRecord rec;
+    // A few steps on: the first step after the contact predicts from a still-touching state.
+    const HostStore after = wall_impact<Space>(c, 0.2, 0.5, 0.01, &rec, 5);
+    ASSERT_GT(after.x(0, 1), after.radius(0));
+    ASSERT_GT(rec.last_contact_step, rec.first_contact_step);
+    for (int s = 0; s < kWallSlots; ++s)
+      for (int d = 0; d < 3; ++d) EXPECT_EQ(after.wall_history(0, s, d), 0.0) << "slot " << s << " component " << d;
   });
 }
 

@@ -49,6 +49,7 @@ TEST(Neighbors, EqualsBruteForcePairSet) {
         auto rev_count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.rev_count);
         auto rev_owner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.rev_owner);
         auto rev_slot = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.rev_slot);
+        auto partner_slot = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.partner_slot);
 
         // Half list: each pair once, in the row of its smaller id; reverse rows: the same
         // pairs seen from the larger id, pointing at the owner's slot.
@@ -58,6 +59,8 @@ TEST(Neighbors, EqualsBruteForcePairSet) {
             found.insert({h.gid(i), pgid(i, k)});
             ASSERT_EQ(h.gid(partner(i, k)), pgid(i, k));
             if (k > 0) { ASSERT_LT(pgid(i, k - 1), pgid(i, k)) << "row not sorted by gid"; }
+            // The owner writes what the partner receives into the partner's reverse row.
+            ASSERT_EQ(rev_owner(partner(i, k), partner_slot(i, k)), i) << "contact points at the wrong reverse entry";
           }
           for (int m = 0; m < rev_count(i); ++m) {
             const int o = rev_owner(i, m);

@@ -21,6 +21,7 @@ struct NeighborList {
   Kokkos::View<int*, MemSpace> count;            //!< partners (larger gid) per particle
   Kokkos::View<int**, MemSpace> partner;         //!< local index of partner k of i
   Kokkos::View<GlobalId**, MemSpace> partner_gid;  //!< global id of partner k of i
+  Kokkos::View<int**, MemSpace> partner_slot;    //!< position of contact k of i in its partner's reverse row
   Kokkos::View<real** [3], MemSpace> history;    //!< tangential displacement per contact, seen from the owner
   int capacity = 0;                              //!< row capacity (high-water mark)
 
@@ -29,10 +30,12 @@ struct NeighborList {
   Kokkos::View<int**, MemSpace> rev_slot;   //!< slot of that contact in the owner's row
   int rev_capacity = 0;
 
-  //! What the partner of each contact receives, written by owned_forces, read by
-  //! gather_forces, interleaved per slot (one cache line per read): [0..2] the force on the
-  //! owner (the partner's is its negative), [3..5] the torque on the partner.
-  Kokkos::View<real** [kPairResultWidth], MemSpace> pair_result;
+  //! What the partner of each contact receives, in the partner's reverse row (received(j, m)
+  //! for reverse entry m of j): written by the owner in owned_forces (a store, which does not
+  //! stall the owner), read by gather_forces as one contiguous row (the gather's reads had
+  //! been scattered over the owners' rows and were its cost). [0..2] the force on the owner
+  //! (the partner's is its negative), [3..5] the torque on the partner.
+  Kokkos::View<real** [kPairResultWidth], MemSpace> received;
   //! Reduced radius [0] and mass [1] of each slot's pair, set when the row is filled: they
   //! change only with the pair, and two divisions per contact and step were a measured share
   //! of the contact loop (the divider is its bottleneck).
