@@ -28,7 +28,7 @@ struct BuildNeighbors {
   ScalarView<mem> mass;
   Kokkos::View<real** [2], mem> pair_reduced;
   Kokkos::View<int*, mem> rev_count;
-  Kokkos::View<int**, mem> rev_owner, rev_slot;
+  Kokkos::View<int**, mem> rev_owner;
   real skin;
   int capacity, rev_capacity;
 
@@ -124,7 +124,8 @@ struct BuildNeighbors {
         });
   }
 
-  //! Needs every row filled: finds each owner's slot for i by binary search by gid.
+  //! Needs every row filled: finds each owner's slot for i by binary search by gid and links
+  //! it to i's reverse entry.
   KOKKOS_INLINE_FUNCTION void operator()(TagSlots, const int i) const {
     const GlobalId gi = gid(i);
     for (int m = 0; m < rev_count(i); ++m) {
@@ -135,8 +136,7 @@ struct BuildNeighbors {
         if (partner_gid(o, mid) < gi) lo = mid + 1;
         else hi = mid;
       }
-      rev_slot(i, m) = lo;  // the pair is in the owner's row: the cutoff is symmetric
-      partner_slot(o, lo) = m;
+      partner_slot(o, lo) = m;  // the pair is in the owner's row: the cutoff is symmetric
     }
   }
 };
@@ -157,7 +157,7 @@ void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::me
     list.rev_count = Kokkos::View<int*, mem>("granmix::neighbors::rev_count", n);
   }
   K k{cells.grid, x, radius, gid, cells.cell_of, cells.cell_start, cells.particles, list.count, list.partner,
-      list.partner_gid, list.partner_slot, mass, list.pair_reduced, list.rev_count, list.rev_owner, list.rev_slot, list.skin, list.capacity, list.rev_capacity};
+      list.partner_gid, list.partner_slot, mass, list.pair_reduced, list.rev_count, list.rev_owner, list.skin, list.capacity, list.rev_capacity};
   int max_upper = 0, max_lower = 0;
   Kokkos::parallel_reduce("granmix::BuildNeighbors::count", Kokkos::RangePolicy<ExecSpace, typename K::TagCount>(space, 0, n), k,
                           Kokkos::Max<int>(max_upper));
@@ -183,10 +183,8 @@ void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::me
     const int cap = max_lower > list.rev_capacity ? max_lower : list.rev_capacity;
     list.rev_capacity = cap;
     list.rev_owner = Kokkos::View<int**, mem>("granmix::neighbors::rev_owner", n, cap > 0 ? cap : 1);
-    list.rev_slot = Kokkos::View<int**, mem>("granmix::neighbors::rev_slot", n, cap > 0 ? cap : 1);
     list.received = Kokkos::View<real** [kPairResultWidth], mem>("granmix::neighbors::received", n, cap > 0 ? cap : 1);
     k.rev_owner = list.rev_owner;
-    k.rev_slot = list.rev_slot;
     k.rev_capacity = cap;
   }
   Kokkos::parallel_for("granmix::BuildNeighbors::fill", Kokkos::RangePolicy<ExecSpace, typename K::TagFill>(space, 0, n), k);

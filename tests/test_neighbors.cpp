@@ -48,7 +48,6 @@ TEST(Neighbors, EqualsBruteForcePairSet) {
         auto partner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.partner);
         auto rev_count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.rev_count);
         auto rev_owner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.rev_owner);
-        auto rev_slot = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.rev_slot);
         auto partner_slot = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.partner_slot);
 
         // Half list: each pair once, in the row of its smaller id; reverse rows: the same
@@ -65,7 +64,10 @@ TEST(Neighbors, EqualsBruteForcePairSet) {
           for (int m = 0; m < rev_count(i); ++m) {
             const int o = rev_owner(i, m);
             found_reverse.insert({h.gid(o), h.gid(i)});
-            ASSERT_EQ(partner(o, rev_slot(i, m)), i) << "reverse entry points at the wrong slot";
+            int slot = 0;
+            while (slot < count(o) && partner(o, slot) != i) ++slot;
+            ASSERT_LT(slot, count(o)) << "reverse entry's owner does not list the particle";
+            ASSERT_EQ(partner_slot(o, slot), m) << "the owner's slot points at the wrong reverse entry";
             if (m > 0) { ASSERT_LT(h.gid(rev_owner(i, m - 1)), h.gid(o)) << "reverse row not sorted by gid"; }
           }
           for (int j = 0; j < h.size(); ++j) {

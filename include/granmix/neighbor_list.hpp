@@ -5,8 +5,8 @@
 //! Row i holds every partner j within r_i + r_j + skin whose global id is larger than i's,
 //! sorted by that id: each contact appears once, is computed once by its owner i
 //! (owned_forces) and owns the one record of its tangential history, history(i, k). The
-//! reverse rows list, for every j, the (owner, slot) pairs of the contacts in which j is the
-//! partner, sorted by the owner's id. A particle's force is summed in a fixed order: gravity,
+//! reverse rows list, for every j, the owners of the contacts in which j is the partner,
+//! sorted by the owner's id; partner_slot links each contact to its reverse entry. A particle's force is summed in a fixed order: gravity,
 //! its own row, walls and bar, then its reverse row (gather_forces); the order depends
 //! neither on the storage order nor on when the list was built. History is carried by global
 //! id into the next list (remap_history), which is how it survives rebuilds and reordering.
@@ -27,7 +27,6 @@ struct NeighborList {
 
   Kokkos::View<int*, MemSpace> rev_count;   //!< contacts in which i is the partner
   Kokkos::View<int**, MemSpace> rev_owner;  //!< owner (local index) of reverse entry m of i
-  Kokkos::View<int**, MemSpace> rev_slot;   //!< slot of that contact in the owner's row
   int rev_capacity = 0;
 
   //! What the partner of each contact receives, in the partner's reverse row (received(j, m)

@@ -314,8 +314,8 @@ TEST(Hard, FlushBarReturnStroke) {
 // A 20000-particle column (paper radii) settling on 2 threads (1 in a Serial-only build) for
 // 0.05 s in a 1 m x 1 m box, so that the column is short (about 0.4 m) and the whole of it is
 // landing at once. dt = "auto" with dt_safety 0.08 (0.089 of the Rayleigh time: no warning),
-// skin 2 mm (fewer rebuilds of the falling bed). Cost: 2100 steps x 20000 particles, about a minute of CPU on
-// this machine (0.1 s was 2.5 CPU minutes: over the suite's budget). Checks: the run ends
+// skin 2 mm (fewer rebuilds of the falling bed). Cost: 2100 steps x 20000 particles, 2.1 s of
+// wall time on 2 threads here (ctest -R TwentyThousandColumn, 2026-12-16). Checks: the run ends
 // normally, no particle is lost or outside the box in any snapshot (every 0.025 s), and the
 // largest overlap stays below 0.15 of the reduced radius.
 //   Bound: after 0.05 s a particle moves at most g t = 0.5 m/s, 1 m/s relative; a Hooke pair
