@@ -40,8 +40,11 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 add_library(granmix_warnings INTERFACE)
 target_compile_options(granmix_warnings INTERFACE -Wall -Wextra)
 if(GRANMIX_SANITIZE)
-  target_compile_options(granmix_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(granmix_warnings INTERFACE -fsanitize=address,undefined)
+  # float-cast-overflow is not part of GCC's "undefined" group: a double beyond the range of
+  # the integer it is converted to (a cell index, a step count) is undefined behaviour too.
+  target_compile_options(granmix_warnings INTERFACE -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                                                    -fno-sanitize-recover=undefined,float-cast-overflow)
+  target_link_options(granmix_warnings INTERFACE -fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 add_subdirectory(src)

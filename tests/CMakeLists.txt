@@ -14,6 +14,7 @@ add_executable(granmix_kernel_tests
   test_determinism.cpp
   test_restart.cpp
   test_guard.cpp
+  test_float_index.cpp
 )
 target_link_libraries(granmix_kernel_tests PRIVATE granmix_core GTest::gtest granmix_warnings)
 

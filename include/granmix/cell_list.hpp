@@ -2,6 +2,7 @@
 //! Uniform cell grid for binning: cells of edge >= the pair search cutoff, particles sorted
 //! by cell (count, exclusive scan, fill, then each cell's slice ordered by particle index so
 //! that the result does not depend on thread timing).
+#include <granmix/float_index.hpp>
 #include <granmix/types.hpp>
 
 namespace granmix {
@@ -17,12 +18,7 @@ struct CellGrid {
     CellGrid g;
     g.origin = lo;
     const Vec3 span = hi - lo;
-    auto cells = [&](real len) {
-      int n = static_cast<int>(len / min_edge);
-      if (n < 1) n = 1;
-      if (n > max_cells_per_axis) n = max_cells_per_axis;
-      return n;
-    };
+    auto cells = [&](real len) { return clamped_count(len / min_edge, 1, max_cells_per_axis); };
     g.nx = cells(span.x);
     g.ny = cells(span.y);
     g.nz = cells(span.z);
@@ -37,12 +33,11 @@ struct CellGrid {
 
   KOKKOS_INLINE_FUNCTION int num_cells() const { return nx * ny * nz; }
   //! Cell coordinate along one axis, clamped: particles outside the grid share its border
-  //! cells, which keeps every pair within the cutoff in the same or adjacent cells.
+  //! cells, which keeps every pair within the cutoff in the same or adjacent cells. Defined for
+  //! every coordinate (a particle that has flown off to 1e300, inf or NaN lands in a border
+  //! cell; the guard reports it after the step).
   KOKKOS_INLINE_FUNCTION static int clamp_index(real coord, real origin, real inv_edge, int n) {
-    const real c = (coord - origin) * inv_edge;
-    if (!(c >= 0)) return 0;  // also catches NaN
-    const int k = static_cast<int>(c);
-    return k >= n ? n - 1 : k;
+    return clamped_cell((coord - origin) * inv_edge, n);
   }
   KOKKOS_INLINE_FUNCTION void cell_of(const Vec3& p, int& cx, int& cy, int& cz) const {
     cx = clamp_index(p.x, origin.x, inv_edge, nx);

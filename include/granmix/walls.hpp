@@ -2,6 +2,8 @@
 //! Rigid boundaries: the box's plane walls and the stirrer bar (a moving axis-aligned box).
 #include <granmix/types.hpp>
 
+#include <cmath>
+
 namespace granmix {
 
 //! Up to six axis-aligned planes of a box. Plane k bounds axis k/2 from below (even k,
@@ -75,11 +77,13 @@ struct BarMotion {
   BarState at(real t, bool moving) const {
     BarState s;
     real offset = 0, speed = 0;
-    if (moving && stroke > 0) {
-      const real half = 0.5 * period;
+    const real half = 0.5 * period;
+    const real u = stroke / half;
+    // A period too short to hold a finite speed (an absurd input, e.g. 1e-320 s) leaves the bar
+    // at its start; so does a time of more than 2^53 periods, which has no fraction left.
+    if (moving && stroke > 0 && std::isfinite(u)) {
       const real cycles = t / period;
-      const real phase = (cycles - static_cast<real>(static_cast<long long>(cycles))) * period;
-      const real u = stroke / half;
+      const real phase = (std::isfinite(cycles) ? cycles - std::trunc(cycles) : 0.0) * period;
       if (phase < half) {
         offset = u * phase;
         speed = u;

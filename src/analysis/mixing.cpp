@@ -1,11 +1,14 @@
 // Local mean velocity, mixing parameters and their time average (see mixing.hpp).
 #include "analysis/mixing.hpp"
 
+#include <granmix/float_index.hpp>
+
 #include <Eigen/Core>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -49,7 +52,7 @@ class CellGrid {
       edge *= 2;
     }
     for (int k = 0; k < 3; ++k) {
-      n_[k] = static_cast<int>(std::max(1.0, std::floor(extent[k] / edge)));
+      n_[k] = clamped_count(extent[k] / edge, 1, std::numeric_limits<int>::max());
       edge_[k] = extent[k] > 0 ? extent[k] / n_[k] : 1.0;
     }
     // Counting sort by cell: within a cell the particles keep increasing index order.
@@ -69,7 +72,7 @@ class CellGrid {
   std::array<int, 3> coords(const Eigen::Ref<const Eigen::RowVector3d>& p) const {
     std::array<int, 3> c{};
     for (int k = 0; k < 3; ++k) {
-      c[k] = std::clamp(static_cast<int>(std::floor((p[k] - lo_[k]) / edge_[k])), 0, n_[k] - 1);
+      c[k] = clamped_cell((p[k] - lo_[k]) / edge_[k], n_[k]);
     }
     return c;
   }

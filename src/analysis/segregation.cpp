@@ -1,6 +1,8 @@
 // Mean heights by radius class and the packed-bed height (see segregation.hpp).
 #include "analysis/segregation.hpp"
 
+#include <granmix/float_index.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -42,7 +44,7 @@ double bed_height(const std::vector<double>& x, const std::vector<double>& r, co
   for (int k = 0; k < 2; ++k) {
     const double extent = bed.hi[k] - bed.lo[k];
     if (!(extent > 0)) throw std::invalid_argument("bed_height: empty footprint");
-    n[k] = static_cast<int>(std::max(1.0, std::floor(extent / bed.column)));
+    n[k] = clamped_count(extent / bed.column, 1, std::numeric_limits<int>::max());
     edge[k] = extent / n[k];
   }
   // -inf marks a column without particles.
@@ -54,7 +56,7 @@ double bed_height(const std::vector<double>& x, const std::vector<double>& r, co
     for (int k = 0; k < 2; ++k) {
       const double u = x[3 * i + axes[k]];
       inside = inside && u >= bed.lo[k] && u <= bed.hi[k];
-      if (inside) cell[k] = std::min(n[k] - 1, static_cast<int>((u - bed.lo[k]) / edge[k]));
+      if (inside) cell[k] = clamped_cell((u - bed.lo[k]) / edge[k], n[k]);
     }
     if (!inside) continue;
     double& t = top[static_cast<std::size_t>(cell[0]) * n[1] + cell[1]];

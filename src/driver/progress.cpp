@@ -1,6 +1,8 @@
 // Progress lines (see progress.hpp).
 #include "driver/progress.hpp"
 
+#include <granmix/float_index.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +12,8 @@ namespace granmix {
 std::string format_duration(double s) {
   char buf[64];
   if (!(s >= 0) || !std::isfinite(s)) return "?";
-  if (s < 60) std::snprintf(buf, sizeof buf, "%.1f s", s);
+  if (s >= 3.6e12) std::snprintf(buf, sizeof buf, "%.3g h", s / 3600);  // beyond a billion hours: no minutes
+  else if (s < 60) std::snprintf(buf, sizeof buf, "%.1f s", s);
   else if (s < 3600) std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s / 60), static_cast<int>(s) % 60);
   else std::snprintf(buf, sizeof buf, "%d h %02d min", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
   return buf;
@@ -30,7 +33,7 @@ std::string Progress::line(double t, std::int64_t steps) const {
   char buf[256];
   std::string bar;
   if (terminal_) {
-    const int width = 24, filled = static_cast<int>(fraction * width);
+    const int width = 24, filled = clamped_count(fraction * width, 0, width);
     bar = "[" + std::string(filled, '#') + std::string(width - filled, '.') + "] ";
   }
   std::snprintf(buf, sizeof buf, "%s%3.0f%%  t = %.4g / %.4g s  %.0f steps/s  ETA %s", bar.c_str(), 100 * fraction, t,

@@ -7,6 +7,7 @@
 #include "driver/run_analysis.hpp"
 #include "driver/stop_signal.hpp"
 
+#include <granmix/float_index.hpp>
 #include <io/reader.hpp>
 
 #include <unistd.h>
@@ -57,7 +58,7 @@ std::int64_t whole_steps(double interval, double dt, const char* key = "time.dur
     throw InputError(key, std::string("scene error: ") + key + " = " + num(interval) + " s is " +
                               num(steps) + " steps of dt = " + num(dt) +
                               " s: must be fewer than 2^53 steps");
-  return std::max<std::int64_t>(1, std::llround(steps));
+  return clamped_round(steps, 1, static_cast<std::int64_t>(kMaxSteps));
 }
 
 //! The engine needs masses and moments of inertia > 0: an absurd density or radius can
@@ -183,7 +184,7 @@ Schedule make_schedule(const Scene& s, double dt, bool settle, bool settle_only)
   k.steps_per_row = whole_steps(s.output.timeseries_interval, dt, "output.timeseries_interval");
   const auto rows_of = [&k, dt](double interval, const char* key) {
     const double rows = static_cast<double>(whole_steps(interval, dt, key)) / k.steps_per_row;
-    return std::max<std::int64_t>(1, std::llround(rows)) * k.steps_per_row;
+    return clamped_round(rows, 1, static_cast<std::int64_t>(kMaxSteps)) * k.steps_per_row;
   };
   k.steps_per_snapshot = rows_of(s.output.snapshot_interval, "output.snapshot_interval");
   k.steps_per_checkpoint = rows_of(s.output.checkpoint_interval, "output.checkpoint_interval");

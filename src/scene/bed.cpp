@@ -2,8 +2,11 @@
 #include "bed.hpp"
 #include "toml_text.hpp"
 
+#include <granmix/float_index.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace granmix {
@@ -53,7 +56,7 @@ class Inserter {
     for (int i = 0; i < 2; ++i) {
       lo_[i] = s.domain.min[ax_[i]];
       len_[i] = s.domain.max[ax_[i]] - lo_[i];
-      n_[i] = std::max(1, static_cast<int>(len_[i] / edge_));
+      n_[i] = clamped_count(len_[i] / edge_, 1, std::numeric_limits<int>::max());
     }
     height_ = s.domain.max[up_.axis] - s.domain.min[up_.axis];
     top_closed_ = s.domain.walls[2 * up_.axis + (up_.sign > 0 ? 1 : 0)];
@@ -107,9 +110,9 @@ class Inserter {
     return d2 >= clearance * clearance;
   }
   int cell(double c, int i) const {
-    return std::min(n_[i] - 1, std::max(0, static_cast<int>((c - lo_[i]) / len_[i] * n_[i])));
+    return clamped_cell((c - lo_[i]) / len_[i] * n_[i], n_[i]);
   }
-  int layer(double h) const { return std::max(0, static_cast<int>(h / edge_)); }
+  int layer(double h) const { return clamped_count(h / edge_, 0, std::numeric_limits<int>::max() - 1); }
   int layers() const { return static_cast<int>(cells_.size() / (static_cast<std::size_t>(n_[0]) * n_[1])); }
   std::size_t index(int l, int i, int j) const {
     return (static_cast<std::size_t>(l) * n_[0] + i) * n_[1] + j;

@@ -128,6 +128,18 @@ TEST(LocalMeanVelocity, IsolatedParticleIsItsOwnMean) {
   }
 }
 
+TEST(LocalMeanVelocity, FarApartParticlesAtTheEdgesOfTheDoubles) {
+  // Positions at +-1e308 make the bounding box's extent overflow to inf, and +-1e300 makes
+  // the cell coordinates far beyond the int range: every particle is still its own mean.
+  for (const double far : {1e308, 1e300, 1.7e308}) {
+    const std::vector<double> x = {-far, 0.0, 0.0, far, 0.0, 0.0, 0.0, -far, far, 0.0, 0.0, 0.0};
+    const std::vector<double> v = {1.0, 2.0, 3.0, -1.0, -2.0, -3.0, 0.5, 0.5, 0.5, 0.25, 0.0, 0.0};
+    const std::vector<double> mean = local_mean_velocity(x, v, 0.03);
+    EXPECT_EQ(mean, brute_force_mean(x, v, 0.03)) << far;
+    EXPECT_EQ(mean, v) << far;
+  }
+}
+
 TEST(LocalMeanVelocity, RejectsBadInput) {
   const std::vector<double> x = {0, 0, 0}, v = {1, 2, 3};
   EXPECT_THROW(local_mean_velocity(x, {1, 2}, 0.1), std::invalid_argument);

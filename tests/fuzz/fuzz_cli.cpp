@@ -13,8 +13,9 @@
 //              empty, text, random bytes, HDF5 files truncated at many sizes)
 // Each case runs the real binary in a scratch folder with a timeout; it must exit with 2 and
 // write a message on stderr. The "absurd" set (values the documented ranges allow, e.g.
-// domain.max = 1e308 or youngs_modulus = 1e308) must only exit normally (0, 1, 2 or 3 for a
-// guard trip, a message with a non-zero code) within the timeout. The counts are printed.
+// domain.max = 1e308 or youngs_modulus = 1e308) must end within the timeout with 0, 2 (bad
+// input) or 3 (a guard trip), a message with a non-zero code; never 1 (an internal failure, or
+// a sanitizer's report in the instrumented build). The counts are printed.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -311,7 +312,7 @@ const std::map<std::string, std::vector<std::string>>& absurd_in_range() {
       {"integrator.skin", {"1e-300", "0.0"}},
       {"time.dt", {"\"auto\"", "1e-300"}},
       {"time.dt_safety", {"1e-300"}},
-      {"physics.gravity", {"[0.0, 1e308, 0.0]", "[0.0, 10.0, 0.0]", "[1e-308, 0.0, 0.0]"}},
+      {"physics.gravity", {"[0.0, 1e308, 0.0]", "[1e300, 0.0, 0.0]", "[0.0, 10.0, 0.0]", "[1e-308, 0.0, 0.0]"}},
       {"analysis.rv", {"1e308", "1e-300"}},
       {"analysis.window", {"[0.0, 1e308]", "[1e307, 1e308]"}},
   };
@@ -637,8 +638,10 @@ TEST(Fuzz, BadInputAlwaysEndsWithExitCode2AndAMessage) {
                             : o.rc < 0  ? "crash (signal " + std::to_string(-o.rc) + ")"
                                         : "exit " + std::to_string(o.rc);
       ++absurd[outcome];
-      // 3: the stability guard stopped a run the values make unstable (gravity = 1e308).
-      if (o.timed_out || o.rc < 0 || o.rc > 3 || (o.rc != 0 && o.err.empty()))
+      // 3: the stability guard stopped a run the values make unstable (gravity = 1e308). Not 1:
+      // that is the code of an internal failure, and of a sanitizer's report in the
+      // instrumented build (undefined behaviour on the way to the guard).
+      if (o.timed_out || o.rc < 0 || o.rc == 1 || o.rc > 3 || (o.rc != 0 && o.err.empty()))
         absurd_failures.push_back(it->first + " = " + v + " -> " + outcome + ": " + o.err.substr(0, 300));
       std::printf("  absurd %s = %s: %s%s%s\n", it->first.c_str(), v.c_str(), outcome.c_str(), o.rc ? ": " : "",
                   o.rc ? o.err.substr(0, o.err.find('\n')).substr(0, 160).c_str() : "");
@@ -660,8 +663,10 @@ TEST(Fuzz, BadInputAlwaysEndsWithExitCode2AndAMessage) {
   std::printf("\n");
   for (const std::string& f : failures) ADD_FAILURE() << f;
   for (const std::string& f : absurd_failures) ADD_FAILURE() << "absurd: " << f;
+  // No bound on the total time: it is 12 s in the Release build and 130-240 s under the
+  // sanitizers, depending on the machine and the hour, and a bound between the two made the
+  // test's verdict depend on the machine. Each case has its own hang limit above.
   EXPECT_GE(cases.size(), 500u);
-  EXPECT_LT(total, 120.0) << "the fuzz test should stay quick";
 }
 
 }  // namespace
