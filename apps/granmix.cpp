@@ -109,9 +109,26 @@ int main_or_throw(int argc, char** argv) {
   study->add_option("--threads-per-job", study_options.threads_per_job, "OpenMP threads of each run")->check(CLI::Range(1, 4096));
   study->add_option("--set", study_options.overrides, "Override a scene key of the settle and every run, e.g. --set time.duration=10")
       ->type_name("KEY=VALUE")->allow_extra_args(false)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  study->add_option("--emit-slurm", study_options.emit_slurm, "Write a Slurm job-array script instead of running")->type_name("FILE");
+  study->add_option("--emit-slurm", study_options.emit_slurm,
+                    "Write a Slurm script instead of running (bash FILE or sbatch FILE: a settle job, an array of the unfinished runs, a collect job)")
+      ->type_name("FILE");
+  study->add_option("--slurm", study_options.slurm,
+                    "A Slurm site setting of --emit-slurm, after the study file's [slurm]: time, memory, partition, account, "
+                    "setup (a shell line; repeatable), e.g. --slurm time=02:00:00")
+      ->type_name("KEY=VALUE")->allow_extra_args(false)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   study->add_flag("--no-figures", study_options.no_figures, "Skip the plot script")->disable_flag_override();
-  study->footer("Exit codes: 0 every run finished and the figures were drawn, 1 a run or the figures failed, 2 bad study file or option, 130/143 stopped (run again to resume).");
+  study->add_flag("--settle-only", study_options.settle_only, "Only settle the bed (the Slurm settle job)")->disable_flag_override();
+  study->add_option("--only", study_options.only, "Only this run (a name or an alias), from the settled bed (a Slurm array task)")
+      ->type_name("NAME");
+  study->add_flag("--collect-only", study_options.collect_only,
+                  "Run nothing: summary.csv and the figures of the finished runs, and which runs are unfinished")
+      ->disable_flag_override();
+  study->add_flag("--print-unfinished", study_options.print_unfinished,
+                  "Print 'settle' or 'settled', then the array indices of the unfinished runs (the Slurm script's submit step)")
+      ->disable_flag_override();
+  study->footer("Exit codes: 0 every run finished (--only: that run; --settle-only: the bed) and the figures were drawn, 1 a run, "
+                "the bed or the figures failed or a run is unfinished (--collect-only), 2 bad study file or option, 130/143 "
+                "stopped (run again to resume).");
 
   // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !run->check_name(argv[1]) && !info_cmd->check_name(argv[1]) &&

@@ -2,9 +2,12 @@
 # process of the granmix binary -> summary.csv -> figures) and `granmix plot` (runs the plot
 # script). Host code only. Headers are included as "study/...".
 add_library(granmix_study STATIC
+  slurm_settings.cpp
   study_file.cpp
+  run_claim.cpp
   process_pool.cpp
   plot_script.cpp
+  slurm_script.cpp
   study_job.cpp
 )
 target_include_directories(granmix_study PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -249,7 +249,7 @@ StudySpec parse_study(const std::string& text, const std::string& origin, const 
                              ": invalid TOML: " + std::string(e.description()));
   }
   const TableReader top(root, "", origin);
-  top.allow_only({"study", "settle", "run", "sweep", "figure"});
+  top.allow_only({"study", "settle", "run", "sweep", "figure", "slurm"});
   StudySpec s;
   s.file = origin;
   s.name = std::filesystem::path(origin).stem().string();
@@ -272,6 +272,14 @@ StudySpec parse_study(const std::string& text, const std::string& origin, const 
     const TableReader r(*n->as_table(), "settle", origin);
     r.allow_only({"set"});
     s.settle = overrides_of(r, "set");
+  }
+  if (const toml::node* n = root.get("slurm")) {
+    if (!n->is_table()) top.fail("slurm", "must be a table ([slurm])");
+    const TableReader r(*n->as_table(), "slurm", origin);
+    r.allow_only({"time", "memory", "partition", "account", "setup"});
+    for (const char* k : {"time", "memory", "partition", "account"})
+      if (r.get(k)) set_slurm_setting(s.slurm, k, r.string(k, ""), r.key(k), "in " + origin);
+    for (const std::string& line : r.strings("setup")) set_slurm_setting(s.slurm, "setup", line, r.key("setup"), "in " + origin);
   }
   for_each_table_in_array(top, "run", [&](const TableReader& r) {
     r.allow_only({"name", "set"});

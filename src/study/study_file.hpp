@@ -1,9 +1,11 @@
 #pragma once
 //! The study file (TOML, format in apps/studies/README.md): a base scene with overrides, the
-//! settle, a list of runs (explicit [[run]] tables and [[sweep]] tables that expand to one run
+//! settle, a list of runs, the Slurm site settings (explicit [[run]] tables and [[sweep]] tables that expand to one run
 //! per value, or per combination of values), and the figures to draw. Parsing checks every key
 //! (unknown key, wrong type, empty or repeated run name): InputError naming the key, which the
 //! CLI turns into exit code 2.
+#include "study/slurm_settings.hpp"
+
 #include <string>
 #include <vector>
 
@@ -41,6 +43,7 @@ struct StudySpec {
   std::vector<Override> settle;         //!< [settle] set: the settle only
   std::vector<RunSpec> runs;            //!< in file order, sweeps expanded, names unique
   std::vector<FigureSpec> figures;
+  SlurmSettings slurm;                  //!< [slurm]: the job header of --emit-slurm
 };
 
 //! Reads and checks a study file (InputError: unreadable, TOML syntax, a bad key). A relative

@@ -3,6 +3,8 @@
 
 #include "study/plot_script.hpp"
 #include "study/process_pool.hpp"
+#include "study/run_claim.hpp"
+#include "study/slurm_script.hpp"
 
 #include <driver/run_job.hpp>
 #include <driver/stop_signal.hpp>
@@ -116,9 +118,10 @@ std::optional<Marker> read_marker(const std::string& path) {
   return m;
 }
 
-//! Written to a temporary name and renamed: a marker is either complete or absent.
+//! Written to a temporary name of this attempt and renamed: a marker is either complete or
+//! absent, whoever else writes one.
 void write_marker(const std::string& path, const Marker& m) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = path + "." + attempt_id() + ".tmp";
   {
     std::ofstream out(tmp);
     out << "fingerprint=" << m.fingerprint << "\n"
@@ -199,26 +202,26 @@ std::string csv_cell(const std::string& s) {
   return out + "\"";
 }
 
-//! Moves a finished child's files from its .partial folder into place.
-void move_into_place(const std::string& partial_dir, const std::string& stem, const std::string& dest_dir) {
+//! Moves a finished child's files from its attempt folder into place (by rename: each file
+//! is there whole or not at all).
+void move_into_place(const std::string& attempt_dir, const std::string& stem, const std::string& dest_dir) {
   fs::create_directories(dest_dir);
   for (const char* ext : {".h5", ".xdmf"}) {
-    const fs::path from = fs::path(partial_dir) / (stem + ext);
+    const fs::path from = fs::path(attempt_dir) / (stem + ext);
     if (fs::exists(from)) fs::rename(from, fs::path(dest_dir) / (stem + ext));
   }
-  fs::remove_all(partial_dir);  // the checkpoint: a finished run needs none
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string shell_words(const std::vector<std::string>& words) {
-  std::string out;
-  for (const auto& w : words) out += (out.empty() ? "" : " ") + shell_quote(w);
-  return out;
+//! Writes a text file by a temporary name of this attempt and a rename: a reader (another
+//! collect, the user) never sees half of it.
+void write_whole_file(const std::string& path, const std::string& text) {
+  const std::string tmp = path + "." + attempt_id() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << text;
+    if (!f) throw IoError(path, "cannot write " + tmp);
+  }
+  fs::rename(tmp, path);
 }
 
 }  // namespace
@@ -227,6 +230,12 @@ StudyPlan plan_study(const StudyOptions& options) {
   StudyPlan plan;
   plan.spec = load_study_file(options.study_file);
   for (const std::string& o : options.overrides) plan.spec.base.push_back(parse_override_text(o));
+  for (const std::string& o : options.slurm) set_slurm_setting_text(plan.spec.slurm, o);
+  const int modes = !options.emit_slurm.empty() + options.settle_only + !options.only.empty() + options.collect_only +
+                    options.print_unfinished;
+  if (modes > 1)
+    throw InputError("--collect-only", "study error: --emit-slurm, --settle-only, --only, --collect-only and "
+                                       "--print-unfinished exclude each other; give one of them");
   const StudySpec& spec = plan.spec;
   if (options.jobs < 1) throw InputError("--jobs", "study error: --jobs must be >= 1");
   if (options.threads_per_job < 1) throw InputError("--threads-per-job", "study error: --threads-per-job must be >= 1");
@@ -268,239 +277,254 @@ StudyPlan plan_study(const StudyOptions& options) {
   return plan;
 }
 
-std::string slurm_script(const StudyPlan& plan, int threads_per_job) {
-  const std::string name = plan.spec.name;
-  const std::size_t n = plan.runs.size();
-  std::ostringstream s;
-  s << "#!/bin/bash\n"
-    << "# Slurm job array of the granmix study '" << name << "' (" << plan.spec.file << "), written by\n"
-    << "# `granmix study --emit-slurm`: array task i runs the i-th distinct run of the study from the\n"
-    << "# settled bed " << plan.out_dir << "/bed.h5.\n"
-    << "#\n"
-    << "#   bash THIS_FILE          outside Slurm: submits the settle, then this array after it (afterok)\n"
-    << "#   bash THIS_FILE settle   only settle the bed (what the first job does)\n"
-    << "#   granmix study STUDY -o " << plan.out_dir << "\n"
-    << "#                           afterwards: skips every finished run, writes summary.csv and figures\n"
-    << "#\n"
-    << "# Each task writes into .partial/NAME/, moves NAME.h5 into runs/ when granmix exits 0 and then\n"
-    << "# writes runs/NAME.done, the completion marker that `granmix study` checks.\n"
-    << "#SBATCH --job-name=granmix-" << name << "\n"
-    << "#SBATCH --array=0-" << (n - 1) << "\n"
-    << "#SBATCH --cpus-per-task=" << threads_per_job << "\n"
-    << "#SBATCH --output=" << plan.out_dir << "/logs/slurm-%A_%a.log\n"
-    << "set -euo pipefail\n\n"
-    << "GRANMIX=" << shell_quote(plan.granmix) << "\n"
-    << "OUT=" << shell_quote(plan.out_dir) << "\n"
-    << "THREADS=\"${SLURM_CPUS_PER_TASK:-" << threads_per_job << "}\"\n\n"
-    << "# finish NAME FINGERPRINT SECONDS: move the output into place and write its marker.\n"
-    << "finish() {\n"
-    << "  mkdir -p \"$(dirname \"$4\")\"\n"
-    << "  mv \"$OUT/.partial/$1/$1.h5\" \"$4\"\n"
-    << "  if [[ -f \"$OUT/.partial/$1/$1.xdmf\" ]]; then mv \"$OUT/.partial/$1/$1.xdmf\" \"${4%.h5}.xdmf\"; fi\n"
-    << "  rm -rf \"$OUT/.partial/$1\"\n"
-    << "  printf 'fingerprint=%s\\nwall_seconds=%s\\nexit_status=0\\n' \"$2\" \"$3\" > \"${4%.h5}.done.tmp\"\n"
-    << "  mv \"${4%.h5}.done.tmp\" \"${4%.h5}.done\"\n"
-    << "}\n\n"
-    << "settle() {\n"
-    << "  rm -rf \"$OUT/.partial/bed\" \"$OUT/bed.done\"\n"
-    << "  mkdir -p \"$OUT/.partial/bed\" \"$OUT/logs\"\n"
-    << "  SECONDS=0\n"
-    << "  \"$GRANMIX\" run " << shell_words(plan.settle_args)
-    << " --settle-only -o \"$OUT/.partial/bed/bed.h5\" --threads \"$THREADS\"\n"
-    << "  finish bed " << plan.bed_fingerprint << " \"$SECONDS\" \"$OUT/bed.h5\"\n"
-    << "}\n\n"
-    << "# task NAME FINGERPRINT RUN_ARGS...: one run from the bed.\n"
-    << "task() {\n"
-    << "  local name=$1 fingerprint=$2\n"
-    << "  shift 2\n"
-    << "  if [[ ! -f \"$OUT/bed.done\" ]]; then echo \"no settled bed $OUT/bed.h5 (run: bash $0 settle)\" >&2; exit 1; fi\n"
-    << "  rm -rf \"$OUT/.partial/$name\" \"$OUT/runs/$name.done\"\n"
-    << "  mkdir -p \"$OUT/.partial/$name\"\n"
-    << "  SECONDS=0\n"
-    << "  \"$GRANMIX\" run \"$@\" --initial \"$OUT/bed.h5\" -o \"$OUT/.partial/$name/$name.h5\" --threads \"$THREADS\"\n"
-    << "  finish \"$name\" \"$fingerprint\" \"$SECONDS\" \"$OUT/runs/$name.h5\"\n"
-    << "}\n\n"
-    << "if [[ \"${1:-}\" == settle ]]; then settle; exit 0; fi\n"
-    << "if [[ -z \"${SLURM_ARRAY_TASK_ID:-}\" ]]; then\n"
-    << "  mkdir -p \"$OUT/logs\"\n"
-    << "  settle_job=$(sbatch --parsable --job-name=granmix-" << name << "-settle --cpus-per-task=" << threads_per_job
-    << " --output=\"$OUT/logs/slurm-settle-%j.log\" --wrap=\"bash $(printf %q \"$0\") settle\")\n"
-    << "  sbatch --dependency=afterok:\"${settle_job%%;*}\" \"$0\"\n"
-    << "  exit 0\n"
-    << "fi\n\n"
-    << "case \"$SLURM_ARRAY_TASK_ID\" in\n";
-  for (std::size_t i = 0; i < n; ++i) {
-    const PlannedRun& r = plan.runs[i];
-    s << "  " << i << ") task " << shell_quote(r.name) << " " << r.fingerprint << " " << shell_words(r.run_args) << " ;;";
-    if (!r.aliases.empty()) {
-      s << "  # also:";
-      for (const auto& a : r.aliases) s << " " << a;
+namespace {
+
+//! What a study folder holds for one plan, and the work on it shared by every mode.
+class StudyFolder {
+ public:
+  explicit StudyFolder(const StudyPlan& plan) : plan_(plan), dir_(plan.out_dir) {}
+
+  std::string bed() const { return dir_ + "/bed.h5"; }
+  std::string output(const PlannedRun& r) const { return dir_ + "/runs/" + r.name + ".h5"; }
+  std::string done_marker(const PlannedRun& r) const { return dir_ + "/runs/" + r.name + ".done"; }
+  std::string failed_marker(const PlannedRun& r) const { return dir_ + "/runs/" + r.name + ".failed"; }
+  std::string log(const std::string& name) const { return dir_ + "/logs/" + name + ".log"; }
+  //! This attempt's folder for NAME (the bed: "bed").
+  std::string attempt_dir(const std::string& name) const { return dir_ + "/.partial/" + name + "/" + attempt_id(); }
+
+  bool bed_finished() const {
+    const auto m = read_marker(dir_ + "/bed.done");
+    if (!m || m->fingerprint != plan_.bed_fingerprint) return false;
+    try {
+      return count_snapshots(bed()) >= 1;
+    } catch (const IoError&) {
+      return false;
     }
-    s << "\n";
   }
-  s << "  *) echo \"no run for array task $SLURM_ARRAY_TASK_ID (0-" << (n - 1) << ")\" >&2; exit 1 ;;\n"
-    << "esac\n";
-  return s.str();
+
+  //! The marker of a run finished with this plan's scene and a usable output; nothing else.
+  std::optional<Marker> finished(const PlannedRun& r) const {
+    const auto m = read_marker(done_marker(r));
+    if (m && m->fingerprint == r.fingerprint && m->exit_status == 0 && read_summary(output(r))) return m;
+    return std::nullopt;
+  }
+
+  //! The marker of the last attempt at this plan's run, when it failed.
+  std::optional<Marker> failed(const PlannedRun& r) const {
+    const auto m = read_marker(failed_marker(r));
+    if (m && m->fingerprint == r.fingerprint) return m;
+    return std::nullopt;
+  }
+
+  //! Before an attempt, with the claim held: what the run left earlier is stale (the attempt
+  //! folders of killed attempts too, unless the claim could not be checked: then another
+  //! attempt may be writing in its own).
+  void clear_for_attempt(const std::string& name, const RunClaim& claim) const {
+    if (claim.state() == RunClaim::State::held) fs::remove_all(dir_ + "/.partial/" + name);
+    fs::remove_all(attempt_dir(name));
+    fs::create_directories(attempt_dir(name));
+  }
+
+  void finish_attempt(const std::string& name, const RunClaim& claim) const {
+    fs::remove_all(claim.state() == RunClaim::State::held ? dir_ + "/.partial/" + name : attempt_dir(name));
+    std::error_code ec;
+    fs::remove(dir_ + "/.partial", ec);  // only when empty
+  }
+
+ private:
+  const StudyPlan& plan_;
+  std::string dir_;
+};
+
+//! The index of --only's run in plan.runs (a name or an alias); InputError naming the runs.
+std::size_t run_index(const StudyPlan& plan, const std::string& name) {
+  std::string names;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    if (plan.runs[i].name == name) return i;
+    for (const auto& a : plan.runs[i].aliases)
+      if (a == name) return i;
+    names += (names.empty() ? "" : ", ") + plan.runs[i].name;
+  }
+  throw InputError("--only", "study error: --only '" + name + "': not a run of this study (distinct runs: " + names + ")");
 }
 
-int run_study(const StudyOptions& options, std::ostream& out) {
-  const StudyPlan plan = plan_study(options);
-  const std::string dir = plan.out_dir;
-  if (!options.emit_slurm.empty()) {
-    std::ofstream f(options.emit_slurm);
-    f << slurm_script(plan, options.threads_per_job);
-    if (!f) throw IoError(options.emit_slurm, "cannot write " + options.emit_slurm);
-    f.close();
-    fs::permissions(options.emit_slurm, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
-    out << "wrote " << options.emit_slurm << ": " << plan.runs.size() << " array tasks (0-" << plan.runs.size() - 1
-        << ") after one settle job; submit with: bash " << options.emit_slurm << "\n";
+//! Settles the bed unless it is settled. 0: the bed is there; else the exit status to return.
+int ensure_bed(const StudyPlan& plan, const StudyOptions& options, const StudyFolder& folder, std::ostream& out) {
+  if (folder.bed_finished()) {
+    out << "bed: reusing " << folder.bed() << "\n";
     return 0;
   }
-  fs::create_directories(dir + "/logs");
-  fs::create_directories(dir + "/runs");
-  install_stop_handlers();
-  struct RemoveHandlers {
-    ~RemoveHandlers() { remove_stop_handlers(); }
-  } remove_handlers;
+  if (!options.only.empty()) {
+    out << "bed: no settled bed " << folder.bed() << " (settle it first: the Slurm script's settle job, or granmix study "
+        << plan.spec.file << " -o " << plan.out_dir << " --settle-only)\n";
+    return 1;
+  }
+  const RunClaim claim(plan.out_dir, "bed");
+  if (!claim.granted()) {
+    out << "bed: another process is settling it now (" << folder.log("bed") << "); run this again when it has finished\n";
+    return 1;
+  }
+  if (folder.bed_finished()) {  // settled by that other process while this one planned
+    out << "bed: reusing " << folder.bed() << "\n";
+    return 0;
+  }
+  fs::remove(plan.out_dir + "/bed.done");
+  folder.clear_for_attempt("bed", claim);
+  const std::string attempt = folder.attempt_dir("bed");
+  Command c{"bed", {plan.granmix, "run"}, folder.log("bed")};
+  c.argv.insert(c.argv.end(), plan.settle_args.begin(), plan.settle_args.end());
+  c.argv.insert(c.argv.end(), {"--settle-only", "-o", attempt + "/bed.h5", "--threads", std::to_string(options.threads_per_job)});
+  out << "bed: settling (log " << c.log_file << ")" << std::endl;
+  const Outcome o = run_one(c);
+  if (o.exit_status != 0) {
+    out << "bed: FAILED, exit status " << o.exit_status << "; see " << c.log_file << "\n";
+    if (const int sig = stop_signal()) return 128 + sig;
+    return o.exit_status == 2 ? 2 : 1;
+  }
+  move_into_place(attempt, "bed", plan.out_dir);
+  folder.finish_attempt("bed", claim);
+  write_marker(plan.out_dir + "/bed.done", {plan.bed_fingerprint, o.wall_seconds, 0});
+  out << "bed: settled in " << std::fixed << std::setprecision(1) << o.wall_seconds << " s" << std::defaultfloat << std::endl;
+  return 0;
+}
 
-  std::size_t aliases = 0;
-  for (const auto& r : plan.runs) aliases += r.aliases.size();
-  out << "study " << plan.spec.name << ": " << plan.runs.size() << " distinct runs (" << plan.spec.runs.size()
-      << " named, " << aliases << " duplicates run once), output in " << dir << "\n";
+//! Each run's state as summary.csv says it: ran, skipped (finished before), failed, not run,
+//! running (claimed by another process now), and its marker.
+struct RunStates {
+  std::vector<std::string> state;
+  std::vector<Marker> marker;
+};
 
-  // 1. The bed, settled once.
-  const std::string bed = dir + "/bed.h5", bed_marker = dir + "/bed.done";
-  const auto bed_done = read_marker(bed_marker);
-  bool bed_ok = bed_done && bed_done->fingerprint == plan.bed_fingerprint;
-  if (bed_ok) {
-    try {
-      bed_ok = count_snapshots(bed) >= 1;
-    } catch (const IoError&) {
-      bed_ok = false;
+//! The states from what is on disk, nothing run (--collect-only).
+RunStates states_on_disk(const StudyPlan& plan, const StudyFolder& folder) {
+  RunStates s;
+  for (const PlannedRun& r : plan.runs) {
+    if (const auto m = folder.finished(r)) {
+      s.state.push_back("skipped");
+      s.marker.push_back(*m);
+    } else if (claimed_elsewhere(plan.out_dir, r.name)) {
+      s.state.push_back("running");
+      s.marker.push_back({});
+    } else if (const auto f = folder.failed(r)) {
+      s.state.push_back("failed");
+      s.marker.push_back(*f);
+    } else {
+      s.state.push_back("not run");
+      s.marker.push_back({});
     }
   }
-  if (bed_ok) {
-    out << "bed: reusing " << bed << "\n";
-  } else {
-    fs::remove(bed_marker);
-    const std::string partial = dir + "/.partial/bed";
-    fs::remove_all(partial);
-    fs::create_directories(partial);
-    Command c{"bed", {plan.granmix, "run"}, dir + "/logs/bed.log"};
-    c.argv.insert(c.argv.end(), plan.settle_args.begin(), plan.settle_args.end());
-    c.argv.insert(c.argv.end(), {"--settle-only", "-o", partial + "/bed.h5", "--threads",
-                                 std::to_string(options.threads_per_job)});
-    out << "bed: settling (log " << c.log_file << ")" << std::endl;
-    const Outcome o = run_one(c);
-    if (o.exit_status != 0) {
-      out << "bed: FAILED, exit status " << o.exit_status << "; see " << c.log_file << "\n";
-      if (const int sig = stop_signal()) return 128 + sig;
-      return o.exit_status == 2 ? 2 : 1;
-    }
-    move_into_place(partial, "bed", dir);
-    write_marker(bed_marker, {plan.bed_fingerprint, o.wall_seconds, 0});
-    out << "bed: settled in " << std::fixed << std::setprecision(1) << o.wall_seconds << " s" << std::defaultfloat
-        << std::endl;
-  }
+  return s;
+}
 
-  // 2. The runs: skip the finished ones, the rest through the pool.
-  const std::size_t n = plan.runs.size();
-  std::vector<Marker> markers(n);
-  std::vector<std::string> state(n, "skipped");
+bool is_finished(const std::string& state) { return state == "ran" || state == "skipped"; }
+
+//! Runs the runs with the given indices that are not finished and not claimed elsewhere, up
+//! to --jobs at a time; the states of the others stay as given.
+void run_runs(const StudyPlan& plan, const StudyOptions& options, const StudyFolder& folder,
+              const std::vector<std::size_t>& selected, RunStates& states, std::ostream& out) {
   std::vector<Command> commands;
   std::vector<std::size_t> command_run;
-  for (std::size_t i = 0; i < n; ++i) {
+  std::vector<RunClaim> claims;  // held until every child has ended
+  for (const std::size_t i : selected) {
     const PlannedRun& r = plan.runs[i];
-    const std::string output = dir + "/runs/" + r.name + ".h5", marker = dir + "/runs/" + r.name + ".done";
-    const auto m = read_marker(marker);
-    if (m && m->fingerprint == r.fingerprint && m->exit_status == 0 && read_summary(output)) {
-      markers[i] = *m;
+    if (const auto m = folder.finished(r)) {
+      states.state[i] = "skipped";
+      states.marker[i] = *m;
       out << "skip " << r.name << " (finished earlier)\n";
       continue;
     }
-    fs::remove(marker);  // whatever is there is stale or incomplete
-    fs::remove(output);
-    const std::string partial = dir + "/.partial/" + r.name;
-    Command c{r.name, {plan.granmix, "run"}, dir + "/logs/" + r.name + ".log"};
+    RunClaim claim(plan.out_dir, r.name);
+    if (!claim.granted()) {
+      states.state[i] = "running";
+      out << "leave " << r.name << " (another process is running it now)\n";
+      continue;
+    }
+    if (const auto m = folder.finished(r)) {  // finished by that other process meanwhile
+      states.state[i] = "skipped";
+      states.marker[i] = *m;
+      out << "skip " << r.name << " (finished earlier)\n";
+      continue;
+    }
+    fs::remove(folder.done_marker(r));  // whatever is there is stale or incomplete
+    fs::remove(folder.output(r));
+    const std::string attempt = folder.attempt_dir(r.name);
+    Command c{r.name, {plan.granmix, "run"}, folder.log(r.name)};
     c.argv.insert(c.argv.end(), r.run_args.begin(), r.run_args.end());
-    c.argv.insert(c.argv.end(), {"--initial", bed, "-o", partial + "/" + r.name + ".h5", "--threads",
+    c.argv.insert(c.argv.end(), {"--initial", folder.bed(), "-o", attempt + "/" + r.name + ".h5", "--threads",
                                  std::to_string(options.threads_per_job)});
     commands.push_back(std::move(c));
     command_run.push_back(i);
+    claims.push_back(std::move(claim));
   }
   std::size_t started = 0, finished = 0;
   const std::size_t total = commands.size();
   run_pool(
       commands, options.jobs,
       [&](std::size_t k) {
-        const std::string partial = dir + "/.partial/" + commands[k].label;
-        fs::remove_all(partial);
-        fs::create_directories(partial);
+        folder.clear_for_attempt(commands[k].label, claims[k]);
         out << "[" << ++started << "/" << total << "] start " << commands[k].label << std::endl;
       },
       [&](std::size_t k, const Outcome& o) {
         const std::size_t i = command_run[k];
         const PlannedRun& r = plan.runs[i];
-        const std::string partial = dir + "/.partial/" + r.name;
-        markers[i] = {r.fingerprint, o.wall_seconds, o.exit_status};
-        bool ok = o.exit_status == 0 && read_summary(partial + "/" + r.name + ".h5").has_value();
+        const std::string attempt = folder.attempt_dir(r.name);
+        Marker m{r.fingerprint, o.wall_seconds, o.exit_status};
+        // The same check as a later skip: exit 0 is not enough, the file must have P_B.
+        const bool ok = o.exit_status == 0 && read_summary(attempt + "/" + r.name + ".h5").has_value();
         if (ok) {
-          move_into_place(partial, r.name, dir + "/runs");
-          write_marker(dir + "/runs/" + r.name + ".done", markers[i]);
-          state[i] = "ran";
+          fs::remove(folder.failed_marker(r));
+          move_into_place(attempt, r.name, plan.out_dir + "/runs");
+          folder.finish_attempt(r.name, claims[k]);
+          write_marker(folder.done_marker(r), m);
+          states.state[i] = "ran";
         } else {
-          if (o.exit_status == 0) markers[i].exit_status = 1;  // exited 0 but no usable output
-          state[i] = "failed";
+          if (o.exit_status == 0) m.exit_status = 1;  // exited 0 but no usable output
+          if (!stop_signal()) write_marker(folder.failed_marker(r), m);  // a stopped run did not fail
+          states.state[i] = "failed";
         }
-        out << "[" << ++finished << "/" << total << "] " << (ok ? "done " : "FAILED ") << r.name << " in "
-            << std::fixed << std::setprecision(1) << o.wall_seconds << std::defaultfloat << " s, exit status "
-            << o.exit_status;
+        states.marker[i] = m;
+        out << "[" << ++finished << "/" << total << "] " << (ok ? "done " : "FAILED ") << r.name << " in " << std::fixed
+            << std::setprecision(1) << o.wall_seconds << std::defaultfloat << " s, exit status " << o.exit_status;
         if (!ok) out << " (log " << commands[k].log_file << ")";
         out << std::endl;
       });
-  for (std::size_t i = 0; i < n; ++i)
-    if (state[i] == "skipped" && markers[i].fingerprint.empty()) state[i] = "not run";
+  for (std::size_t k = 0; k < commands.size(); ++k)  // never started: stopped first
+    if (states.state[command_run[k]].empty()) states.state[command_run[k]] = "not run";
+}
 
-  // 3. summary.csv: one row per distinct run.
-  const std::string csv_path = dir + "/summary.csv";
-  {
-    std::ofstream csv(csv_path);
-    csv << "run,aliases";
-    for (const auto& k : plan.parameter_keys) csv << "," << k;
-    csv << ",P_B_cm_s,P_B_x_cm_s,P_B_y_cm_s,P_B_z_cm_s,t1,t2,Y_small_final,Y_large_final,Y_all_final,"
-           "Y_small_mean,Y_large_mean,Y_all_mean,wall_seconds,exit_status,state\n";
-    for (std::size_t i = 0; i < n; ++i) {
-      const PlannedRun& r = plan.runs[i];
-      const toml::table scene = toml::parse(r.scene_toml);
-      std::string alias_list;
-      for (const auto& a : r.aliases) alias_list += (alias_list.empty() ? "" : ";") + a;
-      csv << csv_cell(r.name) << "," << csv_cell(alias_list);
-      for (const auto& k : plan.parameter_keys) csv << "," << csv_cell(value_text(scene, k));
-      const std::optional<RunResult> res =
-          state[i] == "failed" || state[i] == "not run" ? std::nullopt : read_result(dir + "/runs/" + r.name + ".h5");
-      const RunResult v = res.value_or(RunResult{});
-      csv << "," << csv_number(v.p_b, 100) << "," << csv_number(v.p_b_x, 100) << "," << csv_number(v.p_b_y, 100) << ","
-          << csv_number(v.p_b_z, 100) << "," << csv_number(v.t1) << "," << csv_number(v.t2);
-      for (double y : v.y_final) csv << "," << csv_number(y);
-      for (double y : v.y_mean) csv << "," << csv_number(y);
-      csv << "," << csv_number(markers[i].wall_seconds) << "," << markers[i].exit_status << "," << state[i] << "\n";
-    }
-    if (!csv) throw IoError(csv_path, "cannot write " + csv_path);
+void write_summary_csv(const StudyPlan& plan, const RunStates& states, const std::string& csv_path) {
+  std::ostringstream csv;
+  csv << "run,aliases";
+  for (const auto& k : plan.parameter_keys) csv << "," << k;
+  csv << ",P_B_cm_s,P_B_x_cm_s,P_B_y_cm_s,P_B_z_cm_s,t1,t2,Y_small_final,Y_large_final,Y_all_final,"
+         "Y_small_mean,Y_large_mean,Y_all_mean,wall_seconds,exit_status,state\n";
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    const PlannedRun& r = plan.runs[i];
+    const toml::table scene = toml::parse(r.scene_toml);
+    std::string alias_list;
+    for (const auto& a : r.aliases) alias_list += (alias_list.empty() ? "" : ";") + a;
+    csv << csv_cell(r.name) << "," << csv_cell(alias_list);
+    for (const auto& k : plan.parameter_keys) csv << "," << csv_cell(value_text(scene, k));
+    const std::optional<RunResult> res =
+        is_finished(states.state[i]) ? read_result(plan.out_dir + "/runs/" + r.name + ".h5") : std::nullopt;
+    const RunResult v = res.value_or(RunResult{});
+    csv << "," << csv_number(v.p_b, 100) << "," << csv_number(v.p_b_x, 100) << "," << csv_number(v.p_b_y, 100) << ","
+        << csv_number(v.p_b_z, 100) << "," << csv_number(v.t1) << "," << csv_number(v.t2);
+    for (double y : v.y_final) csv << "," << csv_number(y);
+    for (double y : v.y_mean) csv << "," << csv_number(y);
+    csv << "," << csv_number(states.marker[i].wall_seconds) << "," << states.marker[i].exit_status << "," << states.state[i]
+        << "\n";
   }
-  out << "wrote " << csv_path << "\n";
-  if (const int sig = stop_signal()) {
-    out << "stopped by signal " << sig << ": run the same command again to finish the study\n";
-    return 128 + sig;
-  }
-  bool all_ok = true;
-  for (const auto& st : state) all_ok = all_ok && (st == "ran" || st == "skipped");
+  write_whole_file(csv_path, csv.str());
+}
 
-  // 4. Figures: the plot script draws what the manifest asks, from the runs that finished.
-  if (options.no_figures) return all_ok ? 0 : 1;
+//! The plot script on the finished runs; its exit status (1 when it cannot start).
+int draw_figures(const StudyPlan& plan, const RunStates& states, const std::string& csv_path, std::ostream& out) {
+  const std::string dir = plan.out_dir;
   toml::table manifest;
   toml::table runs;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (state[i] != "ran" && state[i] != "skipped") continue;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    if (!is_finished(states.state[i])) continue;
     const std::string file = dir + "/runs/" + plan.runs[i].name + ".h5";
     runs.insert(plan.runs[i].name, file);
     for (const auto& a : plan.runs[i].aliases) runs.insert(a, file);
@@ -534,11 +558,9 @@ int run_study(const StudyOptions& options, std::ostream& out) {
   }
   manifest.insert("figure", std::move(figures));
   const std::string manifest_path = dir + "/figures.toml";
-  {
-    std::ofstream m(manifest_path);
-    m << manifest << "\n";
-    if (!m) throw IoError(manifest_path, "cannot write " + manifest_path);
-  }
+  std::ostringstream text;
+  text << manifest << "\n";
+  write_whole_file(manifest_path, text.str());
   int plot_status = 0;
   try {
     plot_status = run_plot_script({"--manifest", manifest_path, "-o", dir + "/figures"});
@@ -547,6 +569,102 @@ int run_study(const StudyOptions& options, std::ostream& out) {
     plot_status = 1;
   }
   if (plot_status != 0) out << "figures: the plot script failed (exit status " << plot_status << ")\n";
+  return plot_status;
+}
+
+//! The unfinished runs, each with why, and their array indices (what a resubmission runs).
+void report_unfinished(const StudyPlan& plan, const StudyFolder& folder, const RunStates& states, std::ostream& out) {
+  std::string indices;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    if (is_finished(states.state[i])) continue;
+    ++count;
+    const std::string& st = states.state[i];
+    out << "unfinished " << plan.runs[i].name << ": " << st;
+    if (st == "failed")
+      out << ", exit status " << states.marker[i].exit_status << ", log " << folder.log(plan.runs[i].name);
+    out << "\n";
+    if (st != "running") indices += (indices.empty() ? "" : ",") + std::to_string(i);
+  }
+  if (count == 0) return;
+  out << count << " of " << plan.runs.size() << " runs unfinished";
+  if (!indices.empty())
+    out << "; to run them: granmix study again, or the Slurm script again (array tasks " << indices << ")";
+  out << "\n";
+}
+
+}  // namespace
+
+int run_study(const StudyOptions& options, std::ostream& out) {
+  const StudyPlan plan = plan_study(options);
+  const std::string dir = plan.out_dir;
+  const StudyFolder folder(plan);
+  const std::size_t n = plan.runs.size();
+  if (!options.emit_slurm.empty()) {
+    // The log folder exists before anything is submitted: Slurm does not start a job whose
+    // --output folder is missing (the submit step makes it too).
+    fs::create_directories(dir + "/logs/slurm");
+    std::ofstream f(options.emit_slurm);
+    f << slurm_script(plan, options);
+    if (!f) throw IoError(options.emit_slurm, "cannot write " + options.emit_slurm);
+    f.close();
+    fs::permissions(options.emit_slurm, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+    out << "wrote " << options.emit_slurm << ": a settle job, an array of " << n << " tasks (0-" << n - 1
+        << ") and a collect job; submit with: bash " << options.emit_slurm << " (or sbatch " << options.emit_slurm << ")\n";
+    return 0;
+  }
+  if (options.print_unfinished) {
+    std::string indices;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!folder.finished(plan.runs[i])) indices += (indices.empty() ? "" : ",") + std::to_string(i);
+    out << (folder.bed_finished() ? "settled" : "settle") << "\n" << indices << "\n";
+    return 0;
+  }
+  const bool only = !options.only.empty();  // one run, a Slurm array task
+  const std::size_t only_index = only ? run_index(plan, options.only) : 0;
+
+  std::size_t aliases = 0;
+  for (const auto& r : plan.runs) aliases += r.aliases.size();
+  out << "study " << plan.spec.name << ": " << n << " distinct runs (" << plan.spec.runs.size() << " named, " << aliases
+      << " duplicates run once), output in " << dir << "\n";
+
+  RunStates states{std::vector<std::string>(n), std::vector<Marker>(n)};
+  if (options.collect_only) {
+    if (!folder.bed_finished()) out << "bed: not settled (see " << folder.log("bed") << ")\n";
+    states = states_on_disk(plan, folder);
+  } else {
+    fs::create_directories(dir + "/logs");
+    fs::create_directories(dir + "/runs");
+    install_stop_handlers();
+    struct RemoveHandlers {
+      ~RemoveHandlers() { remove_stop_handlers(); }
+    } remove_handlers;
+
+    if (const int bed_status = ensure_bed(plan, options, folder, out)) return bed_status;
+    if (options.settle_only) return 0;
+
+    std::vector<std::size_t> selected;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!only || only_index == i) selected.push_back(i);
+    run_runs(plan, options, folder, selected, states, out);
+    for (std::size_t i = 0; i < n; ++i)
+      if (states.state[i].empty()) states.state[i] = "not run";
+    if (const int sig = stop_signal()) {
+      if (!only) write_summary_csv(plan, states, dir + "/summary.csv");
+      out << "stopped by signal " << sig << ": run the same command again to finish the study\n";
+      return 128 + sig;
+    }
+    if (only) return is_finished(states.state[only_index]) ? 0 : 1;
+  }
+
+  const std::string csv_path = dir + "/summary.csv";
+  write_summary_csv(plan, states, csv_path);
+  out << "wrote " << csv_path << "\n";
+  report_unfinished(plan, folder, states, out);
+  bool all_ok = true;
+  for (const auto& st : states.state) all_ok = all_ok && is_finished(st);
+  if (options.no_figures) return all_ok ? 0 : 1;
+  const int plot_status = draw_figures(plan, states, csv_path, out);
   return all_ok && plot_status == 0 ? 0 : 1;
 }
 

@@ -5,19 +5,29 @@
 //! Layout of the output folder DIR:
 //!   bed.h5, bed.done          the settled bed (`granmix run --settle-only`) and its marker
 //!   runs/NAME.h5, NAME.done   one output per distinct run, and its completion marker
+//!   runs/NAME.failed          the last attempt failed (exit status, wall time); gone on success
 //!   logs/NAME.log             stdout + stderr of each child (bed.log for the settle)
-//!   .partial/NAME/            where a child writes; renamed into runs/ only on success
+//!   logs/slurm/               the Slurm jobs' own logs (--emit-slurm)
+//!   .claims/NAME.lock         flock of the process working on NAME (run_claim.hpp)
+//!   .partial/NAME/ATTEMPT/    where one attempt's child writes; renamed into runs/ on success
 //!   summary.csv               one row per distinct run (see write_summary_csv)
 //!   figures.toml, figures/    what the plot script was asked for, and what it drew
 //!
-//! Resuming. A child writes into .partial/NAME/ and its output is moved into runs/ only when
-//! it exited 0 and the file has /summary P_B; then NAME.done is written (atomically, by
-//! rename) with the run's fingerprint, its wall time and exit status. A later invocation
-//! skips a run whose marker exists, whose fingerprint matches and whose output opens and has
-//! /summary P_B; anything else (interrupted, failed, truncated, changed in the study file) is
-//! run again from the bed. The fingerprint is a hash of the resolved scene (every key, with
-//! output.file left out) and of the bed's fingerprint, so that thread counts and folders do
-//! not matter but any physics change does.
+//! Resuming. A run is first claimed (run_claim.hpp: a run claimed by another process, e.g. a
+//! Slurm task, is left to it). Its child writes into .partial/NAME/ATTEMPT/ and its output is
+//! moved into runs/ only when it exited 0 and the file has /summary P_B; then NAME.done is
+//! written (atomically, by rename) with the run's fingerprint, its wall time and exit status.
+//! A later invocation skips a run whose marker exists, whose fingerprint matches and whose
+//! output opens and has /summary P_B; anything else (interrupted, failed, truncated, changed
+//! in the study file) is run again from the bed. The fingerprint is a hash of the resolved
+//! scene (every key, with output.file left out) and of the bed's fingerprint, so that thread
+//! counts and folders do not matter but any physics change does.
+//!
+//! Modes besides the whole study: --settle-only (the bed only), --only NAME (one run from the
+//! settled bed), --collect-only (nothing run: summary.csv, figures and the unfinished runs
+//! from what is on disk), --print-unfinished (for the Slurm script's submit step), and
+//! --emit-slurm (slurm_script.hpp). All of them share the markers and claims above, so any
+//! mix of them on one folder, at the same time, is safe.
 //!
 //! Duplicates: runs whose resolved scenes are identical (e.g. the mu = 0.5 base run of every
 //! sweep) run once, under the first name; the other names are aliases that figures may use.
@@ -36,7 +46,12 @@ struct StudyOptions {
   int threads_per_job = 1;             //!< --threads of each run and of the settle
   std::vector<std::string> overrides;  //!< --set for the settle and every run (after [study] set)
   std::string emit_slurm;              //!< write this Slurm script instead of running
+  std::vector<std::string> slurm;      //!< --slurm KEY=VALUE (after the study file's [slurm])
   bool no_figures = false;             //!< skip the plot script
+  bool settle_only = false;            //!< only settle the bed (the Slurm settle job)
+  std::string only;                    //!< only this run (a name or an alias), from the settled bed
+  bool collect_only = false;           //!< run nothing: summary.csv, figures, unfinished runs
+  bool print_unfinished = false;       //!< print "settle"/"settled" and the unfinished array indices
 };
 
 //! One distinct run as the study will execute it.
@@ -62,12 +77,10 @@ struct StudyPlan {
 //! (InputError naming the key). No files are written.
 StudyPlan plan_study(const StudyOptions& options);
 
-//! The Slurm job-array script of a plan (see apps/studies/README.md).
-std::string slurm_script(const StudyPlan& plan, int threads_per_job);
-
-//! The whole subcommand; progress lines on out. Returns 0 when every run finished and the
-//! figures were drawn, 1 when a run or the plot script failed (the CSV is written anyway),
-//! 128 + signal when stopped by SIGINT/SIGTERM. Throws InputError for bad input.
+//! The whole subcommand; progress lines on out. Returns 0 when every run finished (with
+//! --only: that run; --settle-only: the bed) and the figures were drawn, 1 when a run, the
+//! bed or the plot script failed or a run is unfinished (the CSV is written anyway), 128 +
+//! signal when stopped by SIGINT/SIGTERM. Throws InputError for bad input.
 int run_study(const StudyOptions& options, std::ostream& out);
 
 }  // namespace granmix::study
