@@ -615,8 +615,10 @@ int run_study(const StudyOptions& options, std::ostream& out) {
   }
   if (options.print_unfinished) {
     std::string indices;
+    // A run another process is working on now (a task of an array still running) is its.
     for (std::size_t i = 0; i < n; ++i)
-      if (!folder.finished(plan.runs[i])) indices += (indices.empty() ? "" : ",") + std::to_string(i);
+      if (!folder.finished(plan.runs[i]) && !claimed_elsewhere(dir, plan.runs[i].name))
+        indices += (indices.empty() ? "" : ",") + std::to_string(i);
     out << (folder.bed_finished() ? "settled" : "settle") << "\n" << indices << "\n";
     return 0;
   }
