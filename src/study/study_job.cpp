@@ -595,6 +595,12 @@ void report_unfinished(const StudyPlan& plan, const StudyFolder& folder, const R
 
 }  // namespace
 
+std::string plan_runs_fingerprint(const StudyPlan& plan) {
+  std::string names;
+  for (const PlannedRun& r : plan.runs) names += r.name + "\n";
+  return fingerprint_of(names);
+}
+
 int run_study(const StudyOptions& options, std::ostream& out) {
   const StudyPlan plan = plan_study(options);
   const std::string dir = plan.out_dir;
@@ -619,7 +625,7 @@ int run_study(const StudyOptions& options, std::ostream& out) {
     for (std::size_t i = 0; i < n; ++i)
       if (!folder.finished(plan.runs[i]) && !claimed_elsewhere(dir, plan.runs[i].name))
         indices += (indices.empty() ? "" : ",") + std::to_string(i);
-    out << (folder.bed_finished() ? "settled" : "settle") << "\n" << indices << "\n";
+    out << (folder.bed_finished() ? "settled" : "settle") << "\n" << indices << "\nruns " << plan_runs_fingerprint(plan) << "\n";
     return 0;
   }
   const bool only = !options.only.empty();  // one run, a Slurm array task

@@ -51,7 +51,7 @@ struct StudyOptions {
   bool settle_only = false;            //!< only settle the bed (the Slurm settle job)
   std::string only;                    //!< only this run (a name or an alias), from the settled bed
   bool collect_only = false;           //!< run nothing: summary.csv, figures, unfinished runs
-  bool print_unfinished = false;       //!< print "settle"/"settled" and the unfinished array indices
+  bool print_unfinished = false;       //!< print "settle"/"settled", the unfinished array indices, "runs HASH"
 };
 
 //! One distinct run as the study will execute it.
@@ -76,6 +76,9 @@ struct StudyPlan {
 //! Everything checked before any work: the study file, the scene and every run's overrides
 //! (InputError naming the key). No files are written.
 StudyPlan plan_study(const StudyOptions& options);
+
+//! A hash of the distinct runs' names in order: what the Slurm script's array indices mean.
+std::string plan_runs_fingerprint(const StudyPlan& plan);
 
 //! The whole subcommand; progress lines on out. Returns 0 when every run finished (with
 //! --only: that run; --settle-only: the bed) and the figures were drawn, 1 when a run, the

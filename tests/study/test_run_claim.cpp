@@ -42,7 +42,7 @@ TEST(StudyClaims, AClaimedRunIsLeftAloneByCollectByTheStudyAndByATask) {
     const auto collect = with({"--collect-only"});
     EXPECT_EQ(collect.rc, 1);
     EXPECT_NE(collect.out.find("unfinished mu_0.2: running"), std::string::npos) << collect.out;
-    EXPECT_EQ(with({"--print-unfinished"}).out, "settled\n2,3\n");  // not mu_0.2 (index 0): it is running
+    EXPECT_EQ(with({"--print-unfinished"}).out.rfind("settled\n2,3\nruns ", 0), 0u);  // not mu_0.2 (index 0): it is running
     const auto direct = with({"--jobs", "2"});
     EXPECT_EQ(direct.rc, 1) << direct.out;
     EXPECT_NE(direct.out.find("leave mu_0.2 (another process is running it now)"), std::string::npos) << direct.out;

@@ -213,13 +213,19 @@ TEST(Slurm, JobsRunByHandWithBashAndCollectRunsNothing) {
   EXPECT_NE(read_text(dir + "/task2.log").find("skip mu_0.5"), std::string::npos) << read_text(dir + "/task2.log");
   EXPECT_EQ(shell("cd '" + dir + "' && SLURM_ARRAY_TASK_ID=7 bash '" + script + "' > bad.log 2>&1"), 2);
   const auto todo = run_granmix({"study", dir + "/tiny.toml", "-o", out, "--print-unfinished"});
-  EXPECT_EQ(todo.out, "settled\n0,2,3\n");
+  EXPECT_EQ(todo.out.rfind("settled\n0,2,3\nruns ", 0), 0u) << todo.out;
   EXPECT_EQ(shell("cd '" + dir + "' && bash '" + script + "' collect > collect.log 2>&1"), 1);
   const std::string collect = read_text(dir + "/collect.log");
   EXPECT_NE(collect.find("unfinished mu_0.2: not run"), std::string::npos) << collect;
   EXPECT_NE(collect.find("array tasks 0,2,3)"), std::string::npos) << collect;
   EXPECT_FALSE(fs::exists(out + "/runs/mu_0.2.h5"));
   EXPECT_EQ(csv_state(out + "/summary.csv", "mu_0.5"), "skipped");
+
+  // A run added to the study file shifts the array indices: the old script refuses to submit.
+  write_text(dir + "/tiny.toml", std::string(studytest::kTinyStudy) + "[[run]]\nname = \"a\"\n");
+  EXPECT_EQ(with_stub_slurm(dir, "bash '" + script + "' > stale.log 2>&1"), 2);
+  EXPECT_NE(read_text(dir + "/stale.log").find("write it again"), std::string::npos) << read_text(dir + "/stale.log");
+  EXPECT_FALSE(fs::exists(dir + "/state/calls"));
 }
 
 }  // namespace
