@@ -36,6 +36,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+//! The bed's name among the claims and attempt folders: a run name cannot start with '.'.
+constexpr const char* kBedClaim = ".bed";
+
 //! FNV-1a, 64 bit: a stable fingerprint of a text (not for security, only to notice change).
 std::string fingerprint_of(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;
@@ -289,7 +292,7 @@ class StudyFolder {
   std::string done_marker(const PlannedRun& r) const { return dir_ + "/runs/" + r.name + ".done"; }
   std::string failed_marker(const PlannedRun& r) const { return dir_ + "/runs/" + r.name + ".failed"; }
   std::string log(const std::string& name) const { return dir_ + "/logs/" + name + ".log"; }
-  //! This attempt's folder for NAME (the bed: "bed").
+  //! This attempt's folder for NAME (the bed: kBedClaim).
   std::string attempt_dir(const std::string& name) const { return dir_ + "/.partial/" + name + "/" + attempt_id(); }
 
   bool bed_finished() const {
@@ -359,7 +362,7 @@ int ensure_bed(const StudyPlan& plan, const StudyOptions& options, const StudyFo
         << plan.spec.file << " -o " << plan.out_dir << " --settle-only)\n";
     return 1;
   }
-  const RunClaim claim(plan.out_dir, "bed");
+  const RunClaim claim(plan.out_dir, kBedClaim);
   if (!claim.granted()) {
     out << "bed: another process is settling it now (" << folder.log("bed") << "); run this again when it has finished\n";
     return 1;
@@ -369,8 +372,8 @@ int ensure_bed(const StudyPlan& plan, const StudyOptions& options, const StudyFo
     return 0;
   }
   fs::remove(plan.out_dir + "/bed.done");
-  folder.clear_for_attempt("bed", claim);
-  const std::string attempt = folder.attempt_dir("bed");
+  folder.clear_for_attempt(kBedClaim, claim);
+  const std::string attempt = folder.attempt_dir(kBedClaim);
   Command c{"bed", {plan.granmix, "run"}, folder.log("bed")};
   c.argv.insert(c.argv.end(), plan.settle_args.begin(), plan.settle_args.end());
   c.argv.insert(c.argv.end(), {"--settle-only", "-o", attempt + "/bed.h5", "--threads", std::to_string(options.threads_per_job)});
@@ -382,7 +385,7 @@ int ensure_bed(const StudyPlan& plan, const StudyOptions& options, const StudyFo
     return o.exit_status == 2 ? 2 : 1;
   }
   move_into_place(attempt, "bed", plan.out_dir);
-  folder.finish_attempt("bed", claim);
+  folder.finish_attempt(kBedClaim, claim);
   write_marker(plan.out_dir + "/bed.done", {plan.bed_fingerprint, o.wall_seconds, 0});
   out << "bed: settled in " << std::fixed << std::setprecision(1) << o.wall_seconds << " s" << std::defaultfloat << std::endl;
   return 0;

@@ -8,7 +8,7 @@
 //!   runs/NAME.failed          the last attempt failed (exit status, wall time); gone on success
 //!   logs/NAME.log             stdout + stderr of each child (bed.log for the settle)
 //!   logs/slurm/               the Slurm jobs' own logs (--emit-slurm)
-//!   .claims/NAME.lock         flock of the process working on NAME (run_claim.hpp)
+//!   .claims/NAME.lock         flock of the process working on NAME (run_claim.hpp; the bed: .bed)
 //!   .partial/NAME/ATTEMPT/    where one attempt's child writes; renamed into runs/ on success
 //!   summary.csv               one row per distinct run (see write_summary_csv)
 //!   figures.toml, figures/    what the plot script was asked for, and what it drew
