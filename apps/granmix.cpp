@@ -124,7 +124,8 @@ int main_or_throw(int argc, char** argv) {
                   "Run nothing: summary.csv and the figures of the finished runs, and which runs are unfinished")
       ->disable_flag_override();
   study->add_flag("--print-unfinished", study_options.print_unfinished,
-                  "Print 'settle' or 'settled', then the array indices of the unfinished runs (the Slurm script's submit step)")
+                  "Print 'settle' or 'settled', the array indices of the runs neither finished nor running, 'runs HASH' of the run names "
+                  "(the Slurm script's submit step)")
       ->disable_flag_override();
   study->footer("Exit codes: 0 every run finished (--only: that run; --settle-only: the bed) and the figures were drawn, 1 a run, "
                 "the bed or the figures failed or a run is unfinished (--collect-only), 2 bad study file or option, 130/143 "

@@ -641,6 +641,7 @@ int run_study(const StudyOptions& options, std::ostream& out) {
 
   RunStates states{std::vector<std::string>(n), std::vector<Marker>(n)};
   if (options.collect_only) {
+    fs::create_directories(dir);  // where summary.csv goes, even before anything ran
     if (!folder.bed_finished()) out << "bed: not settled (see " << folder.log("bed") << ")\n";
     states = states_on_disk(plan, folder);
   } else {

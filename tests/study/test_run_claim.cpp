@@ -59,6 +59,11 @@ TEST(StudyClaims, AClaimedRunIsLeftAloneByCollectByTheStudyAndByATask) {
   EXPECT_EQ(collect.rc, 0) << collect.out;
   EXPECT_EQ(collect.out.find("unfinished"), std::string::npos) << collect.out;
   EXPECT_FALSE(fs::exists(out + "/.partial"));
+  // The collect draws the figures of what it finds (mu_0.5 under its alias law_hooke_0.5 too).
+  const auto figures = run_granmix({"study", dir + "/tiny.toml", "-o", out, "--collect-only"});
+  EXPECT_EQ(figures.rc, 0) << figures.out << figures.err;
+  EXPECT_TRUE(fs::exists(out + "/figures/pi_mu.png"));
+  EXPECT_TRUE(fs::exists(out + "/figures/table_law.csv"));
 }
 
 }  // namespace
