@@ -17,6 +17,7 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -482,7 +483,8 @@ void run_runs(const StudyPlan& plan, const StudyOptions& options, const StudyFol
           states.state[i] = "ran";
         } else {
           if (o.exit_status == 0) m.exit_status = 1;  // exited 0 but no usable output
-          if (!stop_signal()) write_marker(folder.failed_marker(r), m);  // a stopped run did not fail
+          // Stopped runs too: under Slurm a SIGTERM is the time limit or scancel, worth naming.
+          write_marker(folder.failed_marker(r), m);
           states.state[i] = "failed";
         }
         states.marker[i] = m;
@@ -584,8 +586,13 @@ void report_unfinished(const StudyPlan& plan, const StudyFolder& folder, const R
     ++count;
     const std::string& st = states.state[i];
     out << "unfinished " << plan.runs[i].name << ": " << st;
-    if (st == "failed")
-      out << ", exit status " << states.marker[i].exit_status << ", log " << folder.log(plan.runs[i].name);
+    if (st == "failed") {
+      const int status = states.marker[i].exit_status;
+      out << ", exit status " << status;
+      if (status == 128 + SIGTERM) out << " (SIGTERM: under Slurm, the time limit or scancel)";
+      if (status == 128 + SIGINT) out << " (SIGINT)";
+      out << ", log " << folder.log(plan.runs[i].name);
+    }
     out << "\n";
     if (st != "running") indices += (indices.empty() ? "" : ",") + std::to_string(i);
   }

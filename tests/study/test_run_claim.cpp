@@ -7,8 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 namespace granmix {
 namespace {
@@ -64,6 +67,32 @@ TEST(StudyClaims, AClaimedRunIsLeftAloneByCollectByTheStudyAndByATask) {
   EXPECT_EQ(figures.rc, 0) << figures.out << figures.err;
   EXPECT_TRUE(fs::exists(out + "/figures/pi_mu.png"));
   EXPECT_TRUE(fs::exists(out + "/figures/table_law.csv"));
+}
+
+TEST(StudyClaims, ATaskStoppedBySigtermIsNamedByTheCollect) {
+  const std::string dir = scratch_dir(), out = dir + "/out";
+  write_text(dir + "/tiny.toml", studytest::kTinyStudy);
+  // Long enough to be stopped while it runs (about 8 s; stopped within the first), as Slurm's time limit would.
+  const std::vector<std::string> study{"study", dir + "/tiny.toml", "-o", out, "--no-figures", "--set", "time.duration=10.0"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = study;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  ASSERT_EQ(run_granmix(with({"--settle-only"})).rc, 0);
+  const int pid = apptest::spawn_granmix(with({"--only", "mu_0.2"}), dir, dir + "/task.out", dir + "/task.err");
+  const std::string log = out + "/logs/mu_0.2.log";
+  for (int i = 0; i < 200 && !(fs::exists(log) && fs::file_size(log) > 0); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(fs::exists(log));
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(apptest::wait_child(pid, 60), 128 + SIGTERM) << read_text(dir + "/task.out");
+  EXPECT_FALSE(fs::exists(out + "/runs/mu_0.2.h5"));
+  const auto collect = run_granmix(with({"--collect-only"}));
+  EXPECT_NE(collect.out.find("unfinished mu_0.2: failed, exit status 143 (SIGTERM: under Slurm, the time limit or scancel)"),
+            std::string::npos)
+      << collect.out;
+  EXPECT_NE(collect.out.find("array tasks 0,1,2,3)"), std::string::npos) << collect.out;
 }
 
 }  // namespace
