@@ -1,7 +1,8 @@
 #pragma once
-//! Verlet half list from the cell grid (count pass, capacity check, fill pass, rows sorted by
-//! partner global id) and its reverse index (found in the same stencil sweeps: partners with
-//! smaller ids, then each entry's slot in its owner's row by binary search).
+//! Verlet half list in compressed rows from the cell grid: a count sweep of the 27-cell
+//! stencil (partners with larger and with smaller ids), exclusive scans into row and reverse
+//! row offsets, a fill sweep (rows sorted by partner global id, reverse rows by owner id, the
+//! per-pair constants), and each contact's slot in its partner's reverse row by binary search.
 #include <granmix/cell_list.hpp>
 #include <granmix/contact_law.hpp>
 #include <granmix/neighbor_list.hpp>
@@ -12,25 +13,16 @@ template <class ExecSpace>
 struct BuildNeighbors {
   using mem = typename ExecSpace::memory_space;
   struct TagCount {};
-  struct TagMaxReverse {};
   struct TagFill {};
   struct TagSlots {};
 
   CellGrid grid;
   VecView<mem> x;
-  ScalarView<mem> radius;
+  ScalarView<mem> radius, mass;
   GidView<mem> gid;
   Kokkos::View<int*, mem> cell_of, cell_start, particles;
-  Kokkos::View<int*, mem> count;
-  Kokkos::View<int**, mem> partner;
-  Kokkos::View<GlobalId**, mem> partner_gid;
-  Kokkos::View<int**, mem> partner_slot;
-  ScalarView<mem> mass;
-  Kokkos::View<real** [2], mem> pair_reduced;
-  Kokkos::View<int*, mem> rev_count;
-  Kokkos::View<int**, mem> rev_owner;
+  NeighborList<mem> list;
   real skin;
-  int capacity, rev_capacity;
 
   //! Calls upper(j) for every j within the cutoff of i with gid(j) above i's, lower(j) for
   //! those below: one sweep of the 27-cell stencil serves the row and the reverse row.
@@ -66,84 +58,95 @@ struct BuildNeighbors {
     }
   }
 
-  //! Insertion sort of the first n entries of a row by key(entry) (rows are short).
+  //! Insertion sort of entries [begin, end) by key(entry) (rows are short).
   template <class Key, class Swap>
-  KOKKOS_INLINE_FUNCTION static void sort_row(const int n, Key&& key, Swap&& move_down) {
-    for (int a = 1; a < n; ++a)
-      for (int b = a; b > 0 && key(b - 1) > key(b); --b) move_down(b);
+  KOKKOS_INLINE_FUNCTION static void sort_range(const int begin, const int end, Key&& key, Swap&& swap_down) {
+    for (int a = begin + 1; a < end; ++a)
+      for (int b = a; b > begin && key(b - 1) > key(b); --b) swap_down(b);
   }
 
-  KOKKOS_INLINE_FUNCTION void operator()(TagCount, const int i, int& max_count) const {
+  //! Row lengths into row_start(i), reverse row lengths into rev_start(i) (scanned afterwards).
+  KOKKOS_INLINE_FUNCTION void operator()(TagCount, const int i) const {
     int up = 0, low = 0;
     for_each_candidate(i, [&](int) { ++up; }, [&](int) { ++low; });
-    count(i) = up;
-    rev_count(i) = low;
-    if (up > max_count) max_count = up;
-  }
-  KOKKOS_INLINE_FUNCTION void operator()(TagMaxReverse, const int i, int& max_count) const {
-    if (rev_count(i) > max_count) max_count = rev_count(i);
+    list.row_start(i) = up;
+    list.rev_start(i) = low;
   }
 
-  //! Fills both rows of i (the counts are known: the fill stays within the capacities).
+  //! Fills both rows of i within the offsets the scans gave.
   KOKKOS_INLINE_FUNCTION void operator()(TagFill, const int i) const {
-    int n = 0, low = 0;
+    const int begin = list.row_start(i), rev_begin = list.rev_start(i);
+    int c = begin, m = rev_begin;
     for_each_candidate(
         i,
         [&](int j) {
-          if (n < capacity) {
-            partner(i, n) = j;
-            partner_gid(i, n) = gid(j);
-          }
-          ++n;
+          list.partner(c) = j;
+          list.partner_gid(c) = gid(j);
+          ++c;
         },
-        [&](int j) {
-          if (low < rev_capacity) rev_owner(i, low) = j;
-          ++low;
-        });
-    sort_row(
-        n, [&](int a) { return partner_gid(i, a); },
+        [&](int j) { list.rev_owner(m++) = j; });
+    sort_range(
+        begin, c, [&](int a) { return list.partner_gid(a); },
         [&](int b) {
-          const GlobalId g = partner_gid(i, b);
-          const int p = partner(i, b);
-          partner_gid(i, b) = partner_gid(i, b - 1);
-          partner(i, b) = partner(i, b - 1);
-          partner_gid(i, b - 1) = g;
-          partner(i, b - 1) = p;
+          const GlobalId g = list.partner_gid(b);
+          const int p = list.partner(b);
+          list.partner_gid(b) = list.partner_gid(b - 1);
+          list.partner(b) = list.partner(b - 1);
+          list.partner_gid(b - 1) = g;
+          list.partner(b - 1) = p;
         });
-    for (int a = 0; a < n; ++a) {
-      const int j = partner(i, a);
-      pair_reduced(i, a, 0) = reduced(radius(i), radius(j));
-      pair_reduced(i, a, 1) = reduced(mass(i), mass(j));
+    for (int a = begin; a < c; ++a) {
+      const int j = list.partner(a);
+      list.owner(a) = i;
+      list.r_eff(a) = reduced(radius(i), radius(j));
+      list.m_eff(a) = reduced(mass(i), mass(j));
     }
-    sort_row(
-        low, [&](int a) { return gid(rev_owner(i, a)); },
+    sort_range(
+        rev_begin, m, [&](int a) { return gid(list.rev_owner(a)); },
         [&](int b) {
-          const int o = rev_owner(i, b);
-          rev_owner(i, b) = rev_owner(i, b - 1);
-          rev_owner(i, b - 1) = o;
+          const int o = list.rev_owner(b);
+          list.rev_owner(b) = list.rev_owner(b - 1);
+          list.rev_owner(b - 1) = o;
         });
   }
 
-  //! Needs every row filled: finds each owner's slot for i by binary search by gid and links
-  //! it to i's reverse entry.
+  //! Needs every row filled: finds each owner's contact with i by binary search by gid and
+  //! links it to i's reverse entry.
   KOKKOS_INLINE_FUNCTION void operator()(TagSlots, const int i) const {
     const GlobalId gi = gid(i);
-    for (int m = 0; m < rev_count(i); ++m) {
-      const int o = rev_owner(i, m);
-      int lo = 0, hi = count(o) - 1;
+    for (int m = list.rev_start(i); m < list.rev_start(i + 1); ++m) {
+      const int o = list.rev_owner(m);
+      int lo = list.row_start(o), hi = list.row_start(o + 1) - 1;
       while (lo < hi) {
         const int mid = (lo + hi) / 2;
-        if (partner_gid(o, mid) < gi) lo = mid + 1;
+        if (list.partner_gid(mid) < gi) lo = mid + 1;
         else hi = mid;
       }
-      partner_slot(o, lo) = m;  // the pair is in the owner's row: the cutoff is symmetric
+      list.partner_slot(lo) = m;  // the pair is in the owner's row: the cutoff is symmetric
     }
   }
 };
 
-//! Builds `list` (half rows, reverse rows, per-contact result arrays) for the n binned
-//! particles. Rows grow to the largest count seen so far (high-water mark), so the fills
-//! never overflow; history is allocated alongside but not filled (remap_history does that).
+//! Exclusive scan of the first n entries of `counts` in place; entry n becomes the total.
+template <class ExecSpace>
+int exclusive_scan_counts(const ExecSpace& space, const Kokkos::View<int*, typename ExecSpace::memory_space>& counts,
+                          int n, const char* label) {
+  int total = 0;
+  Kokkos::parallel_scan(
+      label, Kokkos::RangePolicy<ExecSpace>(space, 0, n + 1),
+      KOKKOS_LAMBDA(const int i, int& sum, const bool final) {
+        const int here = i < n ? counts(i) : 0;
+        if (final) counts(i) = sum;
+        sum += here;
+      },
+      total);
+  return total;
+}
+
+//! Builds `list` (rows, reverse rows, per-pair constants, padded tail) for the n binned
+//! particles. The contact arrays grow to the largest count seen so far plus a margin (a high-
+//! water mark), so a list that breathes from build to build is not reallocated each time;
+//! history is allocated alongside but not filled (remap_history does that).
 template <class ExecSpace>
 void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::memory_space>& list,
                      const CellList<typename ExecSpace::memory_space>& cells, const VecView<typename ExecSpace::memory_space>& x,
@@ -152,43 +155,57 @@ void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::me
                      const GidView<typename ExecSpace::memory_space>& gid, int n) {
   using mem = typename ExecSpace::memory_space;
   using K = BuildNeighbors<ExecSpace>;
-  if (static_cast<int>(list.count.extent(0)) < n) {
-    list.count = Kokkos::View<int*, mem>("granmix::neighbors::count", n);
-    list.rev_count = Kokkos::View<int*, mem>("granmix::neighbors::rev_count", n);
+  if (static_cast<int>(list.row_start.extent(0)) < n + 1) {
+    list.row_start = Kokkos::View<int*, mem>("granmix::neighbors::row_start", n + 1);
+    list.rev_start = Kokkos::View<int*, mem>("granmix::neighbors::rev_start", n + 1);
   }
-  K k{cells.grid, x, radius, gid, cells.cell_of, cells.cell_start, cells.particles, list.count, list.partner,
-      list.partner_gid, list.partner_slot, mass, list.pair_reduced, list.rev_count, list.rev_owner, list.skin, list.capacity, list.rev_capacity};
-  int max_upper = 0, max_lower = 0;
-  Kokkos::parallel_reduce("granmix::BuildNeighbors::count", Kokkos::RangePolicy<ExecSpace, typename K::TagCount>(space, 0, n), k,
-                          Kokkos::Max<int>(max_upper));
-  Kokkos::parallel_reduce("granmix::BuildNeighbors::max_reverse",
-                          Kokkos::RangePolicy<ExecSpace, typename K::TagMaxReverse>(space, 0, n), k, Kokkos::Max<int>(max_lower));
-  const bool grow_rows = static_cast<int>(list.partner.extent(0)) < n;
-  if (max_upper > list.capacity || grow_rows) {
-    const int cap = max_upper > list.capacity ? max_upper : list.capacity;
-    const int alloc = cap > 0 ? cap : 1;
+  K k{cells.grid, x, radius, mass, gid, cells.cell_of, cells.cell_start, cells.particles, list, list.skin};
+  Kokkos::parallel_for("granmix::BuildNeighbors::count", Kokkos::RangePolicy<ExecSpace, typename K::TagCount>(space, 0, n), k);
+  const int contacts = exclusive_scan_counts(space, list.row_start, n, "granmix::BuildNeighbors::row_scan");
+  exclusive_scan_counts(space, list.rev_start, n, "granmix::BuildNeighbors::rev_scan");  // the same total
+
+  if (contacts > list.capacity || list.capacity == 0) {
+    // 20 % headroom: a settling or stirred bed's contact count drifts by a few per cent.
+    const int wanted = contacts + contacts / 5 + kContactAlign;
+    const int cap = (wanted + kContactAlign - 1) / kContactAlign * kContactAlign;
     list.capacity = cap;
-    list.partner = Kokkos::View<int**, mem>("granmix::neighbors::partner", n, alloc);
-    list.partner_gid = Kokkos::View<GlobalId**, mem>("granmix::neighbors::partner_gid", n, alloc);
-    list.partner_slot = Kokkos::View<int**, mem>("granmix::neighbors::partner_slot", n, alloc);
-    list.history = Kokkos::View<real** [3], mem>("granmix::neighbors::history", n, alloc);
-    list.pair_reduced = Kokkos::View<real** [2], mem>("granmix::neighbors::pair_reduced", n, alloc);
-    k.partner = list.partner;
-    k.pair_reduced = list.pair_reduced;
-    k.partner_gid = list.partner_gid;
-    k.partner_slot = list.partner_slot;
-    k.capacity = cap;
+    list.owner = Kokkos::View<int*, mem>("granmix::neighbors::owner", cap);
+    list.partner = Kokkos::View<int*, mem>("granmix::neighbors::partner", cap);
+    list.partner_gid = Kokkos::View<GlobalId*, mem>("granmix::neighbors::partner_gid", cap);
+    list.partner_slot = Kokkos::View<int*, mem>("granmix::neighbors::partner_slot", cap);
+    list.r_eff = Kokkos::View<real*, mem>("granmix::neighbors::r_eff", cap);
+    list.m_eff = Kokkos::View<real*, mem>("granmix::neighbors::m_eff", cap);
+    list.history = Kokkos::View<real* [3], Kokkos::LayoutLeft, mem>("granmix::neighbors::history", cap);
+    list.owner_result =
+        Kokkos::View<real* [kPairResultWidth], Kokkos::LayoutLeft, mem>("granmix::neighbors::owner_result", cap);
+    list.rev_capacity = cap + 1;  // the last slot takes the masked tail lanes' writes
+    list.rev_owner = Kokkos::View<int*, mem>("granmix::neighbors::rev_owner", list.rev_capacity);
+    list.received =
+        Kokkos::View<real* [kPairResultWidth], Kokkos::LayoutRight, mem>("granmix::neighbors::received", list.rev_capacity);
+    k.list = list;
   }
-  if (max_lower > list.rev_capacity || grow_rows) {
-    const int cap = max_lower > list.rev_capacity ? max_lower : list.rev_capacity;
-    list.rev_capacity = cap;
-    list.rev_owner = Kokkos::View<int**, mem>("granmix::neighbors::rev_owner", n, cap > 0 ? cap : 1);
-    list.received = Kokkos::View<real** [kPairResultWidth], mem>("granmix::neighbors::received", n, cap > 0 ? cap : 1);
-    k.rev_owner = list.rev_owner;
-    k.rev_capacity = cap;
-  }
+  list.contacts = contacts;
+  k.list.contacts = contacts;
   Kokkos::parallel_for("granmix::BuildNeighbors::fill", Kokkos::RangePolicy<ExecSpace, typename K::TagFill>(space, 0, n), k);
   Kokkos::parallel_for("granmix::BuildNeighbors::slots", Kokkos::RangePolicy<ExecSpace, typename K::TagSlots>(space, 0, n), k);
+
+  // The tail of the last batch: harmless contacts (particle 0 with itself, never touching
+  // since the batch masks lanes past `contacts`) whose partner writes go to the spare slot.
+  const int padded_end = (contacts + kContactAlign - 1) / kContactAlign * kContactAlign;
+  if (padded_end > contacts) {
+    const NeighborList<mem> l = list;
+    const int spare = list.rev_capacity - 1;
+    Kokkos::parallel_for(
+        "granmix::BuildNeighbors::pad", Kokkos::RangePolicy<ExecSpace>(space, contacts, padded_end), KOKKOS_LAMBDA(const int c) {
+          l.owner(c) = 0;
+          l.partner(c) = 0;
+          l.partner_gid(c) = -1;
+          l.partner_slot(c) = spare;
+          l.r_eff(c) = 1;
+          l.m_eff(c) = 1;
+          for (int d = 0; d < 3; ++d) l.history(c, d) = 0;
+        });
+  }
 }
 
 }  // namespace granmix

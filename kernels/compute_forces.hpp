@@ -1,22 +1,21 @@
 #pragma once
-//! Forces and torques of one step: each particle's own contacts (its half row, walls, bar)
-//! and gravity (owned_forces), then the contacts it receives from smaller ids (gather_forces).
+//! Forces and torques of one step: the particle contacts in SIMD batches (contact_forces),
+//! then each particle's sum of gravity, its contacts' shares, walls and bar (gather_forces).
+#include "contact_forces.hpp"
 #include "gather_forces.hpp"
-#include "owned_forces.hpp"
 
 namespace granmix {
 
-template <class ExecSpace, class Normal, bool WithBar>
+template <class ExecSpace, class Normal, bool WithBar, class R = simd::PackFor<ExecSpace>>
 void compute_forces(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                     const NeighborList<typename ExecSpace::memory_space>& list, const VecView<typename ExecSpace::memory_space>& force,
                     const VecView<typename ExecSpace::memory_space>& torque,
                     const GuardViews<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
-  const int n = s.size();
-  Kokkos::parallel_for("granmix::OwnedForces", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
-                       OwnedForces<ExecSpace, Normal, WithBar>{s.x, s.v, s.w, s.radius, s.mass, s.gid, list, s.wall_history,
-                                                               force, torque, guard, params});
-  Kokkos::parallel_for("granmix::GatherForces", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
-                       GatherForces<ExecSpace>{list, force, torque});
+  contact_forces<ExecSpace, Normal, R>(space, s.x, s.v, s.w, s.radius, s.gid, list, guard, params.particle, params.dt,
+                                       params.guard_overlap);
+  Kokkos::parallel_for("granmix::GatherForces", Kokkos::RangePolicy<ExecSpace>(space, 0, s.size()),
+                       GatherForces<ExecSpace, Normal, WithBar>{s.x, s.v, s.w, s.radius, s.mass, s.gid, list, s.wall_history,
+                                                                force, torque, guard, params});
 }
 
 }  // namespace granmix

@@ -11,8 +11,7 @@ struct MaxOverlap {
   using mem = typename ExecSpace::memory_space;
   VecView<mem> x;
   ScalarView<mem> radius;
-  Kokkos::View<int*, mem> count;
-  Kokkos::View<int**, mem> partner;
+  Kokkos::View<int*, mem> row_start, partner;
   PlaneWalls planes;
   bool with_bar;
   BarState bar;
@@ -20,8 +19,8 @@ struct MaxOverlap {
   KOKKOS_INLINE_FUNCTION void operator()(const int i, real& worst) const {
     const Vec3 xi = load(x, i);
     const real ri = radius(i);
-    for (int k = 0; k < count(i); ++k) {
-      const int j = partner(i, k);
+    for (int k = row_start(i); k < row_start(i + 1); ++k) {
+      const int j = partner(k);
       const real rj = radius(j);
       const real h = ri + rj - Kokkos::Experimental::sqrt(norm2(xi - load(x, j)));
       if (h > 0 && h / reduced(ri, rj) > worst) worst = h / reduced(ri, rj);
@@ -44,7 +43,7 @@ real max_overlap_ratio(const ExecSpace& space, const ParticleStore<typename Exec
                        const BarState& bar) {
   real worst = 0;
   Kokkos::parallel_reduce("granmix::MaxOverlap", Kokkos::RangePolicy<ExecSpace>(space, 0, s.size()),
-                          MaxOverlap<ExecSpace>{s.x, s.radius, list.count, list.partner, planes, with_bar, bar},
+                          MaxOverlap<ExecSpace>{s.x, s.radius, list.row_start, list.partner, planes, with_bar, bar},
                           Kokkos::Max<real>(worst));
   return worst;
 }

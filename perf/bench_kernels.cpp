@@ -127,14 +127,16 @@ struct Fixture {
     gear = GearFactors::make(h.config.dt, GearSecondOrder6::velocity_forces(), GearFirstOrder6::standard());
     list.skin = list2.skin = h.config.skin;
     build_neighbors(space, list, cells, state.x, state.radius, state.mass, state.gid, n);
-    NeighborList<mem> none;
+    HistoryCarry<mem> none;
     remap_history(space, none, list, identity, n);
     // Fill the contact history (as after a step), so that the remap carries real values.
     compute_forces<Exec, HookeNormal, true>(space, state, list, force, torque, guard, params);
     build_neighbors(space, list2, cells, state.x, state.radius, state.mass, state.gid, n);
-    // The same rows with no partners: forces from gravity, planes and bar only.
+    // The same particles with no contacts: forces from gravity, planes and bar only.
     empty = list;
-    empty.count = Kokkos::View<int*, mem>("empty_count", n);
+    empty.row_start = Kokkos::View<int*, mem>("empty_row_start", n + 1);
+    empty.rev_start = Kokkos::View<int*, mem>("empty_rev_start", n + 1);
+    empty.contacts = 0;
     space.fence();
   }
 };
@@ -199,8 +201,10 @@ void BM_BuildNeighbors(benchmark::State& st) {
 template <class Exec>
 void BM_RemapHistory(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
+  HistoryCarry<typename Exec::memory_space> carry;
+  keep_history(f.space, f.list, carry, f.n);
   for (auto _ : st) {
-    remap_history(f.space, f.list, f.list2, f.identity, f.n);
+    remap_history(f.space, carry, f.list2, f.identity, f.n);
     f.space.fence();
   }
   finish(st, f);
@@ -223,6 +227,19 @@ void BM_ContactForces(benchmark::State& st) {
   for (bool& a : p.planes.active) a = false;
   for (auto _ : st) {
     compute_forces<Exec, Normal, false>(f.space, f.state, f.list, f.force, f.torque, f.guard, p);
+    f.space.fence();
+  }
+  finish(st, f);
+}
+
+//! The batched contact kernel alone, with pack R (the build's SIMD width, or double: width 1).
+template <class Exec, class Normal, class R>
+void BM_ContactBatches(benchmark::State& st) {
+  auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
+  auto list = f.list;
+  for (auto _ : st) {
+    contact_forces<Exec, Normal, R>(f.space, f.state.x, f.state.v, f.state.w, f.state.radius, f.state.gid, list, f.guard,
+                                    f.params.particle, f.params.dt, f.params.guard_overlap);
     f.space.fence();
   }
   finish(st, f);
@@ -273,18 +290,18 @@ void BM_Rebuild(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
   auto s = copy_store<mem>(f.state);
   CellList<mem> cells;
-  NeighborList<mem> a = f.list, b;
-  b.skin = a.skin;
+  NeighborList<mem> a = f.list;
+  HistoryCarry<mem> carry;
   Kokkos::View<int*, mem> old_row("old_row", f.n);
   VecView<mem> xb("x_at_build", f.n);
   for (auto _ : st) {
+    keep_history(f.space, a, carry, f.n);
     bin_particles(f.space, cells, f.grid, s.x, f.n);
     Kokkos::deep_copy(f.space, old_row, Kokkos::subview(cells.particles, std::make_pair(0, f.n)));
     permute_particles(f.space, s, old_row);
     bin_particles(f.space, cells, f.grid, s.x, f.n);
-    build_neighbors(f.space, b, cells, s.x, s.radius, s.mass, s.gid, f.n);
-    remap_history(f.space, a, b, old_row, f.n);
-    std::swap(a, b);
+    build_neighbors(f.space, a, cells, s.x, s.radius, s.mass, s.gid, f.n);
+    remap_history(f.space, carry, a, old_row, f.n);
     Kokkos::deep_copy(f.space, xb, s.x);
     f.space.fence();
   }
@@ -310,10 +327,14 @@ void register_all(const std::string& backend, bool hertz) {
   add("ComputeForces_hooke", BM_ComputeForces<Exec, HookeNormal>);
   add("ContactForces_hooke", BM_ContactForces<Exec, HookeNormal>);
   add("Walls_hooke", BM_Walls<Exec, HookeNormal>);
+  add("ContactBatches_hooke_simd", BM_ContactBatches<Exec, HookeNormal, simd::PackFor<Exec>>);
+  add("ContactBatches_hooke_width1", BM_ContactBatches<Exec, HookeNormal, double>);
   if (hertz) {
     add("ComputeForces_hertz", BM_ComputeForces<Exec, HertzNormal>);
     add("ContactForces_hertz", BM_ContactForces<Exec, HertzNormal>);
     add("Walls_hertz", BM_Walls<Exec, HertzNormal>);
+    add("ContactBatches_hertz_simd", BM_ContactBatches<Exec, HertzNormal, simd::PackFor<Exec>>);
+    add("ContactBatches_hertz_width1", BM_ContactBatches<Exec, HertzNormal, double>);
   }
   add("GearPredict", BM_GearPredict<Exec>);
   add("GearCorrect", BM_GearCorrect<Exec>);

@@ -51,7 +51,7 @@ Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostStore& i
   const Vec3 margin{config.guard_margin, config.guard_margin, config.guard_margin};
   guard_lo_ = config.grid_lo - margin;
   guard_hi_ = config.grid_hi + margin;
-  list_.skin = spare_.skin = config.skin;
+  list_.skin = config.skin;
   set_dt(config.dt);
   rebuild();
   if (mode == StartMode::fresh) prime();
@@ -112,6 +112,7 @@ template <class ExecSpace>
 void Simulation<ExecSpace>::rebuild() {
   const int n = state_.size();
   const CellGrid grid = CellGrid::covering(config_.grid_lo, config_.grid_hi, 2 * rmax_ + config_.skin);
+  keep_history(space_, list_, carry_, n);
   bin_particles(space_, cells_, grid, state_.x, n);
   if (config_.sort_on_rebuild) {
     // Storage in cell order; cells_.particles is the permutation (new <- old).
@@ -123,9 +124,8 @@ void Simulation<ExecSpace>::rebuild() {
     Kokkos::parallel_for(
         "granmix::Simulation::identity", Kokkos::RangePolicy<ExecSpace>(space_, 0, n), KOKKOS_LAMBDA(const int i) { row(i) = i; });
   }
-  build_neighbors(space_, spare_, cells_, state_.x, state_.radius, state_.mass, state_.gid, n);
-  remap_history(space_, list_, spare_, old_row_, n);
-  std::swap(list_, spare_);
+  build_neighbors(space_, list_, cells_, state_.x, state_.radius, state_.mass, state_.gid, n);
+  remap_history(space_, carry_, list_, old_row_, n);
   Kokkos::deep_copy(space_, x_at_build_, state_.x);
   ++rebuilds_;
 }
@@ -225,17 +225,17 @@ typename Simulation<ExecSpace>::HostStore Simulation<ExecSpace>::host_state() co
 
 template <class ExecSpace>
 PairHistory Simulation<ExecSpace>::export_history() const {
-  auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.count);
+  auto start = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.row_start);
   auto pgid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.partner_gid);
   auto hist = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.history);
   auto gid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), state_.gid);
   PairHistory h;
   for (int i = 0; i < state_.size(); ++i) {
-    for (int k = 0; k < count(i); ++k) {
-      if (hist(i, k, 0) == 0 && hist(i, k, 1) == 0 && hist(i, k, 2) == 0) continue;
+    for (int k = start(i); k < start(i + 1); ++k) {
+      if (hist(k, 0) == 0 && hist(k, 1) == 0 && hist(k, 2) == 0) continue;
       h.owner.push_back(gid(i));
-      h.partner.push_back(pgid(i, k));
-      for (int d = 0; d < 3; ++d) h.delta.push_back(hist(i, k, d));
+      h.partner.push_back(pgid(k));
+      for (int d = 0; d < 3; ++d) h.delta.push_back(hist(k, d));
     }
   }
   return h;
@@ -243,7 +243,7 @@ PairHistory Simulation<ExecSpace>::export_history() const {
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::import_history(const PairHistory& h) {
-  auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.count);
+  auto start = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.row_start);
   auto pgid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.partner_gid);
   auto hist = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list_.history);
   auto gid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), state_.gid);
@@ -257,10 +257,10 @@ void Simulation<ExecSpace>::import_history(const PairHistory& h) {
     if (it == row_of.end()) throw std::invalid_argument("granmix::import_history: unknown particle id");
     const GlobalId other = flip ? h.owner[r] : h.partner[r];
     const int i = it->second;
-    int k = 0;
-    while (k < count(i) && pgid(i, k) != other) ++k;
-    if (k == count(i)) throw std::invalid_argument("granmix::import_history: contact partner not in the neighbor list");
-    for (int d = 0; d < 3; ++d) hist(i, k, d) = flip ? -h.delta[3 * r + d] : h.delta[3 * r + d];
+    int k = start(i);
+    while (k < start(i + 1) && pgid(k) != other) ++k;
+    if (k == start(i + 1)) throw std::invalid_argument("granmix::import_history: contact partner not in the neighbor list");
+    for (int d = 0; d < 3; ++d) hist(k, d) = flip ? -h.delta[3 * r + d] : h.delta[3 * r + d];
   }
   Kokkos::deep_copy(list_.history, hist);
 }

@@ -43,32 +43,51 @@ TEST(Neighbors, EqualsBruteForcePairSet) {
         NeighborList<mem> list;
         list.skin = skin;
         build_neighbors(space, list, cells, s.x, s.radius, s.mass, s.gid, s.size());
-        auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.count);
+        auto row_start = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.row_start);
+        auto rev_start = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.rev_start);
+        auto owner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.owner);
         auto pgid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.partner_gid);
         auto partner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.partner);
-        auto rev_count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.rev_count);
         auto rev_owner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.rev_owner);
         auto partner_slot = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.partner_slot);
+        auto r_eff = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.r_eff);
+        auto m_eff = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.m_eff);
+        ASSERT_EQ(row_start(0), 0);
+        ASSERT_EQ(rev_start(0), 0);
+        ASSERT_EQ(row_start(h.size()), list.contacts);
+        ASSERT_EQ(rev_start(h.size()), list.contacts) << "every contact has one reverse entry";
+        ASSERT_EQ(list.capacity % kContactAlign, 0);
+        ASSERT_GE(list.capacity, list.contacts);
 
         // Half list: each pair once, in the row of its smaller id; reverse rows: the same
-        // pairs seen from the larger id, pointing at the owner's slot.
+        // pairs seen from the larger id, pointing at the owner's contact.
         std::set<std::pair<GlobalId, GlobalId>> found, found_reverse, expected;
+        std::set<int> slots;
         for (int i = 0; i < h.size(); ++i) {
-          for (int k = 0; k < count(i); ++k) {
-            found.insert({h.gid(i), pgid(i, k)});
-            ASSERT_EQ(h.gid(partner(i, k)), pgid(i, k));
-            if (k > 0) { ASSERT_LT(pgid(i, k - 1), pgid(i, k)) << "row not sorted by gid"; }
-            // The owner writes what the partner receives into the partner's reverse row.
-            ASSERT_EQ(rev_owner(partner(i, k), partner_slot(i, k)), i) << "contact points at the wrong reverse entry";
+          ASSERT_LE(row_start(i), row_start(i + 1));
+          for (int k = row_start(i); k < row_start(i + 1); ++k) {
+            found.insert({h.gid(i), pgid(k)});
+            ASSERT_EQ(owner(k), i);
+            ASSERT_EQ(h.gid(partner(k)), pgid(k));
+            if (k > row_start(i)) { ASSERT_LT(pgid(k - 1), pgid(k)) << "row not sorted by gid"; }
+            // The contact writes what the partner receives into the partner's reverse row.
+            const int m = partner_slot(k);
+            ASSERT_GE(m, rev_start(partner(k)));
+            ASSERT_LT(m, rev_start(partner(k) + 1));
+            ASSERT_EQ(rev_owner(m), i) << "contact points at the wrong reverse entry";
+            slots.insert(m);
+            // The per-pair constants of the contact law.
+            ASSERT_EQ(r_eff(k), reduced(h.radius(i), h.radius(partner(k))));
+            ASSERT_EQ(m_eff(k), reduced(h.mass(i), h.mass(partner(k))));
           }
-          for (int m = 0; m < rev_count(i); ++m) {
-            const int o = rev_owner(i, m);
+          for (int m = rev_start(i); m < rev_start(i + 1); ++m) {
+            const int o = rev_owner(m);
             found_reverse.insert({h.gid(o), h.gid(i)});
-            int slot = 0;
-            while (slot < count(o) && partner(o, slot) != i) ++slot;
-            ASSERT_LT(slot, count(o)) << "reverse entry's owner does not list the particle";
-            ASSERT_EQ(partner_slot(o, slot), m) << "the owner's slot points at the wrong reverse entry";
-            if (m > 0) { ASSERT_LT(h.gid(rev_owner(i, m - 1)), h.gid(o)) << "reverse row not sorted by gid"; }
+            int k = row_start(o);
+            while (k < row_start(o + 1) && partner(k) != i) ++k;
+            ASSERT_LT(k, row_start(o + 1)) << "reverse entry's owner does not list the particle";
+            ASSERT_EQ(partner_slot(k), m) << "the owner's contact points at the wrong reverse entry";
+            if (m > rev_start(i)) { ASSERT_LT(h.gid(rev_owner(m - 1)), h.gid(o)) << "reverse row not sorted by gid"; }
           }
           for (int j = 0; j < h.size(); ++j) {
             if (h.gid(j) <= h.gid(i)) continue;
@@ -77,6 +96,7 @@ TEST(Neighbors, EqualsBruteForcePairSet) {
           }
         }
         ASSERT_EQ(found_reverse, expected) << "ratio " << ratio << " seed " << seed;
+        ASSERT_EQ(static_cast<int>(slots.size()), list.contacts) << "two contacts share a reverse slot";
         ASSERT_GT(expected.size(), 100u);
         ASSERT_EQ(found, expected) << "ratio " << ratio << " seed " << seed;
       }
@@ -137,7 +157,7 @@ TEST(Neighbors, TrajectoryIndependentOfRebuildSchedule) {
     EXPECT_EQ(eager.rebuild_count(), 3001);
     EXPECT_TRUE(flatten(lazy.host_state()) == flatten(eager.host_state()));
     // A meaningful comparison: contacts with history exist at the end (18 with the summation
-    // order of owned_forces; the bed is chaotic, so the count moves with any change of order).
+    // order of the force gather; the bed is chaotic, so the count moves with any change of order).
     EXPECT_GT(lazy.export_history().owner.size(), 10u);
   });
 }

@@ -11,6 +11,7 @@
 //! Every expression is written so that swapping i and j (n -> -n, v_rel -> -v_rel,
 //! delta -> -delta) negates the results exactly in IEEE arithmetic: a full neighbor list then
 //! keeps two exactly opposite copies of each contact's history.
+#include <granmix/simd.hpp>
 #include <granmix/types.hpp>
 
 namespace granmix {
@@ -38,65 +39,82 @@ struct ContactParams {
 //! Linear (Hooke) elastic normal force magnitude k_n r h.
 struct HookeNormal {
   static constexpr const char* name = "hooke";
-  KOKKOS_INLINE_FUNCTION static real elastic(real kn, real r_eff, real h) { return kn * r_eff * h; }
+  template <class R>
+  KOKKOS_FORCEINLINE_FUNCTION static R elastic(real kn, const R& r_eff, const R& h) {
+    return kn * r_eff * h;
+  }
 };
 
 //! Hertz elastic normal force magnitude k_n h sqrt(r h).
 struct HertzNormal {
   static constexpr const char* name = "hertz";
-  KOKKOS_INLINE_FUNCTION static real elastic(real kn, real r_eff, real h) {
-    return kn * h * Kokkos::Experimental::sqrt(r_eff * h);
+  template <class R>
+  KOKKOS_FORCEINLINE_FUNCTION static R elastic(real kn, const R& r_eff, const R& h) {
+    return kn * h * simd::sqrt(r_eff * h);
   }
 };
 
 //! Result of one contact evaluation, seen from particle i.
-struct ContactForce {
-  Vec3 force;       //!< total contact force on i
-  Vec3 tangential;  //!< tangential part (the only part with a torque about i's centre)
+template <class R>
+struct ContactForceT {
+  Vec3T<R> force;       //!< total contact force on i
+  Vec3T<R> tangential;  //!< tangential part (the only part with a torque about i's centre)
 };
+using ContactForce = ContactForceT<real>;
 
-//! Evaluates one touching contact (h > 0) and advances its tangential displacement `delta`
-//! (in/out) by one step of length dt.
+//! Evaluates touching contacts (h > 0) and advances their tangential displacement `delta`
+//! (in/out) by one step of length dt: one contact for R = double, one per lane for a pack.
 //! n: unit normal pointing toward i; v_rel: velocity of i relative to its partner at the contact point.
-template <class Normal>
-KOKKOS_FORCEINLINE_FUNCTION ContactForce evaluate_contact(const ContactParams& p, real h, const Vec3& n, real r_eff,
-                                                     real m_eff, const Vec3& v_rel, Vec3& delta, real dt) {
-  const real vn = dot(v_rel, n);
-  const Vec3 vt = v_rel - vn * n;
+template <class Normal, class R>
+KOKKOS_FORCEINLINE_FUNCTION ContactForceT<R> evaluate_contact(const ContactParams& p, const R& h, const Vec3T<R>& n,
+                                                              const R& r_eff, const R& m_eff, const Vec3T<R>& v_rel,
+                                                              Vec3T<R>& delta, real dt) {
+  const R vn = dot(v_rel, n);
+  const Vec3T<R> vt = v_rel - vn * n;
 
   // Keep the history in the current tangent plane, preserving its length: d = f (delta - s n)
   // with s = delta.n and f = sqrt(|delta|^2 / (|delta|^2 - s^2)) = 1 / sqrt(1 - x), x = s^2 / |delta|^2.
   // The normal turns little per step, so x is tiny in a lasting contact; there the series
   // 1 + x/2 + 3x^2/8 (error 5x^3/16 < 1e-16 for x < 1e-5) replaces the square root, which was
   // the longest dependency chain of the contact loop (profile in perf/RESULTS.md).
-  const real delta_len2 = norm2(delta);
-  const real s = dot(delta, n);
-  Vec3 d = delta - s * n;
-  const real proj_len2 = norm2(d);
-  if (proj_len2 > 0 && proj_len2 != delta_len2) {
-    const real x = (s * s) / delta_len2;
-    const real f = x < 1e-5 ? 1 + x * (0.5 + 0.375 * x) : Kokkos::Experimental::sqrt(delta_len2 / proj_len2);
-    d = f * d;
+  const R delta_len2 = norm2(delta);
+  const R s = dot(delta, n);
+  Vec3T<R> d = delta - s * n;
+  const R proj_len2 = norm2(d);
+  const simd::Mask<R> rescale = proj_len2 > 0.0 && proj_len2 != delta_len2;
+  if (simd::any(rescale)) {
+    const R x = (s * s) / delta_len2;
+    const simd::Mask<R> near_plane = x < 1e-5;
+    R f = 1.0 + x * (0.5 + 0.375 * x);
+    if (simd::any(rescale && !near_plane)) f = simd::select(near_plane, f, simd::sqrt(delta_len2 / proj_len2));
+    const Vec3T<R> scaled = f * d;
+    d = {simd::select(rescale, scaled.x, d.x), simd::select(rescale, scaled.y, d.y), simd::select(rescale, scaled.z, d.z)};
   }
   d = d + dt * vt;
 
-  const real fn = Normal::elastic(p.kn, r_eff, h) - m_eff * p.gamma_n * vn;
-  const real kt_eff = p.kt * Kokkos::Experimental::sqrt(r_eff * h);
-  const Vec3 damp_t = (p.gamma_t * m_eff) * vt;
-  Vec3 ft = -(damp_t + kt_eff * d);
+  const R fn = Normal::elastic(p.kn, r_eff, h) - m_eff * p.gamma_n * vn;
+  const R kt_eff = p.kt * simd::sqrt(r_eff * h);
+  const Vec3T<R> damp_t = (p.gamma_t * m_eff) * vt;
+  Vec3T<R> ft = -(damp_t + kt_eff * d);
 
-  const real ft2 = norm2(ft);
-  const real cap = p.mu * Kokkos::Experimental::fabs(fn);
-  if (ft2 > cap * cap) {
+  const R ft2 = norm2(ft);
+  const R cap = p.mu * simd::fabs(fn);
+  const simd::Mask<R> sliding = ft2 > cap * cap;
+  if (simd::any(sliding)) {
     // Sliding: the force goes onto the Coulomb cone. The spring is kept from winding up by
     // shrinking it, never growing it, until it alone does not exceed the cap. (Setting it to
     // carry the whole capped force would charge elastic energy that no deformation paid for,
     // which a damped bed then never loses; subtracting the dashpot part from it, as some
     // codes do, pre-loads it against the slip and flips the friction force once
     // k_t sqrt(r h) grows during loading.)
-    ft = (cap / Kokkos::Experimental::sqrt(ft2)) * ft;
-    const real spring2 = kt_eff * kt_eff * norm2(d);
-    if (spring2 > cap * cap) d = (cap / Kokkos::Experimental::sqrt(spring2)) * d;
+    const Vec3T<R> capped = (cap / simd::sqrt(ft2)) * ft;
+    ft = {simd::select(sliding, capped.x, ft.x), simd::select(sliding, capped.y, ft.y), simd::select(sliding, capped.z, ft.z)};
+    const R spring2 = kt_eff * kt_eff * norm2(d);
+    const simd::Mask<R> shrink = sliding && spring2 > cap * cap;
+    if (simd::any(shrink)) {
+      const Vec3T<R> shrunk = (cap / simd::sqrt(spring2)) * d;
+      d = {simd::select(shrink, shrunk.x, d.x), simd::select(shrink, shrunk.y, d.y), simd::select(shrink, shrunk.z, d.z)};
+    }
   }
   delta = d;
   return {fn * n + ft, ft};

@@ -113,6 +113,10 @@ class Simulation {
   real max_overlap_ratio() const;
 
   std::int64_t rebuild_count() const { return rebuilds_; }
+  //! The current neighbor list (tests and benchmarks run kernels on it).
+  const NeighborList<mem>& neighbor_list() const { return list_; }
+  //! Contacts in the neighbor list (pairs within the cutoff) and the allocated capacity.
+  int neighbor_contacts() const { return list_.contacts; }
   int neighbor_capacity() const { return list_.capacity; }
 
   //! Forces the next step to rebuild the neighbor list (e.g. after a state change).
@@ -131,7 +135,8 @@ class Simulation {
   EngineConfig config_;
   ExecSpace space_;
   ParticleStore<mem> state_;
-  NeighborList<mem> list_, spare_;
+  NeighborList<mem> list_;
+  HistoryCarry<mem> carry_;  //!< the old list's rows and histories during a rebuild
   CellList<mem> cells_;
   VecView<mem> force_, torque_, x_at_build_;
   Kokkos::View<int*, mem> old_row_;

@@ -3,26 +3,55 @@
 #include <Kokkos_Core.hpp>
 
 #include <cstdint>
+#include <type_traits>
 
 namespace granmix {
 
 using real = double;
 using GlobalId = std::int64_t;
 
-//! A 3-vector of plain doubles for kernel-local arithmetic (never stored in Views).
-struct Vec3 {
-  real x, y, z;
+//! A 3-vector for kernel-local arithmetic (never stored in Views). R is double, or a SIMD
+//! pack of doubles (simd.hpp) when a kernel computes several contacts at once: the same
+//! operations in the same order, lane by lane.
+template <class R>
+struct Vec3T {
+  R x, y, z;
 };
+using Vec3 = Vec3T<real>;
 
-KOKKOS_INLINE_FUNCTION Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-KOKKOS_INLINE_FUNCTION Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-KOKKOS_INLINE_FUNCTION Vec3 operator-(const Vec3& a) { return {-a.x, -a.y, -a.z}; }
-KOKKOS_INLINE_FUNCTION Vec3 operator*(real s, const Vec3& a) { return {s * a.x, s * a.y, s * a.z}; }
-KOKKOS_INLINE_FUNCTION real dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-KOKKOS_INLINE_FUNCTION Vec3 cross(const Vec3& a, const Vec3& b) {
+template <class R>
+KOKKOS_INLINE_FUNCTION Vec3T<R> operator+(const Vec3T<R>& a, const Vec3T<R>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class R>
+KOKKOS_INLINE_FUNCTION Vec3T<R> operator-(const Vec3T<R>& a, const Vec3T<R>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class R>
+KOKKOS_INLINE_FUNCTION Vec3T<R> operator-(const Vec3T<R>& a) {
+  return {-a.x, -a.y, -a.z};
+}
+template <class R>
+KOKKOS_INLINE_FUNCTION Vec3T<R> operator*(const R& s, const Vec3T<R>& a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+//! A plain double times a vector of packs: the double is broadcast to every lane.
+template <class R, class = std::enable_if_t<!std::is_same_v<R, real>>>
+KOKKOS_INLINE_FUNCTION Vec3T<R> operator*(real s, const Vec3T<R>& a) {
+  return R(s) * a;
+}
+template <class R>
+KOKKOS_INLINE_FUNCTION R dot(const Vec3T<R>& a, const Vec3T<R>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class R>
+KOKKOS_INLINE_FUNCTION Vec3T<R> cross(const Vec3T<R>& a, const Vec3T<R>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-KOKKOS_INLINE_FUNCTION real norm2(const Vec3& a) { return dot(a, a); }
+template <class R>
+KOKKOS_INLINE_FUNCTION R norm2(const Vec3T<R>& a) {
+  return dot(a, a);
+}
 
 //! Per-particle vector field: one column per component (structure of arrays).
 template <class MemSpace>

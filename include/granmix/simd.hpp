@@ -1,0 +1,91 @@
+#pragma once
+//! Packs of doubles for the batched contact kernels, and the width-1 "pack" (a plain double)
+//! that the reference path and a GPU build (one contact per thread) use. The kernels are
+//! written once against the few operations below; every lane does the IEEE operations of the
+//! scalar path in the same order (branches become selects of values both sides computed, and
+//! an expensive side is only computed when some lane needs it), so a batch gives bitwise the
+//! results of the scalar path.
+//!
+//! The pack is GCC's std::experimental::simd (Parallelism TS 2, shipped with libstdc++ 12):
+//! its native ABI follows -march (2 lanes with SSE2, 4 with AVX2, 8 with AVX-512), its
+//! operators are plain vector arithmetic that -ffp-contract=off keeps unfused, and it needs no
+//! extra package. xsimd 8.1 (Debian's libxsimd-dev) was measured against it on the same kernel
+//! (perf/RESULTS.md, "Speed, step 2"). Highway's dispatch model (a target per function,
+//! chosen at run time) does not fit functors compiled once per backend.
+#include <Kokkos_Core.hpp>
+
+#if !defined(KOKKOS_ENABLE_CUDA) && !defined(KOKKOS_ENABLE_HIP) && !defined(KOKKOS_ENABLE_SYCL) && \
+    !defined(GRANMIX_SIMD_WIDTH_ONE)
+#define GRANMIX_HAVE_SIMD_PACK 1
+#include <experimental/simd>
+#endif
+
+namespace granmix::simd {
+
+//! The operations on one pack type R beyond its arithmetic and comparisons.
+template <class R>
+struct Ops;
+
+//! Width 1: the reference path.
+template <>
+struct Ops<double> {
+  using mask = bool;
+  static constexpr int width = 1;
+  //! A pack whose lane l is f(l).
+  template <class F>
+  KOKKOS_FORCEINLINE_FUNCTION static double make(F&& f) {
+    return f(0);
+  }
+  KOKKOS_FORCEINLINE_FUNCTION static double load(const double* p) { return *p; }
+  KOKKOS_FORCEINLINE_FUNCTION static void store(double* p, double v) { *p = v; }
+  KOKKOS_FORCEINLINE_FUNCTION static double lane(double v, int) { return v; }
+  KOKKOS_FORCEINLINE_FUNCTION static bool lane(bool m, int) { return m; }
+};
+
+KOKKOS_FORCEINLINE_FUNCTION double select(bool m, double a, double b) { return m ? a : b; }
+KOKKOS_FORCEINLINE_FUNCTION bool any(bool m) { return m; }
+KOKKOS_FORCEINLINE_FUNCTION double sqrt(double x) { return Kokkos::Experimental::sqrt(x); }
+KOKKOS_FORCEINLINE_FUNCTION double fabs(double x) { return Kokkos::Experimental::fabs(x); }
+
+#ifdef GRANMIX_HAVE_SIMD_PACK
+namespace stdx = std::experimental;
+//! The widest pack of doubles the build's instruction set has.
+using NativePack = stdx::native_simd<double>;
+
+template <>
+struct Ops<NativePack> {
+  using mask = NativePack::mask_type;
+  static constexpr int width = static_cast<int>(NativePack::size());
+  template <class F>
+  KOKKOS_FORCEINLINE_FUNCTION static NativePack make(F&& f) {
+    return NativePack([&](auto l) { return f(static_cast<int>(l)); });
+  }
+  KOKKOS_FORCEINLINE_FUNCTION static NativePack load(const double* p) { return NativePack(p, stdx::element_aligned); }
+  KOKKOS_FORCEINLINE_FUNCTION static void store(double* p, const NativePack& v) { v.copy_to(p, stdx::element_aligned); }
+  KOKKOS_FORCEINLINE_FUNCTION static double lane(const NativePack& v, int l) { return v[l]; }
+  KOKKOS_FORCEINLINE_FUNCTION static bool lane(const mask& m, int l) { return m[l]; }
+};
+
+KOKKOS_FORCEINLINE_FUNCTION NativePack select(const NativePack::mask_type& m, const NativePack& a, const NativePack& b) {
+  NativePack r = b;
+  stdx::where(m, r) = a;
+  return r;
+}
+KOKKOS_FORCEINLINE_FUNCTION bool any(const NativePack::mask_type& m) { return stdx::any_of(m); }
+KOKKOS_FORCEINLINE_FUNCTION NativePack sqrt(const NativePack& x) { return stdx::sqrt(x); }
+KOKKOS_FORCEINLINE_FUNCTION NativePack fabs(const NativePack& x) { return stdx::abs(x); }
+
+//! The pack a kernel on this execution space computes with.
+template <class ExecSpace>
+using PackFor = NativePack;
+#else
+template <class ExecSpace>
+using PackFor = double;
+#endif
+
+template <class R>
+using Mask = typename Ops<R>::mask;
+template <class R>
+constexpr int width = Ops<R>::width;
+
+}  // namespace granmix::simd
