@@ -28,16 +28,18 @@ struct ContactForces {
 
   static int batches(int contacts) { return (contacts + W - 1) / W; }
 
+  //! The vectors of the particles index[0..W) (a gather: one load per lane and component).
+  KOKKOS_FORCEINLINE_FUNCTION static Vec3T<R> vec(const VecView<mem>& view, const int* index) {
+    const real* base = view.data();
+    const std::size_t stride = view.stride(1);  // LayoutLeft: a column per component
+    return {Ops::make([&](const int l) { return base[index[l]]; }), Ops::make([&](const int l) { return base[stride + index[l]]; }),
+            Ops::make([&](const int l) { return base[2 * stride + index[l]]; })};
+  }
+
   KOKKOS_INLINE_FUNCTION void operator()(const int batch) const {
     const int c0 = batch * W;
     const int* own = &list.owner(c0);
     const int* par = &list.partner(c0);
-    const auto at = [&](const VecView<mem>& view, const int* index, const int d) {
-      return Ops::make([&](const int l) { return view(index[l], d); });
-    };
-    const auto vec = [&](const VecView<mem>& view, const int* index) {
-      return Vec3T<R>{at(view, index, 0), at(view, index, 1), at(view, index, 2)};
-    };
     const R ri = Ops::make([&](const int l) { return radius(own[l]); });
     const R rj = Ops::make([&](const int l) { return radius(par[l]); });
     const Vec3T<R> xij = vec(x, own) - vec(x, par);

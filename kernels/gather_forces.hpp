@@ -20,6 +20,9 @@ struct GatherForces {
   GidView<mem> gid;
   NeighborList<mem> list;
   WallHistoryView<mem> wall_history;
+  //! Per particle, a bit per wall slot that holds history (mark_wall_history): the skip test
+  //! reads one int instead of the 21 history values.
+  Kokkos::View<int*, mem> wall_slots_held;
   VecView<mem> force, torque;
   GuardViews<mem> guard;
   ForceParams p;
@@ -57,40 +60,35 @@ struct GatherForces {
     }
     bool near_bar = false;
     if constexpr (WithBar) near_bar = p.bar.may_touch(xi, ri);
-    if (!(touching || near_bar || has_wall_history(i))) return;
+    if (!(touching || near_bar || wall_slots_held(i) != 0)) return;
     const Vec3 vi = load(v, i), wi = load(w, i);
     const Vec3 still{0, 0, 0};
+    int held = 0;
     for (int s = 0; s < kPlaneSlots; ++s) {
       if (!p.planes.active[s]) continue;
-      wall_contact(i, s, plane_h[s], PlaneWalls::normal(s), still, vi, wi, ri, mi, f, t);
+      held |= wall_contact(i, s, plane_h[s], PlaneWalls::normal(s), still, vi, wi, ri, mi, f, t) << s;
     }
     if constexpr (WithBar) {
       if (near_bar) {
         const BodyContact b = p.bar.closest(xi);
-        wall_contact(i, kBarSlot, ri - b.distance, b.normal, p.bar.velocity, vi, wi, ri, mi, f, t);
+        held |= wall_contact(i, kBarSlot, ri - b.distance, b.normal, p.bar.velocity, vi, wi, ri, mi, f, t) << kBarSlot;
       } else {
         wall_contact(i, kBarSlot, 0.0, Vec3{0, 0, 0}, p.bar.velocity, vi, wi, ri, mi, f, t);  // clears the slot
       }
     }
+    wall_slots_held(i) = held;
   }
 
-  //! Whether any wall or bar slot of i holds a tangential displacement (branch-free).
-  KOKKOS_FORCEINLINE_FUNCTION bool has_wall_history(const int i) const {
-    int nonzero = 0;
-    for (int s = 0; s < kWallSlots; ++s)
-      for (int d = 0; d < 3; ++d) nonzero |= wall_history(i, s, d) != 0;
-    return nonzero != 0;
-  }
-
-  //! A contact of particle i with a rigid body moving at body_velocity; slot is its wall-history slot.
-  KOKKOS_FORCEINLINE_FUNCTION void wall_contact(const int i, const int slot, const real h, const Vec3& n,
+  //! A contact of particle i with a rigid body moving at body_velocity; slot is its wall-history
+  //! slot. Returns whether the slot holds history afterwards.
+  KOKKOS_FORCEINLINE_FUNCTION int wall_contact(const int i, const int slot, const real h, const Vec3& n,
                                                 const Vec3& body_velocity, const Vec3& vi, const Vec3& wi, const real ri,
                                                 const real mi, Vec3& f, Vec3& t) const {
     if (h <= 0) {
       // Erase on separation; skip the stores when already clear (the common case).
       if (wall_history(i, slot, 0) != 0 || wall_history(i, slot, 1) != 0 || wall_history(i, slot, 2) != 0)
         for (int d = 0; d < 3; ++d) wall_history(i, slot, d) = 0.0;
-      return;
+      return 0;
     }
     guard.check_overlap(gid(i), h, ri, p.guard_body_overlap);
     const Vec3 lever = -(ri - 0.5 * h) * n;
@@ -102,7 +100,22 @@ struct GatherForces {
     wall_history(i, slot, 2) = delta.z;
     f = f + c.force;
     t = t + cross(lever, c.tangential);
+    return delta.x != 0 || delta.y != 0 || delta.z != 0;
   }
 };
+
+//! Sets the bits of wall_slots_held from the wall histories (after the state was set or
+//! reordered).
+template <class ExecSpace>
+void mark_wall_history(const ExecSpace& space, const WallHistoryView<typename ExecSpace::memory_space>& wall_history,
+                       const Kokkos::View<int*, typename ExecSpace::memory_space>& wall_slots_held) {
+  Kokkos::parallel_for(
+      "granmix::MarkWallHistory", Kokkos::RangePolicy<ExecSpace>(space, 0, wall_history.extent(0)), KOKKOS_LAMBDA(const int i) {
+        int held = 0;
+        for (int s = 0; s < kWallSlots; ++s)
+          held |= (wall_history(i, s, 0) != 0 || wall_history(i, s, 1) != 0 || wall_history(i, s, 2) != 0) << s;
+        wall_slots_held(i) = held;
+      });
+}
 
 }  // namespace granmix

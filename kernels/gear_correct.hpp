@@ -9,12 +9,16 @@
 namespace granmix {
 
 //! x^(k) += gain[k] * delta for the six values of one column.
-KOKKOS_INLINE_FUNCTION void gear_correct_column(GearColumn& c, const real (&gain)[6], real delta) {
+template <class R>
+KOKKOS_FORCEINLINE_FUNCTION void gear_correct_column(GearColumnT<R>& c, const real (&gain)[6], const R& delta) {
   for (int k = 0; k < 6; ++k) c.q[k] += gain[k] * delta;
 }
 
 //! x - x is zero for finite x, NaN for NaN and Inf.
-KOKKOS_INLINE_FUNCTION bool is_finite(real x) { return x - x == 0; }
+template <class R>
+KOKKOS_FORCEINLINE_FUNCTION auto is_finite(const R& x) {
+  return x - x == 0.0;
+}
 
 template <class ExecSpace>
 struct GearCorrect {
@@ -28,32 +32,45 @@ struct GearCorrect {
 
   KOKKOS_INLINE_FUNCTION static bool inside(real c, real lo, real hi) { return c >= lo && c <= hi; }
 
+  //! Corrects (and predicts) component d of the particles i .. i + width(R) - 1 of a chunk
+  //! that starts at `begin`; returns whether one of them tripped the position or finite check.
+  template <bool PredictNext, class R>
+  KOKKOS_FORCEINLINE_FUNCTION bool lanes(const GearFactors& gl, const int begin, const int i, const int d, const real lo,
+                                         const real hi, real* disp2, real* speed2) const {
+    using Ops = simd::Ops<R>;
+    GearColumnT<R> t = load_column<R>(s, false, i, d), r = load_column<R>(s, true, i, d);
+    gear_correct_column(t, gl.gx, Ops::load(&force(i, d)) / Ops::load(&s.mass(i)) - t.q[2]);
+    gear_correct_column(r, gl.gw, Ops::load(&torque(i, d)) / Ops::load(&s.inertia(i)) - r.q[1]);
+    // A NaN position also fails the inside test; report() tells the two apart.
+    const auto ok = t.q[0] >= lo && t.q[0] <= hi && is_finite(t.q[1]) && is_finite(r.q[0]);
+    Ops::store(speed2 + (i - begin), Ops::load(speed2 + (i - begin)) + t.q[1] * t.q[1]);
+    if (PredictNext) {
+      gear_predict_column(t, gl);
+      gear_predict_column(r, gl);
+      const R u = t.q[0] - Ops::load(&x_at_build(i, d));
+      Ops::store(disp2 + (i - begin), Ops::load(disp2 + (i - begin)) + u * u);
+    }
+    store_column<R>(s, false, i, d, t);
+    store_column<R>(s, true, i, d, r);
+    return simd::any(!ok);
+  }
+
   template <bool PredictNext>
   KOKKOS_INLINE_FUNCTION real step(const int chunk) const {
+    using Pack = simd::PackFor<ExecSpace>;
+    constexpr int W = simd::width<Pack>;
     const GearFactors gl = g;  // local: stores to double arrays could alias a member
     const int begin = chunk * kGearChunk, end = begin + kGearChunk < n ? begin + kGearChunk : n;
     real disp2[kGearChunk] = {};
     real speed2[kGearChunk] = {};  // corrected |v|^2: the speed guard costs one multiply-add per component
     const real lo[3] = {guard_lo.x, guard_lo.y, guard_lo.z}, hi[3] = {guard_hi.x, guard_hi.y, guard_hi.z};
-    int tripped = 0;
+    bool tripped = false;
     for (int d = 0; d < 3; ++d) {
-#pragma GCC ivdep
-      for (int i = begin; i < end; ++i) {
-        GearColumn t = load_translation(s, i, d), r = load_rotation(s, i, d);
-        gear_correct_column(t, gl.gx, force(i, d) / s.mass(i) - t.q[2]);
-        gear_correct_column(r, gl.gw, torque(i, d) / s.inertia(i) - r.q[1]);
-        // A NaN position also fails the inside test; report() tells the two apart.
-        tripped |= !(inside(t.q[0], lo[d], hi[d]) && is_finite(t.q[1]) && is_finite(r.q[0]));
-        speed2[i - begin] += t.q[1] * t.q[1];
-        if (PredictNext) {
-          gear_predict_column(t, gl);
-          gear_predict_column(r, gl);
-          const real u = t.q[0] - x_at_build(i, d);
-          disp2[i - begin] += u * u;
-        }
-        store_translation(s, i, d, t);
-        store_rotation(s, i, d, r);
-      }
+      // Packs over the chunk (the same operations per particle as one at a time), then the
+      // particles of a partial last chunk one by one.
+      int i = begin;
+      for (; i + W <= end; i += W) tripped |= lanes<PredictNext, Pack>(gl, begin, i, d, lo[d], hi[d], disp2, speed2);
+      for (; i < end; ++i) tripped |= lanes<PredictNext, real>(gl, begin, i, d, lo[d], hi[d], disp2, speed2);
     }
     const real max_speed_sq = guard.max_speed_sq;
     for (int l = 0; l < kGearChunk; ++l) tripped |= speed2[l] > max_speed_sq;

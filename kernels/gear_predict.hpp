@@ -4,16 +4,21 @@
 //! step loop needs one reduction and no separate pass.
 #include <granmix/gear.hpp>
 #include <granmix/particles.hpp>
+#include <granmix/simd.hpp>
 
 namespace granmix {
 
-//! The six stored values of one component: the quantity and its first five derivatives.
-struct GearColumn {
-  real q[6];
+//! The six stored values of one component: the quantity and its first five derivatives, for
+//! one particle (R = double) or for consecutive particles (a SIMD pack).
+template <class R>
+struct GearColumnT {
+  R q[6];
 };
+using GearColumn = GearColumnT<real>;
 
 //! Taylor step of one column in registers.
-KOKKOS_INLINE_FUNCTION void gear_predict_column(GearColumn& c, const GearFactors& g) {
+template <class R>
+KOKKOS_FORCEINLINE_FUNCTION void gear_predict_column(GearColumnT<R>& c, const GearFactors& g) {
   c.q[0] = c.q[0] + (g.t1 * c.q[1] + g.t2 * c.q[2] + g.t3 * c.q[3] + g.t4 * c.q[4] + g.t5 * c.q[5]);
   c.q[1] = c.q[1] + g.t1 * c.q[2] + g.t2 * c.q[3] + g.t3 * c.q[4] + g.t4 * c.q[5];
   c.q[2] = c.q[2] + g.t1 * c.q[3] + g.t2 * c.q[4] + g.t3 * c.q[5];
@@ -21,31 +26,47 @@ KOKKOS_INLINE_FUNCTION void gear_predict_column(GearColumn& c, const GearFactors
   c.q[4] = c.q[4] + g.t1 * c.q[5];
 }
 
+//! The translational (x, v, d2x..d5x) or rotational (w, d1w..d5w) fields of a store, in order.
+template <class Mem>
+KOKKOS_FORCEINLINE_FUNCTION void gear_fields(const ParticleStore<Mem>& s, bool rotation, const VecView<Mem>* (&f)[6]) {
+  if (rotation) {
+    f[0] = &s.w, f[1] = &s.d1w, f[2] = &s.d2w, f[3] = &s.d3w, f[4] = &s.d4w, f[5] = &s.d5w;
+  } else {
+    f[0] = &s.x, f[1] = &s.v, f[2] = &s.d2x, f[3] = &s.d3x, f[4] = &s.d4x, f[5] = &s.d5x;
+  }
+}
+
+//! Component d of particles i .. i + width(R) - 1 (contiguous in a LayoutLeft column).
+template <class R, class Mem>
+KOKKOS_FORCEINLINE_FUNCTION GearColumnT<R> load_column(const ParticleStore<Mem>& s, bool rotation, int i, int d) {
+  const VecView<Mem>* f[6];
+  gear_fields(s, rotation, f);
+  GearColumnT<R> c;
+  for (int k = 0; k < 6; ++k) c.q[k] = simd::Ops<R>::load(&(*f[k])(i, d));
+  return c;
+}
+template <class R, class Mem>
+KOKKOS_FORCEINLINE_FUNCTION void store_column(const ParticleStore<Mem>& s, bool rotation, int i, int d, const GearColumnT<R>& c) {
+  const VecView<Mem>* f[6];
+  gear_fields(s, rotation, f);
+  for (int k = 0; k < 6; ++k) simd::Ops<R>::store(&(*f[k])(i, d), c.q[k]);
+}
+
 template <class Mem>
 KOKKOS_INLINE_FUNCTION GearColumn load_translation(const ParticleStore<Mem>& s, int i, int d) {
-  return {{s.x(i, d), s.v(i, d), s.d2x(i, d), s.d3x(i, d), s.d4x(i, d), s.d5x(i, d)}};
+  return load_column<real>(s, false, i, d);
 }
 template <class Mem>
 KOKKOS_INLINE_FUNCTION GearColumn load_rotation(const ParticleStore<Mem>& s, int i, int d) {
-  return {{s.w(i, d), s.d1w(i, d), s.d2w(i, d), s.d3w(i, d), s.d4w(i, d), s.d5w(i, d)}};
+  return load_column<real>(s, true, i, d);
 }
 template <class Mem>
 KOKKOS_INLINE_FUNCTION void store_translation(const ParticleStore<Mem>& s, int i, int d, const GearColumn& c) {
-  s.x(i, d) = c.q[0];
-  s.v(i, d) = c.q[1];
-  s.d2x(i, d) = c.q[2];
-  s.d3x(i, d) = c.q[3];
-  s.d4x(i, d) = c.q[4];
-  s.d5x(i, d) = c.q[5];
+  store_column<real>(s, false, i, d, c);
 }
 template <class Mem>
 KOKKOS_INLINE_FUNCTION void store_rotation(const ParticleStore<Mem>& s, int i, int d, const GearColumn& c) {
-  s.w(i, d) = c.q[0];
-  s.d1w(i, d) = c.q[1];
-  s.d2w(i, d) = c.q[2];
-  s.d3w(i, d) = c.q[3];
-  s.d4w(i, d) = c.q[4];
-  s.d5w(i, d) = c.q[5];
+  store_column<real>(s, true, i, d, c);
 }
 
 //! The Gear kernels work on chunks of consecutive particles: within a chunk the arithmetic is

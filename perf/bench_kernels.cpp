@@ -85,6 +85,7 @@ struct Fixture {
   CellList<mem> cells;
   NeighborList<mem> list, list2, empty;
   VecView<mem> force, torque, x_at_build;
+  Kokkos::View<int*, mem> wall_slots_held;
   Kokkos::View<int*, mem> perm, identity;
   GuardViews<mem> guard;
   Vec3 guard_lo{0, 0, 0}, guard_hi{0, 0, 0};
@@ -96,7 +97,7 @@ struct Fixture {
   //! Fresh Gear state and full forces, before each Gear benchmark (not timed).
   void reset_gear() {
     gear_state = copy_store<mem>(host->state);
-    compute_forces<Exec, HookeNormal, true>(space, state, list, force, torque, guard, params);
+    compute_forces<Exec, HookeNormal, true>(space, state, list, force, torque, wall_slots_held, guard, params);
     space.fence();
   }
 
@@ -113,6 +114,8 @@ struct Fixture {
     const auto id = identity;
     Kokkos::parallel_for(Kokkos::RangePolicy<Exec>(space, 0, n), KOKKOS_LAMBDA(const int i) { id(i) = i; });
     force = VecView<mem>("force", n);
+    wall_slots_held = Kokkos::View<int*, mem>("wall_slots_held", n);
+    mark_wall_history(space, state.wall_history, wall_slots_held);
     torque = VecView<mem>("torque", n);
     x_at_build = VecView<mem>("x_at_build", n);
     Kokkos::deep_copy(x_at_build, state.x);
@@ -130,7 +133,7 @@ struct Fixture {
     HistoryCarry<mem> none;
     remap_history(space, none, list, identity, n);
     // Fill the contact history (as after a step), so that the remap carries real values.
-    compute_forces<Exec, HookeNormal, true>(space, state, list, force, torque, guard, params);
+    compute_forces<Exec, HookeNormal, true>(space, state, list, force, torque, wall_slots_held, guard, params);
     build_neighbors(space, list2, cells, state.x, state.radius, state.mass, state.gid, n);
     // The same particles with no contacts: forces from gravity, planes and bar only.
     empty = list;
@@ -214,7 +217,7 @@ template <class Exec, class Normal>
 void BM_ComputeForces(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
   for (auto _ : st) {
-    compute_forces<Exec, Normal, true>(f.space, f.state, f.list, f.force, f.torque, f.guard, f.params);
+    compute_forces<Exec, Normal, true>(f.space, f.state, f.list, f.force, f.torque, f.wall_slots_held, f.guard, f.params);
     f.space.fence();
   }
   finish(st, f);
@@ -226,7 +229,7 @@ void BM_ContactForces(benchmark::State& st) {
   ForceParams p = f.params;
   for (bool& a : p.planes.active) a = false;
   for (auto _ : st) {
-    compute_forces<Exec, Normal, false>(f.space, f.state, f.list, f.force, f.torque, f.guard, p);
+    compute_forces<Exec, Normal, false>(f.space, f.state, f.list, f.force, f.torque, f.wall_slots_held, f.guard, p);
     f.space.fence();
   }
   finish(st, f);
@@ -249,7 +252,7 @@ template <class Exec, class Normal>
 void BM_Walls(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
   for (auto _ : st) {
-    compute_forces<Exec, Normal, true>(f.space, f.state, f.empty, f.force, f.torque, f.guard, f.params);
+    compute_forces<Exec, Normal, true>(f.space, f.state, f.empty, f.force, f.torque, f.wall_slots_held, f.guard, f.params);
     f.space.fence();
   }
   finish(st, f);

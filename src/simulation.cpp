@@ -41,6 +41,8 @@ Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostStore& i
   torque_ = VecView<mem>("granmix::torque", n);
   x_at_build_ = VecView<mem>("granmix::x_at_build", n);
   old_row_ = Kokkos::View<int*, mem>("granmix::old_row", n);
+  wall_slots_held_ = Kokkos::View<int*, mem>("granmix::wall_slots_held", n);
+  mark_wall_history(space_, state_.wall_history, wall_slots_held_);
   guard_.flags = Kokkos::View<int, mem>("granmix::guard::flags");
   guard_.offender = Kokkos::View<GlobalId[3], mem>("granmix::guard::offender");
   guard_.worst_overlap = Kokkos::View<real, mem>("granmix::guard::worst_overlap");
@@ -82,7 +84,8 @@ ForceParams Simulation<ExecSpace>::force_params(real t, real history_dt) const {
 template <class ExecSpace>
 template <class Normal, bool WithBar>
 void Simulation<ExecSpace>::evaluate_forces(real t, real history_dt) {
-  compute_forces<ExecSpace, Normal, WithBar>(space_, state_, list_, force_, torque_, guard_, force_params(t, history_dt));
+  compute_forces<ExecSpace, Normal, WithBar>(space_, state_, list_, force_, torque_, wall_slots_held_, guard_,
+                                             force_params(t, history_dt));
 }
 
 template <class ExecSpace>
@@ -118,6 +121,7 @@ void Simulation<ExecSpace>::rebuild() {
     // Storage in cell order; cells_.particles is the permutation (new <- old).
     Kokkos::deep_copy(space_, old_row_, Kokkos::subview(cells_.particles, std::make_pair(0, n)));
     permute_particles(space_, state_, old_row_);
+    mark_wall_history(space_, state_.wall_history, wall_slots_held_);
     bin_particles(space_, cells_, grid, state_.x, n);
   } else {
     const auto row = old_row_;

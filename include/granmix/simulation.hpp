@@ -140,6 +140,7 @@ class Simulation {
   CellList<mem> cells_;
   VecView<mem> force_, torque_, x_at_build_;
   Kokkos::View<int*, mem> old_row_;
+  Kokkos::View<int*, mem> wall_slots_held_;  //!< a bit per wall slot with history (gather_forces)
   GuardViews<mem> guard_;
   Vec3 guard_lo_{0, 0, 0}, guard_hi_{0, 0, 0};
   GearFactors gear_;

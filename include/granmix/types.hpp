@@ -20,36 +20,36 @@ struct Vec3T {
 using Vec3 = Vec3T<real>;
 
 template <class R>
-KOKKOS_INLINE_FUNCTION Vec3T<R> operator+(const Vec3T<R>& a, const Vec3T<R>& b) {
+KOKKOS_FORCEINLINE_FUNCTION Vec3T<R> operator+(const Vec3T<R>& a, const Vec3T<R>& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
 template <class R>
-KOKKOS_INLINE_FUNCTION Vec3T<R> operator-(const Vec3T<R>& a, const Vec3T<R>& b) {
+KOKKOS_FORCEINLINE_FUNCTION Vec3T<R> operator-(const Vec3T<R>& a, const Vec3T<R>& b) {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
 template <class R>
-KOKKOS_INLINE_FUNCTION Vec3T<R> operator-(const Vec3T<R>& a) {
+KOKKOS_FORCEINLINE_FUNCTION Vec3T<R> operator-(const Vec3T<R>& a) {
   return {-a.x, -a.y, -a.z};
 }
 template <class R>
-KOKKOS_INLINE_FUNCTION Vec3T<R> operator*(const R& s, const Vec3T<R>& a) {
+KOKKOS_FORCEINLINE_FUNCTION Vec3T<R> operator*(const R& s, const Vec3T<R>& a) {
   return {s * a.x, s * a.y, s * a.z};
 }
 //! A plain double times a vector of packs: the double is broadcast to every lane.
 template <class R, class = std::enable_if_t<!std::is_same_v<R, real>>>
-KOKKOS_INLINE_FUNCTION Vec3T<R> operator*(real s, const Vec3T<R>& a) {
+KOKKOS_FORCEINLINE_FUNCTION Vec3T<R> operator*(real s, const Vec3T<R>& a) {
   return R(s) * a;
 }
 template <class R>
-KOKKOS_INLINE_FUNCTION R dot(const Vec3T<R>& a, const Vec3T<R>& b) {
+KOKKOS_FORCEINLINE_FUNCTION R dot(const Vec3T<R>& a, const Vec3T<R>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 template <class R>
-KOKKOS_INLINE_FUNCTION Vec3T<R> cross(const Vec3T<R>& a, const Vec3T<R>& b) {
+KOKKOS_FORCEINLINE_FUNCTION Vec3T<R> cross(const Vec3T<R>& a, const Vec3T<R>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <class R>
-KOKKOS_INLINE_FUNCTION R norm2(const Vec3T<R>& a) {
+KOKKOS_FORCEINLINE_FUNCTION R norm2(const Vec3T<R>& a) {
   return dot(a, a);
 }
 
