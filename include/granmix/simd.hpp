@@ -9,9 +9,11 @@
 //! The pack is GCC's std::experimental::simd (Parallelism TS 2, shipped with libstdc++ 12):
 //! its native ABI follows -march (2 lanes with SSE2, 4 with AVX2, 8 with AVX-512), its
 //! operators are plain vector arithmetic that -ffp-contract=off keeps unfused, and it needs no
-//! extra package. xsimd 8.1 (Debian's libxsimd-dev) was measured against it on the same kernel
-//! (perf/RESULTS.md, "Speed, step 2"). Highway's dispatch model (a target per function,
-//! chosen at run time) does not fit functors compiled once per backend.
+//! extra package. Measured: the batched contact kernel with it against the same kernel at
+//! width 1 (perf/RESULTS.md, "Speed, step 2"). Not yet measured: xsimd 8.1 (Debian's
+//! libxsimd-dev, the same operations; swapping it in means another Ops specialisation here).
+//! Highway's model (a target chosen per function at run time) does not fit functors compiled
+//! once per backend.
 #include <Kokkos_Core.hpp>
 
 #if !defined(KOKKOS_ENABLE_CUDA) && !defined(KOKKOS_ENABLE_HIP) && !defined(KOKKOS_ENABLE_SYCL) && \
