@@ -87,7 +87,14 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
       std::int64_t collapse_steps;
       unsigned seeds;
     };
-    for (const Case k : {Case{0.008, 2.0, 1e-5, 12000, 3}, Case{0.008, 10.0, 4e-6, 40000, 2}}) {
+#ifdef __SANITIZE_ADDRESS__
+    // The instrumented build (.ci/sanitize) checks memory on one bed per ratio: six times
+    // as many steps took five minutes there.
+    constexpr unsigned kSeeds[2] = {1, 1};
+#else
+    constexpr unsigned kSeeds[2] = {3, 2};
+#endif
+    for (const Case k : {Case{0.008, 2.0, 1e-5, 12000, kSeeds[0]}, Case{0.008, 10.0, 4e-6, 40000, kSeeds[1]}}) {
       for (unsigned seed = 1; seed <= k.seeds; ++seed) {
         const real rmin = k.rmax / k.ratio;
         EngineConfig c = stirred_box(rmin, k.rmax);
@@ -138,7 +145,7 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
         EXPECT_GT(sim.rebuild_count(), 6) << "the beds move: the list is rebuilt between the checks";
       }
     }
-    EXPECT_EQ(checks, 30);
+    EXPECT_EQ(checks, 6 * static_cast<int>(kSeeds[0] + kSeeds[1]));
     EXPECT_EQ(static_cast<int>(touching_lanes.size()), W) << "touching contacts in every lane of a batch";
     if (W > 1) { EXPECT_GT(partial_batches, 0) << "some lists end in a partial batch"; }
     EXPECT_GT(guard_trips, 0) << "the tight limit trips: the rare path is compared too";
