@@ -101,8 +101,8 @@ int run(const Options& o) {
   const auto labels_before = live_view_bytes_by_label();
   const std::int64_t rss_before = rss_bytes();
   Simulation<Exec> sim(w.config, w.bed);
-  // A second rebuild allocates the spare neighbor list too (the engine double-buffers the
-  // list), so the memory below is the steady state even if the warm-up has no rebuild.
+  // A second rebuild allocates the old rows' carry too (a rebuild keeps the old list's ids
+  // and histories), so the memory below is the steady state even if the warm-up has no rebuild.
   sim.rebuild_now();
   sim.reset_clock(0);
   sim.set_bar_moving(o.bar == "moving");
