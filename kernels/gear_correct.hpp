@@ -30,7 +30,10 @@ struct GearCorrect {
   Vec3 guard_lo, guard_hi;  //!< a corrected position outside this box trips the guard
   int n;
 
-  KOKKOS_INLINE_FUNCTION static bool inside(real c, real lo, real hi) { return c >= lo && c <= hi; }
+  template <class R>
+  KOKKOS_FORCEINLINE_FUNCTION static auto inside(const R& c, real lo, real hi) {
+    return c >= lo && c <= hi;
+  }
 
   //! Corrects (and predicts) component d of the particles i .. i + width(R) - 1 of a chunk
   //! that starts at `begin`; returns whether one of them tripped the position or finite check.
@@ -42,7 +45,7 @@ struct GearCorrect {
     gear_correct_column(t, gl.gx, Ops::load(&force(i, d)) / Ops::load(&s.mass(i)) - t.q[2]);
     gear_correct_column(r, gl.gw, Ops::load(&torque(i, d)) / Ops::load(&s.inertia(i)) - r.q[1]);
     // A NaN position also fails the inside test; report() tells the two apart.
-    const auto ok = t.q[0] >= lo && t.q[0] <= hi && is_finite(t.q[1]) && is_finite(r.q[0]);
+    const auto ok = inside(t.q[0], lo, hi) && is_finite(t.q[1]) && is_finite(r.q[0]);
     Ops::store(speed2 + (i - begin), Ops::load(speed2 + (i - begin)) + t.q[1] * t.q[1]);
     if (PredictNext) {
       gear_predict_column(t, gl);
