@@ -1,22 +1,65 @@
 #pragma once
-//! Forces and torques of one step: the particle contacts in SIMD batches (contact_forces),
-//! then each particle's sum of gravity, its contacts' shares, walls and bar (gather_forces).
+//! Forces and torques of one step: the particle contacts and the wall and bar contacts in SIMD
+//! batches, in one launch (contact_forces.hpp, wall_contacts.hpp), then each particle's sum of
+//! gravity and its contacts' shares (gather_forces.hpp). The step loop runs the gather inside
+//! the Gear corrector (gear_correct.hpp, with force_gather() as its force source), so a step is
+//! two launches; compute_forces() runs both passes into force and torque Views (the priming
+//! step, tests and benchmarks).
 #include "contact_forces.hpp"
 #include "gather_forces.hpp"
+#include "wall_contacts.hpp"
 
 namespace granmix {
 
-template <class ExecSpace, class Normal, bool WithBar, class R = simd::PackFor<ExecSpace>>
+//! One range over the particle contacts' batches, then the wall candidates' batches.
+template <class Pairs, class Walls>
+struct PairAndWallBatches {
+  Pairs pairs;
+  Walls walls;
+  int pair_batches;
+  KOKKOS_INLINE_FUNCTION void operator()(const int b) const {
+    if (b < pair_batches) pairs(b);
+    else walls(b - pair_batches);
+  }
+};
+
+template <class ExecSpace, class Normal, class R = simd::PackFor<ExecSpace>>
+void all_contacts(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
+                  const NeighborList<typename ExecSpace::memory_space>& list,
+                  const WallList<typename ExecSpace::memory_space>& walls,
+                  const GuardViews<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
+  using Pairs = ContactForces<ExecSpace, Normal, R>;
+  using Walls = WallContacts<ExecSpace, Normal, R>;
+  static_assert(kContactAlign % Pairs::W == 0, "contact arrays are padded to a multiple of the pack width");
+  const int pair_batches = Pairs::batches(list.contacts), wall_batches = Walls::batches(walls.contacts);
+  if (pair_batches + wall_batches == 0) return;
+  Kokkos::parallel_for("granmix::Contacts", Kokkos::RangePolicy<ExecSpace>(space, 0, pair_batches + wall_batches),
+                       PairAndWallBatches<Pairs, Walls>{
+                           Pairs{s.x, s.v, s.w, s.radius, s.gid, list, guard, params.particle, params.dt, params.guard_overlap},
+                           Walls{s.x, s.v, s.w, s.radius, s.mass, s.gid, s.wall_history, walls, guard, params}, pair_batches});
+}
+
+//! The gather as a functor (force and torque are where its own pass stores; the fused corrector
+//! leaves them untouched).
+template <class ExecSpace>
+GatherForces<ExecSpace> force_gather(const ParticleStore<typename ExecSpace::memory_space>& s,
+                                     const NeighborList<typename ExecSpace::memory_space>& list,
+                                     const WallList<typename ExecSpace::memory_space>& walls,
+                                     const VecView<typename ExecSpace::memory_space>& force,
+                                     const VecView<typename ExecSpace::memory_space>& torque, const ForceParams& params) {
+  return {s.mass, list, walls, force, torque, params.gravity};
+}
+
+template <class ExecSpace, class Normal, class R = simd::PackFor<ExecSpace>>
 void compute_forces(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
-                    const NeighborList<typename ExecSpace::memory_space>& list, const VecView<typename ExecSpace::memory_space>& force,
+                    const NeighborList<typename ExecSpace::memory_space>& list,
+                    const WallList<typename ExecSpace::memory_space>& walls,
+                    const VecView<typename ExecSpace::memory_space>& force,
                     const VecView<typename ExecSpace::memory_space>& torque,
-                    const Kokkos::View<int*, typename ExecSpace::memory_space>& wall_slots_held,
                     const GuardViews<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
-  contact_forces<ExecSpace, Normal, R>(space, s.x, s.v, s.w, s.radius, s.gid, list, guard, params.particle, params.dt,
-                                       params.guard_overlap);
+  all_contacts<ExecSpace, Normal, R>(space, s, list, walls, guard, params);
   Kokkos::parallel_for("granmix::GatherForces", Kokkos::RangePolicy<ExecSpace>(space, 0, s.size()),
-                       GatherForces<ExecSpace, Normal, WithBar>{s.x, s.v, s.w, s.radius, s.mass, s.gid, list, s.wall_history,
-                                                                wall_slots_held, force, torque, guard, params});
+                       force_gather<ExecSpace>(s, list, walls, force, torque, params));
 }
 
 }  // namespace granmix

@@ -20,11 +20,25 @@ KOKKOS_FORCEINLINE_FUNCTION auto is_finite(const R& x) {
   return x - x == 0.0;
 }
 
-template <class ExecSpace>
+//! The force source of a corrector pass whose forces were computed before, in Views.
+template <class Mem>
+struct StoredForces {
+  VecView<Mem> force, torque;
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(const int i, Vec3& f, Vec3& t) const {
+    f = load(force, i);
+    t = load(torque, i);
+  }
+};
+
+//! ForceSource gives particle i's force and torque: StoredForces, or the force gather itself
+//! (GatherForces, gather_forces.hpp), which the step loop fuses into this pass so that a step
+//! is two launches (contacts, then gather-correct-predict) and the forces never go to memory.
+template <class ExecSpace, class ForceSource>
 struct GearCorrect {
   using mem = typename ExecSpace::memory_space;
   ParticleStore<mem> s;
-  VecView<mem> force, torque, x_at_build;
+  ForceSource forces;
+  VecView<mem> x_at_build;
   GuardViews<mem> guard;
   GearFactors g;
   Vec3 guard_lo, guard_hi;  //!< a corrected position outside this box trips the guard
@@ -39,11 +53,12 @@ struct GearCorrect {
   //! that starts at `begin`; returns whether one of them tripped the position or finite check.
   template <bool PredictNext, class R>
   KOKKOS_FORCEINLINE_FUNCTION bool lanes(const GearFactors& gl, const int begin, const int i, const int d, const real lo,
-                                         const real hi, real* disp2, real* speed2) const {
+                                         const real hi, const real* force_d, const real* torque_d, real* disp2,
+                                         real* speed2) const {
     using Ops = simd::Ops<R>;
     GearColumnT<R> t = load_column<R>(s, false, i, d), r = load_column<R>(s, true, i, d);
-    gear_correct_column(t, gl.gx, Ops::load(&force(i, d)) / Ops::load(&s.mass(i)) - t.q[2]);
-    gear_correct_column(r, gl.gw, Ops::load(&torque(i, d)) / Ops::load(&s.inertia(i)) - r.q[1]);
+    gear_correct_column(t, gl.gx, Ops::load(force_d + (i - begin)) / Ops::load(&s.mass(i)) - t.q[2]);
+    gear_correct_column(r, gl.gw, Ops::load(torque_d + (i - begin)) / Ops::load(&s.inertia(i)) - r.q[1]);
     // A NaN position also fails the inside test; report() tells the two apart.
     const auto ok = inside(t.q[0], lo, hi) && is_finite(t.q[1]) && is_finite(r.q[0]);
     Ops::store(speed2 + (i - begin), Ops::load(speed2 + (i - begin)) + t.q[1] * t.q[1]);
@@ -67,13 +82,22 @@ struct GearCorrect {
     real disp2[kGearChunk] = {};
     real speed2[kGearChunk] = {};  // corrected |v|^2: the speed guard costs one multiply-add per component
     const real lo[3] = {guard_lo.x, guard_lo.y, guard_lo.z}, hi[3] = {guard_hi.x, guard_hi.y, guard_hi.z};
+    // The chunk's forces and torques, one column per component (read by the packs below).
+    real force[3][kGearChunk], torque[3][kGearChunk];
+    for (int i = begin; i < end; ++i) {
+      Vec3 f, t;
+      forces(i, f, t);
+      force[0][i - begin] = f.x, force[1][i - begin] = f.y, force[2][i - begin] = f.z;
+      torque[0][i - begin] = t.x, torque[1][i - begin] = t.y, torque[2][i - begin] = t.z;
+    }
     bool tripped = false;
     for (int d = 0; d < 3; ++d) {
       // Packs over the chunk (the same operations per particle as one at a time), then the
       // particles of a partial last chunk one by one.
       int i = begin;
-      for (; i + W <= end; i += W) tripped |= lanes<PredictNext, Pack>(gl, begin, i, d, lo[d], hi[d], disp2, speed2);
-      for (; i < end; ++i) tripped |= lanes<PredictNext, real>(gl, begin, i, d, lo[d], hi[d], disp2, speed2);
+      for (; i + W <= end; i += W)
+        tripped |= lanes<PredictNext, Pack>(gl, begin, i, d, lo[d], hi[d], force[d], torque[d], disp2, speed2);
+      for (; i < end; ++i) tripped |= lanes<PredictNext, real>(gl, begin, i, d, lo[d], hi[d], force[d], torque[d], disp2, speed2);
     }
     const real max_speed_sq = guard.max_speed_sq;
     for (int l = 0; l < kGearChunk; ++l) tripped |= speed2[l] > max_speed_sq;
@@ -118,18 +142,39 @@ struct GearCorrect {
   }
 };
 
+//! Corrects the current step with the forces of `forces` (a ForceSource).
+template <class ExecSpace, class ForceSource>
+void gear_correct(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s, const ForceSource& forces,
+                  const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g, const Vec3& guard_lo,
+                  const Vec3& guard_hi) {
+  Kokkos::parallel_for("granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
+                       GearCorrect<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, g,
+                                                           guard_lo, guard_hi, s.size()});
+}
+
+//! Corrects the current step with the forces of `forces` and predicts the next; returns the
+//! largest squared displacement since x_at_build after the prediction.
+template <class ExecSpace, class ForceSource>
+real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
+                          const ForceSource& forces, const VecView<typename ExecSpace::memory_space>& x_at_build,
+                          const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g,
+                          const Vec3& guard_lo, const Vec3& guard_hi) {
+  real max_disp2 = 0;
+  Kokkos::parallel_reduce("granmix::GearCorrectPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
+                          GearCorrect<ExecSpace, ForceSource>{s, forces, x_at_build, guard, g, guard_lo, guard_hi, s.size()},
+                          Kokkos::Max<real>(max_disp2));
+  return max_disp2;
+}
+
+//! The same with the forces and torques in Views.
 template <class ExecSpace>
 void gear_correct(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                   const VecView<typename ExecSpace::memory_space>& force, const VecView<typename ExecSpace::memory_space>& torque,
                   const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g, const Vec3& guard_lo,
                   const Vec3& guard_hi) {
-  Kokkos::parallel_for(
-      "granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
-      GearCorrect<ExecSpace>{s, force, torque, VecView<typename ExecSpace::memory_space>(), guard, g, guard_lo, guard_hi, s.size()});
+  gear_correct(space, s, StoredForces<typename ExecSpace::memory_space>{force, torque}, guard, g, guard_lo, guard_hi);
 }
 
-//! Corrects the current step and predicts the next; returns the largest squared displacement
-//! since x_at_build after the prediction.
 template <class ExecSpace>
 real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                           const VecView<typename ExecSpace::memory_space>& force,
@@ -137,11 +182,8 @@ real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename E
                           const VecView<typename ExecSpace::memory_space>& x_at_build,
                           const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g,
                           const Vec3& guard_lo, const Vec3& guard_hi) {
-  real max_disp2 = 0;
-  Kokkos::parallel_reduce("granmix::GearCorrectPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
-                          GearCorrect<ExecSpace>{s, force, torque, x_at_build, guard, g, guard_lo, guard_hi, s.size()},
-                          Kokkos::Max<real>(max_disp2));
-  return max_disp2;
+  return gear_correct_predict(space, s, StoredForces<typename ExecSpace::memory_space>{force, torque}, x_at_build, guard, g,
+                              guard_lo, guard_hi);
 }
 
 }  // namespace granmix

@@ -12,13 +12,16 @@
 // Kernels: BinParticles (count, scan, fill, order), PermuteParticles (all 17 fields by the cell
 // order), BuildNeighbors (count + fill, rows sorted by gid), RemapHistory (old list -> new list),
 // ComputeForces (everything: gravity, pairs, 5 planes, bar; Hooke and Hertz), ContactForces
-// (pairs only: planes off, no bar), Walls (planes + bar only: every neighbor row empty),
-// GearPredict, GearCorrect, GearCorrectPredict (fused, what the step loop runs), and Rebuild
-// (the engine's whole rebuild sequence: bin, permute, bin, build, remap).
+// (pairs only: no wall candidates), Walls (planes + bar only: every neighbor row empty),
+// GearPredict, GearCorrect, GearCorrectPredict (the corrector and next prediction from
+// stored forces), GatherCorrectPredict (the same with the force gather inside: what the step
+// loop runs after the contacts), and Rebuild (the engine's whole rebuild sequence: bin,
+// permute, bin, build, remap, wall candidates).
 #include "common/bench_common.hpp"
 
 #include "kernels/bin_particles.hpp"
 #include "kernels/build_neighbors.hpp"
+#include "kernels/build_wall_list.hpp"
 #include "kernels/compute_forces.hpp"
 #include "kernels/gear_correct.hpp"
 #include "kernels/gear_predict.hpp"
@@ -85,7 +88,7 @@ struct Fixture {
   CellList<mem> cells;
   NeighborList<mem> list, list2, empty;
   VecView<mem> force, torque, x_at_build;
-  Kokkos::View<int*, mem> wall_slots_held;
+  WallList<mem> walls, no_walls;
   Kokkos::View<int*, mem> perm, identity;
   GuardViews<mem> guard;
   Vec3 guard_lo{0, 0, 0}, guard_hi{0, 0, 0};
@@ -97,7 +100,7 @@ struct Fixture {
   //! Fresh Gear state and full forces, before each Gear benchmark (not timed).
   void reset_gear() {
     gear_state = copy_store<mem>(host->state);
-    compute_forces<Exec, HookeNormal, true>(space, state, list, force, torque, wall_slots_held, guard, params);
+    compute_forces<Exec, HookeNormal>(space, state, list, walls, force, torque, guard, params);
     space.fence();
   }
 
@@ -114,8 +117,9 @@ struct Fixture {
     const auto id = identity;
     Kokkos::parallel_for(Kokkos::RangePolicy<Exec>(space, 0, n), KOKKOS_LAMBDA(const int i) { id(i) = i; });
     force = VecView<mem>("force", n);
-    wall_slots_held = Kokkos::View<int*, mem>("wall_slots_held", n);
-    mark_wall_history(space, state.wall_history, wall_slots_held);
+    build_wall_list(space, walls, state.x, state.radius, params.planes, params.bar, h.config.has_bar,
+                    h.config.skin, n);
+    no_walls.row_start = Kokkos::View<int*, mem>("no_walls_row_start", n + 1);
     torque = VecView<mem>("torque", n);
     x_at_build = VecView<mem>("x_at_build", n);
     Kokkos::deep_copy(x_at_build, state.x);
@@ -133,7 +137,7 @@ struct Fixture {
     HistoryCarry<mem> none;
     remap_history(space, none, list, identity, n);
     // Fill the contact history (as after a step), so that the remap carries real values.
-    compute_forces<Exec, HookeNormal, true>(space, state, list, force, torque, wall_slots_held, guard, params);
+    compute_forces<Exec, HookeNormal>(space, state, list, walls, force, torque, guard, params);
     build_neighbors(space, list2, cells, state.x, state.radius, state.mass, state.gid, n);
     // The same particles with no contacts: forces from gravity, planes and bar only.
     empty = list;
@@ -217,7 +221,7 @@ template <class Exec, class Normal>
 void BM_ComputeForces(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
   for (auto _ : st) {
-    compute_forces<Exec, Normal, true>(f.space, f.state, f.list, f.force, f.torque, f.wall_slots_held, f.guard, f.params);
+    compute_forces<Exec, Normal>(f.space, f.state, f.list, f.walls, f.force, f.torque, f.guard, f.params);
     f.space.fence();
   }
   finish(st, f);
@@ -226,10 +230,8 @@ void BM_ComputeForces(benchmark::State& st) {
 template <class Exec, class Normal>
 void BM_ContactForces(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
-  ForceParams p = f.params;
-  for (bool& a : p.planes.active) a = false;
   for (auto _ : st) {
-    compute_forces<Exec, Normal, false>(f.space, f.state, f.list, f.force, f.torque, f.wall_slots_held, f.guard, p);
+    compute_forces<Exec, Normal>(f.space, f.state, f.list, f.no_walls, f.force, f.torque, f.guard, f.params);
     f.space.fence();
   }
   finish(st, f);
@@ -252,7 +254,7 @@ template <class Exec, class Normal>
 void BM_Walls(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
   for (auto _ : st) {
-    compute_forces<Exec, Normal, true>(f.space, f.state, f.empty, f.force, f.torque, f.wall_slots_held, f.guard, f.params);
+    compute_forces<Exec, Normal>(f.space, f.state, f.empty, f.walls, f.force, f.torque, f.guard, f.params);
     f.space.fence();
   }
   finish(st, f);
@@ -286,6 +288,16 @@ void BM_GearCorrectPredict(benchmark::State& st) {
   finish(st, f);
 }
 
+template <class Exec>
+void BM_GatherCorrectPredict(benchmark::State& st) {
+  auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
+  f.reset_gear();
+  const auto forces = force_gather<Exec>(f.state, f.list, f.walls, f.force, f.torque, f.params);
+  for (auto _ : st)
+    benchmark::DoNotOptimize(gear_correct_predict(f.space, f.gear_state, forces, f.x_at_build, f.guard, f.gear, f.guard_lo, f.guard_hi));
+  finish(st, f);
+}
+
 //! The engine's rebuild sequence (Simulation::rebuild) on a copy of the state.
 template <class Exec>
 void BM_Rebuild(benchmark::State& st) {
@@ -295,6 +307,7 @@ void BM_Rebuild(benchmark::State& st) {
   CellList<mem> cells;
   NeighborList<mem> a = f.list;
   HistoryCarry<mem> carry;
+  WallList<mem> walls;
   Kokkos::View<int*, mem> old_row("old_row", f.n);
   VecView<mem> xb("x_at_build", f.n);
   for (auto _ : st) {
@@ -305,6 +318,8 @@ void BM_Rebuild(benchmark::State& st) {
     bin_particles(f.space, cells, f.grid, s.x, f.n);
     build_neighbors(f.space, a, cells, s.x, s.radius, s.mass, s.gid, f.n);
     remap_history(f.space, carry, a, old_row, f.n);
+    build_wall_list(f.space, walls, s.x, s.radius, f.params.planes, f.params.bar, f.host->config.has_bar,
+                    f.host->config.skin, f.n);
     Kokkos::deep_copy(f.space, xb, s.x);
     f.space.fence();
   }
@@ -342,6 +357,7 @@ void register_all(const std::string& backend, bool hertz) {
   add("GearPredict", BM_GearPredict<Exec>);
   add("GearCorrect", BM_GearCorrect<Exec>);
   add("GearCorrectPredict", BM_GearCorrectPredict<Exec>);
+  add("GatherCorrectPredict", BM_GatherCorrectPredict<Exec>);
 }
 
 }  // namespace

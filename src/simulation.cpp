@@ -3,6 +3,7 @@
 
 #include "../kernels/bin_particles.hpp"
 #include "../kernels/build_neighbors.hpp"
+#include "../kernels/build_wall_list.hpp"
 #include "../kernels/compute_forces.hpp"
 #include "../kernels/gear_correct.hpp"
 #include "../kernels/gear_predict.hpp"
@@ -41,8 +42,6 @@ Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostStore& i
   torque_ = VecView<mem>("granmix::torque", n);
   x_at_build_ = VecView<mem>("granmix::x_at_build", n);
   old_row_ = Kokkos::View<int*, mem>("granmix::old_row", n);
-  wall_slots_held_ = Kokkos::View<int*, mem>("granmix::wall_slots_held", n);
-  mark_wall_history(space_, state_.wall_history, wall_slots_held_);
   guard_.flags = Kokkos::View<int, mem>("granmix::guard::flags");
   guard_.offender = Kokkos::View<GlobalId[3], mem>("granmix::guard::offender");
   guard_.worst_overlap = Kokkos::View<real, mem>("granmix::guard::worst_overlap");
@@ -55,7 +54,7 @@ Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostStore& i
   guard_hi_ = config.grid_hi + margin;
   list_.skin = config.skin;
   set_dt(config.dt);
-  rebuild();
+  rebuild(bar_state(time()));
   if (mode == StartMode::fresh) prime();
 }
 
@@ -82,23 +81,17 @@ ForceParams Simulation<ExecSpace>::force_params(real t, real history_dt) const {
 }
 
 template <class ExecSpace>
-template <class Normal, bool WithBar>
+template <class Normal>
 void Simulation<ExecSpace>::evaluate_forces(real t, real history_dt) {
-  compute_forces<ExecSpace, Normal, WithBar>(space_, state_, list_, force_, torque_, wall_slots_held_, guard_,
-                                             force_params(t, history_dt));
+  compute_forces<ExecSpace, Normal>(space_, state_, list_, walls_, force_, torque_, guard_, force_params(t, history_dt));
 }
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::prime() {
   // Accelerations consistent with the initial state, without advancing the history (dt = 0).
   const real t = time();
-  if (config_.law == NormalLaw::hooke) {
-    if (config_.has_bar) evaluate_forces<HookeNormal, true>(t, 0.0);
-    else evaluate_forces<HookeNormal, false>(t, 0.0);
-  } else {
-    if (config_.has_bar) evaluate_forces<HertzNormal, true>(t, 0.0);
-    else evaluate_forces<HertzNormal, false>(t, 0.0);
-  }
+  if (config_.law == NormalLaw::hooke) evaluate_forces<HookeNormal>(t, 0.0);
+  else evaluate_forces<HertzNormal>(t, 0.0);
   const auto s = state_;
   const auto f = force_, tq = torque_;
   Kokkos::parallel_for(
@@ -112,7 +105,7 @@ void Simulation<ExecSpace>::prime() {
 }
 
 template <class ExecSpace>
-void Simulation<ExecSpace>::rebuild() {
+void Simulation<ExecSpace>::rebuild(const BarState& bar) {
   const int n = state_.size();
   const CellGrid grid = CellGrid::covering(config_.grid_lo, config_.grid_hi, 2 * rmax_ + config_.skin);
   keep_history(space_, list_, carry_, n);
@@ -121,7 +114,6 @@ void Simulation<ExecSpace>::rebuild() {
     // Storage in cell order; cells_.particles is the permutation (new <- old).
     Kokkos::deep_copy(space_, old_row_, Kokkos::subview(cells_.particles, std::make_pair(0, n)));
     permute_particles(space_, state_, old_row_);
-    mark_wall_history(space_, state_.wall_history, wall_slots_held_);
     bin_particles(space_, cells_, grid, state_.x, n);
   } else {
     const auto row = old_row_;
@@ -130,29 +122,40 @@ void Simulation<ExecSpace>::rebuild() {
   }
   build_neighbors(space_, list_, cells_, state_.x, state_.radius, state_.mass, state_.gid, n);
   remap_history(space_, carry_, list_, old_row_, n);
+  build_wall_list(space_, walls_, state_.x, state_.radius, config_.planes, bar, config_.has_bar, config_.skin, n);
   Kokkos::deep_copy(space_, x_at_build_, state_.x);
   ++rebuilds_;
 }
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::rebuild_now() {
-  rebuild();
+  rebuild(bar_state(time()));
 }
 
 template <class ExecSpace>
-template <class Normal, bool WithBar>
+bool Simulation<ExecSpace>::bar_left_list(const BarState& bar) const {
+  if (!config_.has_bar) return false;
+  const Vec3 moved = bar.lo - walls_.bar_lo_at_build;
+  return norm2(moved) > 0.25 * config_.skin * config_.skin;  // (skin / 2)^2, as the particles
+}
+
+template <class ExecSpace>
+template <class Normal>
 void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
   if (n <= 0) return;
   const real trigger = 0.25 * config_.skin * config_.skin;  // (skin / 2)^2
   // Between calls the state is corrected; inside, each corrector pass also predicts the next step.
   real max_disp2 = gear_predict(space_, state_, x_at_build_, gear_);
   for (std::int64_t k = 0; k < n; ++k) {
-    if (config_.rebuild_every_step || max_disp2 > trigger) rebuild();
-    evaluate_forces<Normal, WithBar>(static_cast<real>(step_ + 1) * config_.dt, config_.dt);
+    const ForceParams params = force_params(static_cast<real>(step_ + 1) * config_.dt, config_.dt);
+    if (config_.rebuild_every_step || max_disp2 > trigger || bar_left_list(params.bar)) rebuild(params.bar);
+    all_contacts<ExecSpace, Normal>(space_, state_, list_, walls_, guard_, params);
+    // Two launches per step: the corrector gathers each particle's force itself.
+    const auto forces = force_gather<ExecSpace>(state_, list_, walls_, force_, torque_, params);
     if (k + 1 < n) {
-      max_disp2 = gear_correct_predict(space_, state_, force_, torque_, x_at_build_, guard_, gear_, guard_lo_, guard_hi_);
+      max_disp2 = gear_correct_predict(space_, state_, forces, x_at_build_, guard_, gear_, guard_lo_, guard_hi_);
     } else {
-      gear_correct(space_, state_, force_, torque_, guard_, gear_, guard_lo_, guard_hi_);
+      gear_correct(space_, state_, forces, guard_, gear_, guard_lo_, guard_hi_);
     }
     ++step_;
   }
@@ -161,13 +164,8 @@ void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::advance(std::int64_t n) {
-  if (config_.law == NormalLaw::hooke) {
-    if (config_.has_bar) advance_impl<HookeNormal, true>(n);
-    else advance_impl<HookeNormal, false>(n);
-  } else {
-    if (config_.has_bar) advance_impl<HertzNormal, true>(n);
-    else advance_impl<HertzNormal, false>(n);
-  }
+  if (config_.law == NormalLaw::hooke) advance_impl<HookeNormal>(n);
+  else advance_impl<HertzNormal>(n);
   last_advance_ = n;
   check_errors();
 }

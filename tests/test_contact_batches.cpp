@@ -1,8 +1,10 @@
-// The batched contact kernel (SIMD packs of the build's width) against the width-1 reference
-// path, bitwise: every output of every contact (history, what the owner and the partner
-// receive, guard trips), on stirred polydisperse beds through rebuilds, with contacts in every
-// lane position and partial last batches.
+// The batched contact kernels (SIMD packs of the build's width) against the width-1 reference
+// path, bitwise: every output of every particle contact (history, what the owner and the
+// partner receive, guard trips) and of every wall and bar contact (history, result, guard
+// trips), on stirred polydisperse beds through rebuilds, with contacts in every lane position
+// and partial last batches.
 #include "../kernels/contact_forces.hpp"
+#include "../kernels/wall_contacts.hpp"
 #include "backend.hpp"
 #include "helpers.hpp"
 
@@ -59,6 +61,18 @@ NeighborList<Mem> with_own_outputs(const NeighborList<Mem>& list) {
   return l;
 }
 
+//! A copy of the store sharing every field but the wall history, and a copy of the wall list
+//! with its own results: what the wall kernel writes.
+template <class Mem>
+std::pair<ParticleStore<Mem>, WallList<Mem>> with_own_wall_outputs(const ParticleStore<Mem>& s, const WallList<Mem>& walls) {
+  ParticleStore<Mem> c = s;
+  c.wall_history = WallHistoryView<Mem>("wall_history", s.size());
+  Kokkos::deep_copy(c.wall_history, s.wall_history);
+  WallList<Mem> w = walls;
+  w.result = decltype(w.result)("result", walls.result.extent(0));
+  return {c, w};
+}
+
 template <class Mem>
 GuardViews<Mem> fresh_guard() {
   GuardViews<Mem> g;
@@ -78,8 +92,8 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
     using mem = typename Space::memory_space;
     using Pack = simd::PackFor<Space>;
     constexpr int W = simd::width<Pack>;
-    std::set<int> touching_lanes;
-    int partial_batches = 0, checks = 0, guard_trips = 0;
+    std::set<int> touching_lanes, touching_wall_lanes, touching_slots;
+    int partial_batches = 0, partial_wall_batches = 0, checks = 0, guard_trips = 0, wall_guard_trips = 0;
     // Radius ratio 2 at the paper's dt, and ratio 10 at a dt that resolves the smallest
     // particles' contacts (t_c of r = 0.8 mm is about 5e-5 s).
     struct Case {
@@ -140,6 +154,46 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
           for (int k = 0; k < list.contacts; ++k)
             if (!std::signbit(own(k, 0)) || own(k, 0) != 0) touching_lanes.insert(k % W);
           partial_batches += list.contacts % W != 0;
+
+          // The wall and bar contacts of the same state.
+          const WallList<mem> walls = sim.wall_list();
+          ForceParams p;
+          p.wall = c.wall;
+          p.planes = c.planes;
+          p.bar = sim.bar_state(sim.time());
+          p.dt = c.dt;
+          p.guard_body_overlap = round == 3 ? 0.005 : body_overlap_limit(c.guard_overlap);
+          for (const bool hertz : {false, true}) {
+            auto [sb, wb] = with_own_wall_outputs(s, walls);
+            auto [ss, ws] = with_own_wall_outputs(s, walls);
+            auto wguard_b = fresh_guard<mem>(), wguard_s = fresh_guard<mem>();
+            if (hertz) {
+              wall_contacts<Space, HertzNormal, Pack>(space, sb, wb, wguard_b, p);
+              wall_contacts<Space, HertzNormal, double>(space, ss, ws, wguard_s, p);
+            } else {
+              wall_contacts<Space, HookeNormal, Pack>(space, sb, wb, wguard_b, p);
+              wall_contacts<Space, HookeNormal, double>(space, ss, ws, wguard_s, p);
+            }
+            space.fence();
+            ASSERT_TRUE(bitwise_equal(wb.result, ws.result, walls.contacts)) << "seed " << seed << " round " << round;
+            auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sb.wall_history);
+            auto hs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ss.wall_history);
+            ASSERT_EQ(std::memcmp(hb.data(), hs.data(), hb.span() * sizeof(real)), 0) << "wall histories, seed " << seed;
+            ASSERT_TRUE(bitwise_equal(wguard_b.flags, wguard_s.flags));
+            ASSERT_TRUE(bitwise_equal(wguard_b.offender, wguard_s.offender));
+            ASSERT_TRUE(bitwise_equal(wguard_b.worst_overlap, wguard_s.worst_overlap));
+            int wflags = 0;
+            Kokkos::deep_copy(wflags, wguard_s.flags);
+            wall_guard_trips += wflags != 0;
+            auto res = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ws.result);
+            auto slot = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), walls.slot);
+            for (int k = 0; k < walls.contacts; ++k)
+              if (!std::signbit(res(k, 0)) || res(k, 0) != 0 || res(k, 1) != 0) {
+                touching_wall_lanes.insert(k % W);
+                touching_slots.insert(slot(k));
+              }
+          }
+          partial_wall_batches += walls.contacts % W != 0;
           ++checks;
         }
         EXPECT_GT(sim.rebuild_count(), 6) << "the beds move: the list is rebuilt between the checks";
@@ -149,5 +203,10 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
     EXPECT_EQ(static_cast<int>(touching_lanes.size()), W) << "touching contacts in every lane of a batch";
     if (W > 1) { EXPECT_GT(partial_batches, 0) << "some lists end in a partial batch"; }
     EXPECT_GT(guard_trips, 0) << "the tight limit trips: the rare path is compared too";
+    EXPECT_EQ(static_cast<int>(touching_wall_lanes.size()), W) << "touching wall contacts in every lane of a batch";
+    if (W > 1) { EXPECT_GT(partial_wall_batches, 0) << "some wall lists end in a partial batch"; }
+    EXPECT_TRUE(touching_slots.count(kBarSlot)) << "the bar touches particles";
+    EXPECT_GE(static_cast<int>(touching_slots.size()), 4) << "particles touch the floor, end and side walls";
+    EXPECT_GT(wall_guard_trips, 0) << "the tight wall limit trips";
   });
 }

@@ -20,6 +20,7 @@
     !defined(GRANMIX_SIMD_WIDTH_ONE)
 #define GRANMIX_HAVE_SIMD_PACK 1
 #include <experimental/simd>
+#include <utility>
 #endif
 
 namespace granmix::simd {
@@ -58,9 +59,18 @@ template <>
 struct Ops<NativePack> {
   using mask = NativePack::mask_type;
   static constexpr int width = static_cast<int>(NativePack::size());
+  //! The pack's GCC vector type (simd converts from it).
+  typedef double Vector __attribute__((vector_size(sizeof(double) * NativePack::size())));
+  //! Built from a GCC vector with its lanes listed, not with simd's generator constructor:
+  //! GCC does not always inline that one (measured: the contact kernel then called it four
+  //! times per batch and ran 12 % slower).
+  template <class F, std::size_t... L>
+  KOKKOS_FORCEINLINE_FUNCTION static NativePack make(F&& f, std::index_sequence<L...>) {
+    return NativePack(Vector{f(static_cast<int>(L))...});
+  }
   template <class F>
   KOKKOS_FORCEINLINE_FUNCTION static NativePack make(F&& f) {
-    return NativePack([&](auto l) { return f(static_cast<int>(l)); });
+    return make(f, std::make_index_sequence<NativePack::size()>());
   }
   KOKKOS_FORCEINLINE_FUNCTION static NativePack load(const double* p) { return NativePack(p, stdx::element_aligned); }
   KOKKOS_FORCEINLINE_FUNCTION static void store(double* p, const NativePack& v) { v.copy_to(p, stdx::element_aligned); }

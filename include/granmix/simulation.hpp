@@ -8,6 +8,7 @@
 #include <granmix/neighbor_list.hpp>
 #include <granmix/particles.hpp>
 #include <granmix/walls.hpp>
+#include <granmix/wall_list.hpp>
 #include <granmix/cell_list.hpp>
 
 #include <cstdint>
@@ -115,6 +116,8 @@ class Simulation {
   std::int64_t rebuild_count() const { return rebuilds_; }
   //! The current neighbor list (tests and benchmarks run kernels on it).
   const NeighborList<mem>& neighbor_list() const { return list_; }
+  //! The current wall and bar candidates.
+  const WallList<mem>& wall_list() const { return walls_; }
   //! Contacts in the neighbor list (pairs within the cutoff) and the allocated capacity.
   int neighbor_contacts() const { return list_.contacts; }
   int neighbor_capacity() const { return list_.capacity; }
@@ -123,11 +126,14 @@ class Simulation {
   void rebuild_now();
 
  private:
-  template <class Normal, bool WithBar>
+  template <class Normal>
   void advance_impl(std::int64_t n);
-  template <class Normal, bool WithBar>
+  template <class Normal>
   void evaluate_forces(real t, real history_dt);
-  void rebuild();
+  //! Rebuilds the neighbor list and the wall candidates (bar: the bar where the next forces see it).
+  void rebuild(const BarState& bar);
+  //! Whether the bar has moved half the skin since the wall candidates were built.
+  bool bar_left_list(const BarState& bar) const;
   void prime();
   void check_errors();
   ForceParams force_params(real t, real history_dt) const;
@@ -140,7 +146,7 @@ class Simulation {
   CellList<mem> cells_;
   VecView<mem> force_, torque_, x_at_build_;
   Kokkos::View<int*, mem> old_row_;
-  Kokkos::View<int*, mem> wall_slots_held_;  //!< a bit per wall slot with history (gather_forces)
+  WallList<mem> walls_;
   GuardViews<mem> guard_;
   Vec3 guard_lo_{0, 0, 0}, guard_hi_{0, 0, 0};
   GearFactors gear_;
