@@ -17,6 +17,12 @@
 // stored forces), GatherCorrectPredict (the same with the force gather inside: what the step
 // loop runs after the contacts), and Rebuild (the engine's whole rebuild sequence: bin,
 // permute, bin, build, remap, wall candidates).
+// First: the kernels' templates call simd::select/any/sqrt by qualified name, so the xsimd
+// overloads must be declared before them.
+#if __has_include(<xsimd/xsimd.hpp>)
+#include "common/xsimd_pack.hpp"
+#define GRANMIX_BENCH_XSIMD 1
+#endif
 #include "common/bench_common.hpp"
 
 #include "kernels/bin_particles.hpp"
@@ -347,12 +353,18 @@ void register_all(const std::string& backend, bool hertz) {
   add("Walls_hooke", BM_Walls<Exec, HookeNormal>);
   add("ContactBatches_hooke_simd", BM_ContactBatches<Exec, HookeNormal, simd::PackFor<Exec>>);
   add("ContactBatches_hooke_width1", BM_ContactBatches<Exec, HookeNormal, double>);
+#ifdef GRANMIX_BENCH_XSIMD
+  add("ContactBatches_hooke_xsimd", BM_ContactBatches<Exec, HookeNormal, simd::XsimdPack>);
+#endif
   if (hertz) {
     add("ComputeForces_hertz", BM_ComputeForces<Exec, HertzNormal>);
     add("ContactForces_hertz", BM_ContactForces<Exec, HertzNormal>);
     add("Walls_hertz", BM_Walls<Exec, HertzNormal>);
     add("ContactBatches_hertz_simd", BM_ContactBatches<Exec, HertzNormal, simd::PackFor<Exec>>);
     add("ContactBatches_hertz_width1", BM_ContactBatches<Exec, HertzNormal, double>);
+#ifdef GRANMIX_BENCH_XSIMD
+    add("ContactBatches_hertz_xsimd", BM_ContactBatches<Exec, HertzNormal, simd::XsimdPack>);
+#endif
   }
   add("GearPredict", BM_GearPredict<Exec>);
   add("GearCorrect", BM_GearCorrect<Exec>);
