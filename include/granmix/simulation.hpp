@@ -1,8 +1,9 @@
 #pragma once
 //! The host-side engine driver: owns the device state and runs the step loop
-//!   predict (+ skin check) -> [bin -> sort -> neighbor list -> remap history] -> forces -> correct.
-//! Contact law and the presence of the bar are compile-time parameters of the step loop; the
-//! runtime choice is dispatched once per advance() call, outside the loop.
+//!   [bin -> sort -> neighbor list -> remap history -> wall candidates] -> contacts (particle
+//!   pairs and walls, one launch) -> gather + correct + predict (+ skin check, one launch).
+//! The contact law is a compile-time parameter of the step loop; the runtime choice is
+//! dispatched once per advance() call, outside the loop.
 #include <granmix/force_params.hpp>
 #include <granmix/gear.hpp>
 #include <granmix/neighbor_list.hpp>
