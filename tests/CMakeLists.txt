@@ -16,6 +16,7 @@ add_executable(granmix_kernel_tests
   test_guard.cpp
   test_float_index.cpp
   test_contact_batches.cpp
+  test_wall_list.cpp
 )
 target_link_libraries(granmix_kernel_tests PRIVATE granmix_core GTest::gtest granmix_warnings)
 
