@@ -62,14 +62,18 @@ double bed_height(const std::vector<double>& x, const std::vector<double>& r, co
     double& t = top[static_cast<std::size_t>(cell[0]) * n[1] + cell[1]];
     t = std::max(t, x[3 * i + bed.up_axis] + r[i] - bed.floor);
   }
-  double sum = 0;
-  std::size_t filled = 0;
-  for (double t : top) {
-    if (t == none) continue;
-    sum += t;
-    ++filled;
-  }
-  return filled > 0 ? sum / static_cast<double>(filled) : 0.0;
+  std::vector<double> filled;
+  filled.reserve(top.size());
+  for (double t : top)
+    if (t != none) filled.push_back(t);
+  return median(std::move(filled));
+}
+
+double median(std::vector<double> values) {
+  const std::size_t n = values.size();
+  if (n == 0) return 0.0;
+  std::sort(values.begin(), values.end());
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
 }  // namespace granmix::analysis

@@ -4,13 +4,17 @@
 //! 20% of the radius range) and "large" (highest 20%) particles and for all of them.
 //!
 //! H_PB (the paper leaves it open; NOTES.md): the footprint of the box (the two horizontal
-//! axes) is cut into columns of edge >= `column` (floor(extent / column) per axis, at least
-//! one); a column's height is the highest top (centre height + r) of the particles whose
-//! centre lies in it, measured from the floor; H_PB is the mean over the columns that hold a
-//! particle (empty columns are skipped, so a bed that leaves part of the floor bare is not
-//! dragged down by it). The default column edge is one largest diameter, 2 r_max: wide enough
-//! that a column almost always holds a particle, narrow enough to follow the heap the bar
-//! pushes up. The top-most sphere of a column sits a fraction of a radius above the mean
+//! axes, x and z in the paper's scene) is cut into columns of edge >= `column`
+//! (floor(extent / column) per axis, at least one); a column's height is the highest top
+//! (centre height + r) of the particles whose centre lies in it, measured from the floor;
+//! H_PB is the median of the heights of the columns that hold a particle (empty columns are
+//! skipped, so a bed that leaves part of the floor bare is not dragged down by it; with an even
+//! count of such columns, the mean of the two middle heights). The median, not the mean: a
+//! particle thrown up above the bed lifts one column, which moves the median of the paper's 100
+//! columns by at most the gap between two neighbouring column heights, where it moved the mean
+//! by its height over 100. The default column edge is one largest diameter, 2 r_max: wide
+//! enough that a column almost always holds a particle, narrow enough to follow the heap the
+//! bar pushes up. The top-most sphere of a column sits a fraction of a radius above the mean
 //! surface, so H_PB reads slightly high; <Y> of a well-mixed bed is then a little below 1/2.
 #include <array>
 #include <vector>
@@ -39,9 +43,14 @@ struct BedFootprint {
   double column = 0;               //!< column edge target [m] (at least this wide)
 };
 
-//! H_PB of one state (x: 3 per particle, row-major). Particles whose centre lies outside the
-//! footprint are left out. 0 when no column holds a particle. Throws std::invalid_argument for
+//! H_PB of one state (x: 3 per particle, row-major): the median column height (above).
+//! Particles whose centre lies outside the footprint are left out. 0 when no column holds a
+//! particle. Throws std::invalid_argument for
 //! mismatched sizes, up_axis outside 0..2, an empty footprint or column <= 0.
 double bed_height(const std::vector<double>& x, const std::vector<double>& r, const BedFootprint& bed);
+
+//! The median of values: the middle one after sorting, or the mean of the two middle ones for
+//! an even count; 0 for none.
+double median(std::vector<double> values);
 
 }  // namespace granmix::analysis

@@ -4,6 +4,7 @@ add_executable(granmix_analysis_tests
   test_mixing.cpp
   test_time_average.cpp
   test_segregation.cpp
+  test_bed_height_median.cpp
   test_analyze_file.cpp
 )
 target_link_libraries(granmix_analysis_tests PRIVATE granmix_analysis GTest::gtest GTest::gtest_main granmix_warnings)

@@ -37,7 +37,7 @@ TEST(MeanHeight, ClosedIntervalAndEmptyClass) {
 // (column target 0.029 gives floor(0.06 / 0.029) = 2 per axis). Bottom layer: a small
 // particle (r = 0.005) resting on the floor (y = 0.005) in each column; top layer: a large one
 // (r = 0.015) resting on it (y = 0.025) in three columns. Column tops: 0.04, 0.04, 0.04 and
-// 0.01, so H_PB = 0.13 / 4 = 0.0325.
+// 0.01, so H_PB = their median, (0.04 + 0.04) / 2 = 0.04 (their mean would be 0.0325).
 struct Bed {
   std::vector<double> x, v, r;
   void add(double px, double py, double pz, double radius) {
@@ -67,7 +67,7 @@ BedFootprint footprint(double x_hi = 0.06) {
 
 TEST(BedHeight, TwoLayerBed) {
   const Bed b = two_layer_bed();
-  EXPECT_NEAR(bed_height(b.x, b.r, footprint()), 0.0325, 1e-15);
+  EXPECT_NEAR(bed_height(b.x, b.r, footprint()), 0.04, 1e-15);
 }
 
 TEST(BedHeight, SkipsEmptyColumnsAndOutsideParticles) {
@@ -75,10 +75,14 @@ TEST(BedHeight, SkipsEmptyColumnsAndOutsideParticles) {
   // A footprint 0.09 wide in x has 3 x 2 columns; the third x column stays empty and is
   // skipped, so H_PB is unchanged. A particle above the box's footprint is left out.
   b.add(0.2, 0.3, 0.03, 0.01);
-  EXPECT_NEAR(bed_height(b.x, b.r, footprint(0.09)), 0.0325, 1e-15);
-  // Filling it with a tall column enters the mean.
-  b.add(0.075, 0.1, 0.015, 0.01);
-  EXPECT_NEAR(bed_height(b.x, b.r, footprint(0.09)), (0.13 + 0.11) / 5, 1e-15);
+  EXPECT_NEAR(bed_height(b.x, b.r, footprint(0.09)), 0.04, 1e-15);
+  // Filling it with a low column enters the median: 0.01, 0.01, 0.04, 0.04, 0.04.
+  b.add(0.075, 0.0, 0.015, 0.01);
+  EXPECT_NEAR(bed_height(b.x, b.r, footprint(0.09)), 0.04, 1e-15);
+  // A second low column (the sixth, the median of an even count: 0.01, 0.01, 0.01, 0.04, 0.04,
+  // 0.04 gives the mean of the two middle ones).
+  b.add(0.075, 0.0, 0.045, 0.01);
+  EXPECT_NEAR(bed_height(b.x, b.r, footprint(0.09)), 0.5 * (0.01 + 0.04), 1e-15);
   EXPECT_EQ(bed_height({}, {}, footprint()), 0.0);
 }
 
@@ -94,7 +98,7 @@ TEST(BedHeight, MeasuredFromTheFloorAlongTheUpAxis) {
   BedFootprint f = footprint();
   f.up_axis = 2;
   f.floor = -1;
-  EXPECT_NEAR(bed_height(xz, b.r, f), 0.0325, 1e-15);
+  EXPECT_NEAR(bed_height(xz, b.r, f), 0.04, 1e-15);
   f.up_axis = 3;
   EXPECT_THROW(bed_height(xz, b.r, f), std::invalid_argument);
   EXPECT_THROW(bed_height(xz, b.r, footprint(0.0)), std::invalid_argument);
@@ -108,10 +112,10 @@ TEST(AnalyzeState, NormalisedHeightsOfTwoLayerBed) {
   p.radius_max = 0.015;
   p.bed = footprint();
   const StateAnalysis s = analyze_state(b.x, b.v, b.r, p);
-  EXPECT_NEAR(s.H_PB, 0.0325, 1e-15);
-  EXPECT_NEAR(s.Y_small, 0.005 / 0.0325, 1e-14);
-  EXPECT_NEAR(s.Y_large, 0.025 / 0.0325, 1e-14);
-  EXPECT_NEAR(s.Y_all, (4 * 0.005 + 3 * 0.025) / 7 / 0.0325, 1e-14);
+  EXPECT_NEAR(s.H_PB, 0.04, 1e-15);
+  EXPECT_NEAR(s.Y_small, 0.005 / 0.04, 1e-14);
+  EXPECT_NEAR(s.Y_large, 0.025 / 0.04, 1e-14);
+  EXPECT_NEAR(s.Y_all, (4 * 0.005 + 3 * 0.025) / 7 / 0.04, 1e-14);
   EXPECT_EQ(s.Pi, 0.0);  // a bed at rest
   // Heights count from the floor: the same bed on a floor at y = -1 gives the same <Y>.
   Bed low = b;
