@@ -87,6 +87,9 @@ struct TimeSpec {
   DtCheck dt_check = DtCheck::refuse;
   double duration = 1.0;   //!< simulated time after settling [s]
   double settle = 0.0;     //!< settling time with the bar at rest [s]; 0 = start from the given state
+  //! Longest re-settling [s] of a run started from a checkpoint (--initial-checkpoint) whose forces
+  //! at rest differ from the checkpoint's scene (initial_state.hpp); 0 = never re-settle.
+  double resettle = 0.5;
 };
 
 struct OutputSpec {
@@ -99,6 +102,9 @@ struct OutputSpec {
 struct AnalysisSpec {
   double rv = 0.03;                     //!< averaging radius R_V [m]
   std::array<double, 2> window{0, 0};   //!< [t1, t2] for P_B [s]; default [0, duration]
+  //! Half-width [s] of the interval around each stroke end left out of the second P_B
+  //! (analysis/stroke_ends.hpp); 0 = none. In [0, stirrer.period / 4).
+  double exclude_stroke_ends = 0;
 };
 
 //! The stability guard's limits (apps/scenes/README.md, [guard]).

@@ -35,10 +35,10 @@ const std::vector<TableSchema>& schema() {
        {"youngs_modulus", "poisson_ratio", "shear_modulus", "damping_normal", "damping_tangential", "friction"}},
       {"contact", {"normal"}},
       {"integrator", {"scheme", "skin"}},
-      {"time", {"dt", "dt_safety", "dt_check", "duration", "settle"}},
+      {"time", {"dt", "dt_safety", "dt_check", "duration", "settle", "resettle"}},
       {"physics", {"gravity"}},
       {"output", {"file", "snapshot_interval", "timeseries_interval", "checkpoint_interval"}},
-      {"analysis", {"rv", "window"}},
+      {"analysis", {"rv", "window", "exclude_stroke_ends"}},
       {"guard", {"max_overlap", "max_speed", "energy_jump"}},
   };
   return s;
@@ -393,6 +393,8 @@ void read_time_and_output(const Reader& r, Scene& s) {
   r.check(t.duration >= 0, "time", "duration", "must be >= 0 (0: only settle the bed)");
   t.settle = r.number("time", "settle", t.settle);
   r.check(t.settle >= 0, "time", "settle", "must be >= 0");
+  t.resettle = r.number("time", "resettle", t.resettle);
+  r.check(t.resettle >= 0 && std::isfinite(t.resettle), "time", "resettle", "must be >= 0 (0: never re-settle)");
 
   OutputSpec& o = s.output;
   o.file = r.text("output", "file", o.file);
@@ -458,6 +460,15 @@ Scene read_scene(const Reader& r) {
   // A settle-only scene (duration 0) has no stirring to analyse: its default window is empty.
   if (s.time.duration > 0 || r.has("analysis", "window"))
     r.check(s.analysis.window[1] > s.analysis.window[0], "analysis", "window", "must satisfy t1 < t2");
+  s.analysis.exclude_stroke_ends = r.number("analysis", "exclude_stroke_ends", s.analysis.exclude_stroke_ends);
+  if (s.stirrer && s.stirrer->stroke > 0)
+    r.check(s.analysis.exclude_stroke_ends >= 0 && s.analysis.exclude_stroke_ends < 0.25 * s.stirrer->period, "analysis",
+            "exclude_stroke_ends",
+            "must be in [0, stirrer.period / 4) = [0, " + format_double(0.25 * s.stirrer->period) +
+                ") s (the half-width around each stroke end; 0: none)");
+  else
+    r.check(s.analysis.exclude_stroke_ends == 0, "analysis", "exclude_stroke_ends",
+            "must be 0: the scene has no moving stirrer, so no stroke ends");
   read_guard(r, s.guard);
   return s;
 }

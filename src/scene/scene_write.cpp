@@ -135,13 +135,14 @@ std::string to_toml(const Scene& s) {
      << "\n[time]\ndt = " << (s.time.dt_auto ? std::string("\"auto\"") : format_double(s.time.dt))
      << "\ndt_safety = " << format_double(s.time.dt_safety) << "\ndt_check = \"" << to_string(s.time.dt_check)
      << "\"\nduration = " << format_double(s.time.duration)
-     << "\nsettle = " << format_double(s.time.settle) << "\n"
+     << "\nsettle = " << format_double(s.time.settle) << "\nresettle = " << format_double(s.time.resettle) << "\n"
      << "\n[physics]\ngravity = " << list(s.gravity) << "\n"
      << "\n[output]\nfile = " << quote(s.output.file)
      << "\nsnapshot_interval = " << format_double(s.output.snapshot_interval)
      << "\ntimeseries_interval = " << format_double(s.output.timeseries_interval)
      << "\ncheckpoint_interval = " << format_double(s.output.checkpoint_interval) << "\n"
-     << "\n[analysis]\nrv = " << format_double(s.analysis.rv) << "\nwindow = " << list(s.analysis.window) << "\n"
+     << "\n[analysis]\nrv = " << format_double(s.analysis.rv) << "\nwindow = " << list(s.analysis.window)
+     << "\nexclude_stroke_ends = " << format_double(s.analysis.exclude_stroke_ends) << "\n"
      << "\n[guard]\nmax_overlap = " << format_double(s.guard.max_overlap)
      << "\nmax_speed = " << (s.guard.max_speed_auto ? std::string("\"auto\"") : format_double(s.guard.max_speed))
      << "\nenergy_jump = " << format_double(s.guard.energy_jump) << "\n";
@@ -158,15 +159,16 @@ bool operator==(const Scene& a, const Scene& b) {
          a.material.density == b.material.density && surface_tie(a.material) == surface_tie(b.material) &&
          surface_tie(a.wall_material) == surface_tie(b.wall_material) && a.contact_normal == b.contact_normal &&
          a.integrator.scheme == b.integrator.scheme && a.integrator.skin == b.integrator.skin &&
-         std::tie(a.time.dt_auto, a.time.dt, a.time.dt_safety, a.time.dt_check, a.time.duration, a.time.settle) ==
-             std::tie(b.time.dt_auto, b.time.dt, b.time.dt_safety, b.time.dt_check, b.time.duration, b.time.settle) &&
+         std::tie(a.time.dt_auto, a.time.dt, a.time.dt_safety, a.time.dt_check, a.time.duration, a.time.settle,
+                  a.time.resettle) == std::tie(b.time.dt_auto, b.time.dt, b.time.dt_safety, b.time.dt_check,
+                                                b.time.duration, b.time.settle, b.time.resettle) &&
          std::tie(a.guard.max_overlap, a.guard.max_speed_auto, a.guard.max_speed, a.guard.energy_jump) ==
              std::tie(b.guard.max_overlap, b.guard.max_speed_auto, b.guard.max_speed, b.guard.energy_jump) &&
          a.gravity == b.gravity && a.output.file == b.output.file &&
          a.output.snapshot_interval == b.output.snapshot_interval &&
          a.output.timeseries_interval == b.output.timeseries_interval &&
          a.output.checkpoint_interval == b.output.checkpoint_interval && a.analysis.rv == b.analysis.rv &&
-         a.analysis.window == b.analysis.window;
+         a.analysis.window == b.analysis.window && a.analysis.exclude_stroke_ends == b.analysis.exclude_stroke_ends;
 }
 
 std::string_view paper_scene_text() { return {scene_detail::kPaperSceneText, sizeof(scene_detail::kPaperSceneText) - 1}; }
