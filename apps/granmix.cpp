@@ -86,7 +86,18 @@ int main_or_throw(int argc, char** argv) {
           ->expected(2);
   CLI::Option* rv_opt =
       analyze->add_option("--rv", rv, "Averaging radius R_V [m] (default: the scene's analysis.rv)")->type_name("R");
-  analyze->footer("Exit codes: 0 success, 2 unreadable file or bad option, 1 the results cannot be written.");
+  double exclude_stroke_ends = 0;
+  CLI::Option* exclude_opt =
+      analyze->add_option("--exclude-stroke-ends", exclude_stroke_ends,
+                          "Also P_B from the /timeseries rows with [t_k - H, t_k + H] left out around each stroke end "
+                          "t_k = k period / 2 of the bar's schedule, beside the full P_B; H in [0, period / 4) "
+                          "(default: the scene's analysis.exclude_stroke_ends; 0 there: not computed)")
+          ->type_name("H");
+  analyze->footer(
+      "The run's own P_B (from its /timeseries rows, written at the end of the run) stays in /summary; the P_B\n"
+      "recomputed from the snapshots goes beside it as P_B_snapshots, ..., and P_B without the stroke ends as\n"
+      "P_B_without_stroke_ends, ... (README.md, \"Layout of the output file\").\n"
+      "Exit codes: 0 success, 2 unreadable file or bad option, 1 the results cannot be written.");
 
   int info_threads = 0;
   CLI::App* info_cmd = app.add_subcommand("info", "Versions, Kokkos backends and thread count");
@@ -150,6 +161,7 @@ int main_or_throw(int argc, char** argv) {
   if (*analyze) {
     if (*window_opt) analyze_options.window = std::array<double, 2>{window[0], window[1]};
     if (*rv_opt) analyze_options.rv = rv;
+    if (*exclude_opt) analyze_options.exclude_stroke_ends = exclude_stroke_ends;
     return granmix::analyze_job(analyze_options, std::cout);
   }
   return granmix::run_job(run_options);

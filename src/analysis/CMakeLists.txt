@@ -5,6 +5,7 @@ add_library(granmix_analysis STATIC
   mixing.cpp
   segregation.cpp
   state.cpp
+  stroke_ends.cpp
   analyze_file.cpp
 )
 target_include_directories(granmix_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)

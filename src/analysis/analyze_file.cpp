@@ -207,16 +207,19 @@ void write_analysis(const std::string& path, const AnalysisResult& result) {
                  : check(H5Gcreate2(file.get(), kSummaryGroup, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path,
                          "cannot create /summary in"),
              H5Gclose);
+    // Beside the run's own P_B (P_B, t1, ... from /timeseries), never over it.
     const TimeAverage& p = result.summary;
     const std::pair<const char*, const double*> scalars[] = {
         {"P_B", &p.P_B}, {"P_B_x", &p.P_B_x}, {"P_B_y", &p.P_B_y}, {"P_B_z", &p.P_B_z},
         {"t1", &p.t1},   {"t2", &p.t2},       {"rv", &result.params.rv}};
     for (const auto& [name, value] : scalars) {
-      write_attribute(group.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, value, 1, path);
+      write_attribute(group.get(), std::string(name) + kSnapshotSuffix, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, value, 1, path);
     }
-    write_attribute(group.get(), "window", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, result.window.data(), 2, path);
+    write_attribute(group.get(), std::string("window") + kSnapshotSuffix, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                    result.window.data(), 2, path);
     const long long samples = static_cast<long long>(p.samples);
-    write_attribute(group.get(), "samples", H5T_STD_I64LE, H5T_NATIVE_LLONG, &samples, 1, path);
+    write_attribute(group.get(), std::string("samples") + kSnapshotSuffix, H5T_STD_I64LE, H5T_NATIVE_LLONG, &samples, 1,
+                    path);
   }
   check_status(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), path, "cannot flush");
 }

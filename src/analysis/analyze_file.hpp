@@ -3,8 +3,11 @@
 //! P_B over a time window, stored back into the file as
 //!   /analysis/<name>   1-D float64, one value per snapshot, name in
 //!                      {t, Pi, Pi_x, Pi_y, Pi_z, Y_small, Y_large, Y_all, H_PB}, attribute units
-//!   /summary           attributes P_B, P_B_x, P_B_y, P_B_z [m/s], t1, t2 [s] (the window
-//!                      integrated), window [s] (the one requested, 2 values), samples, rv [m]
+//!   /summary           attributes P_B_snapshots, P_B_x_snapshots, P_B_y_snapshots,
+//!                      P_B_z_snapshots [m/s], t1_snapshots, t2_snapshots [s] (the window
+//!                      integrated), window_snapshots [s] (the one requested, 2 values),
+//!                      samples_snapshots, rv_snapshots [m]: beside the run's own P_B, P_B_x, ...
+//!                      (from its /timeseries rows, run_analysis.hpp), which stay as they are
 //! Do not call write_analysis while a run is still writing the file (HDF5 allows one writer).
 #include "analysis/mixing.hpp"
 #include "analysis/state.hpp"
@@ -38,6 +41,9 @@ struct AnalysisResult {
 //! fewer than 2 snapshots (see time_averaged).
 AnalysisResult analyze_file(const std::string& path, std::optional<std::array<double, 2>> window = std::nullopt,
                             std::optional<double> rv = std::nullopt);
+
+//! The suffix of the /summary attributes recomputed from the snapshots.
+constexpr const char* kSnapshotSuffix = "_snapshots";
 
 //! Writes /analysis and /summary into path (replacing an earlier /analysis, overwriting the
 //! /summary attributes named above, leaving everything else alone). Throws IoError.

@@ -141,6 +141,22 @@ MixingParameters mixing_parameters(const std::vector<double>& x, const std::vect
   return p;
 }
 
+double integrated_square(const std::vector<double>& t, const std::vector<double>& p, double a, double b) {
+  // p^2 on the segment [t[k], t[k+1]] at time s, linear in s.
+  auto square_at = [&](std::size_t k, double s) {
+    const double lo = p[k] * p[k], hi = p[k + 1] * p[k + 1];
+    if (s == t[k + 1]) return hi;  // exact at the samples: the plain trapezoidal rule
+    return lo + (hi - lo) * (s - t[k]) / (t[k + 1] - t[k]);
+  };
+  double integral = 0;
+  for (std::size_t k = 0; k + 1 < t.size() && k + 1 < p.size(); ++k) {
+    const double lo = std::max(t[k], a), hi = std::min(t[k + 1], b);
+    if (hi <= lo) continue;
+    integral += 0.5 * (hi - lo) * (square_at(k, lo) + square_at(k, hi));
+  }
+  return integral;
+}
+
 TimeAverage time_averaged(const std::vector<double>& t, const std::vector<double>& Pi_x,
                           const std::vector<double>& Pi_y, const std::vector<double>& Pi_z, double t1, double t2) {
   const std::size_t n = t.size();
@@ -166,22 +182,8 @@ TimeAverage time_averaged(const std::vector<double>& t, const std::vector<double
 
   const std::vector<double>* pi[3] = {&Pi_x, &Pi_y, &Pi_z};
   double mean_square[3];
-  for (int axis = 0; axis < 3; ++axis) {
-    const std::vector<double>& p = *pi[axis];
-    // Pi^2 on the segment [t[k], t[k+1]] at time s, linear in s.
-    auto square_at = [&](std::size_t k, double s) {
-      const double a = p[k] * p[k], b = p[k + 1] * p[k + 1];
-      if (s == t[k + 1]) return b;  // exact at the samples: the plain trapezoidal rule
-      return a + (b - a) * (s - t[k]) / (t[k + 1] - t[k]);
-    };
-    double integral = 0;
-    for (std::size_t k = 0; k + 1 < n; ++k) {
-      const double lo = std::max(t[k], out.t1), hi = std::min(t[k + 1], out.t2);
-      if (hi <= lo) continue;
-      integral += 0.5 * (hi - lo) * (square_at(k, lo) + square_at(k, hi));
-    }
-    mean_square[axis] = integral / (out.t2 - out.t1);
-  }
+  for (int axis = 0; axis < 3; ++axis)
+    mean_square[axis] = integrated_square(t, *pi[axis], out.t1, out.t2) / (out.t2 - out.t1);
   out.P_B_x = std::sqrt(mean_square[0]);
   out.P_B_y = std::sqrt(mean_square[1]);
   out.P_B_z = std::sqrt(mean_square[2]);

@@ -35,6 +35,11 @@ struct TimeAverage {
   std::size_t samples = 0;  //!< samples inside the requested window
 };
 
+//! The integral over [a, b] of p(t)^2, with p^2 piecewise linear between the samples (the
+//! trapezoidal rule; interpolated where a or b falls between two samples); the part of [a, b]
+//! outside the samples counts nothing. t strictly increasing, one p per t (not checked).
+double integrated_square(const std::vector<double>& t, const std::vector<double>& p, double a, double b);
+
 //! P_B over [t1, t2] from a sampled Pi_n(t) series (t strictly increasing). The integrand
 //! Pi_n^2 is taken as piecewise linear between samples (the trapezoidal rule); where t1 or t2
 //! falls between two samples, Pi_n^2 there is interpolated linearly. A window reaching past

@@ -2,9 +2,11 @@
 #include "driver/run_analysis.hpp"
 
 #include <analysis/mixing.hpp>
+#include <analysis/stroke_ends.hpp>
 #include <io/h5_util.hpp>
 #include <io/reader.hpp>
 #include <scene/scene.hpp>
+#include <scene/toml_text.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -52,16 +54,52 @@ void write_summary(const std::string& path, const analysis::TimeAverage& p, cons
   if (file.reset() < 0) h5::fail(path, "cannot close");
 }
 
-void set_source(const std::string& path, const char* source) {
+}  // namespace
+
+void write_stroke_end_summary(const std::string& path, const analysis::StrokeEndAverage& a) {
   h5::QuietErrors quiet;
   h5::Handle file = h5::open_file(path, H5F_ACC_RDWR);
   h5::Handle group = open_or_create_summary(file.get(), path);
-  h5::write_string_attribute(group.get(), "source", source, path);
+  const std::string x = kWithoutStrokeEnds;
+  const std::pair<std::string, double> scalars[] = {{"P_B" + x, a.without.P_B},
+                                                    {"P_B_x" + x, a.without.P_B_x},
+                                                    {"P_B_y" + x, a.without.P_B_y},
+                                                    {"P_B_z" + x, a.without.P_B_z},
+                                                    {"P_B_with_stroke_ends", a.full.P_B},
+                                                    {"exclude_stroke_ends", a.half_width},
+                                                    {"kept_time" + x, a.kept_time}};
+  for (const auto& [name, value] : scalars) h5::write_double_attribute(group.get(), name, value, path);
+  const double window[2] = {a.full.t1, a.full.t2};
+  write_double_array_attribute(group.get(), "window" + x, window, 2, path);
+  h5::write_int_attribute(group.get(), "samples" + x, static_cast<long long>(a.without.samples), path);
+  h5::write_int_attribute(group.get(), "stroke_ends", static_cast<long long>(a.stroke_ends), path);
   group.reset();
+  h5::check_status(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), path, "cannot flush");
   if (file.reset() < 0) h5::fail(path, "cannot close");
 }
 
-}  // namespace
+std::optional<analysis::StrokeEndAverage> stroke_end_average(const std::string& path, const Scene& scene,
+                                                             std::array<double, 2> window, double half_width,
+                                                             std::string* note) {
+  const std::vector<double> t = read_timeseries(path, "t");
+  const std::vector<double> px = read_timeseries(path, "Pi_x"), py = read_timeseries(path, "Pi_y"),
+                            pz = read_timeseries(path, "Pi_z");
+  auto skip = [note](const std::string& why) {
+    if (note) *note = why;
+    return std::nullopt;
+  };
+  for (const auto* column : {&px, &py, &pz})
+    for (double value : *column)
+      if (!std::isfinite(value)) return skip("the /timeseries Pi columns hold NaN (no analysis for this scene)");
+  if (t.size() < 2) return skip("fewer than 2 time-series rows");
+  const double t1 = std::max(window[0], t.front()), t2 = std::min(window[1], t.back());
+  if (!(t2 > t1)) return skip("the window does not overlap the run's time");
+  try {
+    return analysis::time_averaged_without_stroke_ends(t, px, py, pz, t1, t2, analysis::bar_schedule(scene), half_width);
+  } catch (const std::invalid_argument& e) {
+    return skip(e.what());
+  }
+}
 
 std::optional<analysis::TimeAverage> write_timeseries_summary(const std::string& path, const Scene& scene,
                                                               std::string* note) {
@@ -87,6 +125,13 @@ std::optional<analysis::TimeAverage> write_timeseries_summary(const std::string&
     return skip(e.what());
   }
   write_summary(path, p, window, "timeseries");
+  if (scene.analysis.exclude_stroke_ends > 0) {
+    std::string why;
+    if (const auto a = stroke_end_average(path, scene, window, scene.analysis.exclude_stroke_ends, &why))
+      write_stroke_end_summary(path, *a);
+    else if (note)
+      *note = "no P_B without the stroke ends: " + why;
+  }
   return p;
 }
 
@@ -99,8 +144,10 @@ int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
   if (o.rv && (!std::isfinite(*o.rv) || !(*o.rv > 0)))
     throw InputError("analyze", "granmix analyze: --rv must be a finite length > 0 [m]");
   analysis::AnalysisResult r;
+  Scene scene;
   try {
     r = analysis::analyze_file(o.file, o.window, o.rv);
+    scene = parse_scene(read_root_string_attribute(o.file, "scene"), {}, o.file + ":/scene");
   } catch (const IoError& e) {
     throw InputError("analyze", std::string("granmix analyze: ") + e.what());
   } catch (const InputError& e) {
@@ -108,19 +155,59 @@ int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
   } catch (const std::invalid_argument& e) {
     throw InputError("analyze", "granmix analyze: " + o.file + ": " + e.what());
   }
+  // --exclude-stroke-ends, or the scene's analysis.exclude_stroke_ends: checked, and computed
+  // from the run's rows, before anything is written.
+  const double h = o.exclude_stroke_ends.value_or(scene.analysis.exclude_stroke_ends);
+  std::optional<analysis::StrokeEndAverage> strokes;
+  std::string strokes_note;
+  if (o.exclude_stroke_ends || h > 0) {
+    const std::string key = o.exclude_stroke_ends ? "--exclude-stroke-ends" : "analysis.exclude_stroke_ends";
+    const std::string given = "granmix analyze: " + key + " = " + scene_detail::format_double(h) + " s";
+    if (!scene.stirrer || !(scene.stirrer->stroke > 0))
+      throw InputError(key, given + ": " + o.file + "'s scene has no moving stirrer, so no stroke ends");
+    const double limit = 0.25 * scene.stirrer->period;
+    if (!std::isfinite(h) || !(h >= 0) || !(h < limit))
+      throw InputError(key, given + ": must be in [0, stirrer.period / 4) = [0, " + scene_detail::format_double(limit) +
+                                ") s (the half-width of the interval left out around each stroke end)");
+    try {
+      strokes = stroke_end_average(o.file, scene, r.window, h, &strokes_note);
+    } catch (const IoError& e) {
+      throw InputError("analyze", std::string("granmix analyze: ") + e.what());
+    }
+    if (!strokes && o.exclude_stroke_ends)
+      throw InputError(key, given + ": " + o.file + ": no P_B without the stroke ends: " + strokes_note);
+  }
   analysis::write_analysis(o.file, r);
-  set_source(o.file, "snapshots");
+  if (strokes) write_stroke_end_summary(o.file, *strokes);
 
   const auto& s = r.series;
   const auto& p = r.summary;
   char line[256];
   out << "granmix analyze " << o.file << ": " << s.size() << " snapshots, R_V = " << r.params.rv << " m\n";
+  if (const auto run = read_run_summary(o.file)) {
+    std::snprintf(line, sizeof line,
+                  "  P_B = %.4f cm/s   (x %.4f, y %.4f, z %.4f cm/s): the run's, from /timeseries over [%g, %g] s\n",
+                  100 * run->P_B, 100 * run->P_B_x, 100 * run->P_B_y, 100 * run->P_B_z, run->t1, run->t2);
+    out << line;
+  } else {
+    out << "  the run's P_B: none in /summary (the run did not finish, or its scene has no analysis)\n";
+  }
   std::snprintf(line, sizeof line, "  window [%g, %g] s requested, [%g, %g] s used (%zu snapshots)\n", r.window[0],
                 r.window[1], p.t1, p.t2, p.samples);
   out << line;
-  std::snprintf(line, sizeof line, "  P_B = %.4f cm/s   (x %.4f, y %.4f, z %.4f cm/s)\n", 100 * p.P_B, 100 * p.P_B_x,
-                100 * p.P_B_y, 100 * p.P_B_z);
+  std::snprintf(line, sizeof line, "  P_B from the snapshots = %.4f cm/s   (x %.4f, y %.4f, z %.4f cm/s)\n", 100 * p.P_B,
+                100 * p.P_B_x, 100 * p.P_B_y, 100 * p.P_B_z);
   out << line;
+  if (strokes) {
+    std::snprintf(line, sizeof line,
+                  "  P_B without the stroke ends = %.4f cm/s, with them %.4f cm/s   (/timeseries over [%g, %g] s, "
+                  "+-%g s around %zu stroke ends left out, %g s kept)\n",
+                  100 * strokes->without.P_B, 100 * strokes->full.P_B, strokes->full.t1, strokes->full.t2,
+                  strokes->half_width, strokes->stroke_ends, strokes->kept_time);
+    out << line;
+  } else if (h > 0) {
+    out << "  no P_B without the stroke ends: " << strokes_note << "\n";
+  }
   std::snprintf(line, sizeof line, "  %10s %11s %9s %9s %9s %10s\n", "t [s]", "Pi [cm/s]", "Y_small", "Y_large",
                 "Y_all", "H_PB [m]");
   out << line;
@@ -129,8 +216,30 @@ int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
                   s.Y_large[i], s.Y_all[i], s.H_PB[i]);
     out << line;
   }
-  out << "wrote /analysis and /summary to " << o.file << "\n";
+  out << "wrote /analysis and the *_snapshots attributes of /summary" << (strokes ? " (and *_without_stroke_ends)" : "")
+      << " to " << o.file << "; the run's own P_B in /summary is kept\n";
   return 0;
+}
+
+std::optional<analysis::TimeAverage> read_run_summary(const std::string& path) {
+  try {
+    h5::QuietErrors quiet;
+    h5::Handle file = h5::open_file(path, H5F_ACC_RDONLY);
+    if (!h5::link_exists(file.get(), kSummary)) return std::nullopt;
+    h5::Handle g = h5::open_group(file.get(), kSummary, path);
+    if (!h5::attribute_exists(g.get(), "P_B")) return std::nullopt;
+    analysis::TimeAverage p;
+    const std::string where = std::string("/") + kSummary;
+    p.P_B = h5::read_double_attribute(g.get(), "P_B", path, where);
+    p.P_B_x = h5::read_double_attribute(g.get(), "P_B_x", path, where);
+    p.P_B_y = h5::read_double_attribute(g.get(), "P_B_y", path, where);
+    p.P_B_z = h5::read_double_attribute(g.get(), "P_B_z", path, where);
+    p.t1 = h5::read_double_attribute(g.get(), "t1", path, where);
+    p.t2 = h5::read_double_attribute(g.get(), "t2", path, where);
+    return p;
+  } catch (const IoError&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace granmix

@@ -138,6 +138,7 @@ void write_marker(const std::string& path, const Marker& m) {
 
 struct RunResult {
   double p_b = kNaN, p_b_x = kNaN, p_b_y = kNaN, p_b_z = kNaN, t1 = kNaN, t2 = kNaN;
+  double p_b_without_stroke_ends = kNaN;  //!< with analysis.exclude_stroke_ends > 0 (NaN otherwise)
   std::array<double, 3> y_final{kNaN, kNaN, kNaN}, y_mean{kNaN, kNaN, kNaN};  // small, large, all
 };
 
@@ -158,6 +159,8 @@ std::optional<RunResult> read_summary(const std::string& path) {
     r.p_b_z = h5::read_double_attribute(g.get(), "P_B_z", path, "/summary");
     r.t1 = h5::read_double_attribute(g.get(), "t1", path, "/summary");
     r.t2 = h5::read_double_attribute(g.get(), "t2", path, "/summary");
+    if (h5::attribute_exists(g.get(), "P_B_without_stroke_ends"))
+      r.p_b_without_stroke_ends = h5::read_double_attribute(g.get(), "P_B_without_stroke_ends", path, "/summary");
     return r;
   } catch (const IoError&) {
     return std::nullopt;
@@ -502,7 +505,7 @@ void write_summary_csv(const StudyPlan& plan, const RunStates& states, const std
   csv << "run,aliases";
   for (const auto& k : plan.parameter_keys) csv << "," << k;
   csv << ",P_B_cm_s,P_B_x_cm_s,P_B_y_cm_s,P_B_z_cm_s,t1,t2,Y_small_final,Y_large_final,Y_all_final,"
-         "Y_small_mean,Y_large_mean,Y_all_mean,wall_seconds,exit_status,state\n";
+         "Y_small_mean,Y_large_mean,Y_all_mean,P_B_without_stroke_ends_cm_s,wall_seconds,exit_status,state\n";
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     const PlannedRun& r = plan.runs[i];
     const toml::table scene = toml::parse(r.scene_toml);
@@ -517,6 +520,7 @@ void write_summary_csv(const StudyPlan& plan, const RunStates& states, const std
         << csv_number(v.p_b_z, 100) << "," << csv_number(v.t1) << "," << csv_number(v.t2);
     for (double y : v.y_final) csv << "," << csv_number(y);
     for (double y : v.y_mean) csv << "," << csv_number(y);
+    csv << "," << csv_number(v.p_b_without_stroke_ends, 100);
     csv << "," << csv_number(states.marker[i].wall_seconds) << "," << states.marker[i].exit_status << "," << states.state[i]
         << "\n";
   }

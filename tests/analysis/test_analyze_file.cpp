@@ -173,15 +173,15 @@ TEST(WriteAnalysis, RoundTripAndRewrite) {
   for (const auto& [name, values] : columns) {
     EXPECT_EQ(read_dataset(path, std::string("/analysis/") + name), *values) << name;
   }
-  EXPECT_EQ(read_attribute(path, "/summary", "P_B"), std::vector<double>{a.summary.P_B});
-  EXPECT_EQ(read_attribute(path, "/summary", "P_B_x"), std::vector<double>{a.summary.P_B_x});
-  EXPECT_EQ(read_attribute(path, "/summary", "P_B_y"), std::vector<double>{a.summary.P_B_y});
-  EXPECT_EQ(read_attribute(path, "/summary", "P_B_z"), std::vector<double>{a.summary.P_B_z});
-  EXPECT_EQ(read_attribute(path, "/summary", "t1"), std::vector<double>{0.0});
-  EXPECT_EQ(read_attribute(path, "/summary", "t2"), std::vector<double>{2.0});
-  EXPECT_EQ(read_attribute(path, "/summary", "rv"), std::vector<double>{0.03});
-  EXPECT_EQ(read_attribute(path, "/summary", "window"), (std::vector<double>{0.0, 2.0}));
-  EXPECT_EQ(read_attribute(path, "/summary", "samples"), std::vector<double>{3.0});
+  EXPECT_EQ(read_attribute(path, "/summary", "P_B_snapshots"), std::vector<double>{a.summary.P_B});
+  EXPECT_EQ(read_attribute(path, "/summary", "P_B_x_snapshots"), std::vector<double>{a.summary.P_B_x});
+  EXPECT_EQ(read_attribute(path, "/summary", "P_B_y_snapshots"), std::vector<double>{a.summary.P_B_y});
+  EXPECT_EQ(read_attribute(path, "/summary", "P_B_z_snapshots"), std::vector<double>{a.summary.P_B_z});
+  EXPECT_EQ(read_attribute(path, "/summary", "t1_snapshots"), std::vector<double>{0.0});
+  EXPECT_EQ(read_attribute(path, "/summary", "t2_snapshots"), std::vector<double>{2.0});
+  EXPECT_EQ(read_attribute(path, "/summary", "rv_snapshots"), std::vector<double>{0.03});
+  EXPECT_EQ(read_attribute(path, "/summary", "window_snapshots"), (std::vector<double>{0.0, 2.0}));
+  EXPECT_EQ(read_attribute(path, "/summary", "samples_snapshots"), std::vector<double>{3.0});
 
   // A second analysis replaces the first: shorter series, new summary, no stale rows.
   AnalysisResult b = analyze_file(path, std::array<double, 2>{1, 2});
@@ -189,8 +189,8 @@ TEST(WriteAnalysis, RoundTripAndRewrite) {
   write_analysis(path, b);
   EXPECT_EQ(read_dataset(path, "/analysis/t"), (std::vector<double>{0, 1}));
   EXPECT_EQ(read_dataset(path, "/analysis/H_PB").size(), 2u);
-  EXPECT_EQ(read_attribute(path, "/summary", "t1"), std::vector<double>{1.0});
-  EXPECT_EQ(read_attribute(path, "/summary", "P_B"), std::vector<double>{b.summary.P_B});
+  EXPECT_EQ(read_attribute(path, "/summary", "t1_snapshots"), std::vector<double>{1.0});
+  EXPECT_EQ(read_attribute(path, "/summary", "P_B_snapshots"), std::vector<double>{b.summary.P_B});
 
   // The rest of the file is intact and granmix can still read and continue it.
   EXPECT_EQ(granmix::count_snapshots(path), 3u);
