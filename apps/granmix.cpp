@@ -44,6 +44,12 @@ int main_or_throw(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run->add_option("--initial", run_options.initial_file,
                   "Start from the last snapshot of this granmix .h5 file (no settling)");
+  run->add_option("--initial-checkpoint", run_options.initial_checkpoint,
+                  "Start a new run at t = 0 from this checkpoint's state with its contact history (the bed a "
+                  "--settle-only run leaves in <stem>.checkpoint.h5); re-settles first, for at most time.resettle, when "
+                  "the scene changes the forces on the bed at rest")
+      ->type_name("CKPT")
+      ->excludes(run->get_option("--initial"));
   run->add_option("-o,--output", run_options.output_file, "Output file (replaces output.file)")
       ->check([](const std::string& path) { return path.empty() ? std::string("must not be empty") : std::string(); });
   run->add_option("--threads", run_options.threads, "OpenMP threads (default: Kokkos's, i.e. OMP_NUM_THREADS or all cores)")
@@ -60,7 +66,10 @@ int main_or_throw(int argc, char** argv) {
                       "Continue the run of this checkpoint (<output stem>.checkpoint.h5) up to time.duration "
                       "(--set time.duration=T to go further); without -o it continues the output beside it")
           ->type_name("CKPT");
-  restart_opt->excludes(run->get_option("scene"))->excludes(run->get_option("--initial"))->excludes(run->get_option("--settle-only"));
+  restart_opt->excludes(run->get_option("scene"))
+      ->excludes(run->get_option("--initial"))
+      ->excludes(run->get_option("--initial-checkpoint"))
+      ->excludes(run->get_option("--settle-only"));
   run->footer(
       "Settling (time.settle > 0, not with --initial): bar at rest until the kinetic energy stays below\n"
       "1e-6 * total mass * |g| * largest radius at two checks 0.01 s apart, or time.settle is over; then\n"

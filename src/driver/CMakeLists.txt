@@ -5,6 +5,7 @@
 add_library(granmix_driver STATIC
   backend.cpp
   checkpoint.cpp
+  initial_state.cpp
   observables.cpp
   progress.cpp
   run_analysis.cpp

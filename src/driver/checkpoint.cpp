@@ -224,6 +224,16 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   sync_path(folder.empty() ? std::string(".") : folder.string(), true);
 }
 
+bool is_checkpoint_file(const std::string& path) {
+  try {
+    h5::QuietErrors quiet;
+    const h5::Handle file = h5::open_file(path, H5F_ACC_RDONLY);
+    return h5::attribute_exists(file.get(), kCheckpointAttribute);
+  } catch (const IoError&) {
+    return false;
+  }
+}
+
 CheckpointHeader read_checkpoint_header(const std::string& path) {
   h5::QuietErrors quiet;
   h5::Handle file = open_checkpoint(path);

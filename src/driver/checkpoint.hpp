@@ -83,6 +83,10 @@ void write_checkpoint(const std::string& path, const Checkpoint& c);
 //! Needs an initialized Kokkos (the particles are host Views). Throws IoError naming the file.
 Checkpoint read_checkpoint(const std::string& path);
 
+//! True when path opens as HDF5 and carries the granmix_checkpoint attribute (a granmix output
+//! file does not); false for anything else, a missing or unreadable file included.
+bool is_checkpoint_file(const std::string& path);
+
 //! Only the scene text and the output name of a checkpoint (no Kokkos needed). Throws IoError.
 struct CheckpointHeader {
   std::string scene, output;

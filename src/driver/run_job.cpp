@@ -125,6 +125,9 @@ Scene resolve_restart_scene(const RunOptions& o) {
   if (!o.scene_file.empty())
     throw InputError("--restart", "--restart takes the scene from the checkpoint; do not give a scene file too");
   if (!o.initial_file.empty()) throw InputError("--restart", "--restart and --initial exclude each other");
+  if (!o.initial_checkpoint.empty())
+    throw InputError("--restart", "--restart and --initial-checkpoint exclude each other (--restart continues the "
+                                  "checkpoint's run, --initial-checkpoint starts a new one from its state)");
   if (o.settle_only) throw InputError("--restart", "--restart and --settle-only exclude each other");
   for (const std::string& ov : o.overrides)
     if (!restart_override_allowed(ov))
@@ -164,11 +167,14 @@ Scene resolve_scene(const RunOptions& o) {
   if (!o.restart_file.empty()) return resolve_restart_scene(o);
   Scene s;
   s = o.scene_file.empty() ? default_scene(o.overrides) : load_scene_file(o.scene_file, o.overrides);
+  if (!o.initial_file.empty() && !o.initial_checkpoint.empty())
+    throw InputError("--initial-checkpoint", "--initial and --initial-checkpoint exclude each other: give one bed");
+  const bool initial = !o.initial_file.empty() || !o.initial_checkpoint.empty();
   if (s.time.duration == 0) {
     // time.duration = 0 means the same as --settle-only.
-    if (!o.initial_file.empty() || s.time.settle == 0)
+    if (initial || s.time.settle == 0)
       throw InputError("time.duration", "scene error: time.duration = 0 only settles the bed, but " +
-                                            std::string(o.initial_file.empty() ? "time.settle = 0" : "--initial skips settling") +
+                                            std::string(!initial ? "time.settle = 0" : "--initial skips settling") +
                                             ": nothing to run (allowed: time.duration > 0, or time.settle > 0 without --initial)");
   }
   if (!o.output_file.empty()) s.output.file = o.output_file;
@@ -200,41 +206,6 @@ const std::vector<std::string>& timeseries_column_names() {
     return n;
   }();
   return names;
-}
-
-ParticleStore<Kokkos::HostSpace> read_initial_bed(const std::string& path, const Scene& s) {
-  Snapshot snap;
-  try {
-    snap = read_last_snapshot(path);
-  } catch (const IoError& e) {
-    throw InputError("--initial", std::string("--initial: ") + e.what());
-  }
-  auto bad = [&path](std::size_t row, const std::string& why) {
-    return InputError("--initial", "--initial " + path + ": last snapshot, row " + std::to_string(row) + ": " + why);
-  };
-  if (snap.size() == 0) throw InputError("--initial", "--initial " + path + ": the last snapshot has no particles");
-  for (std::size_t i = 0; i < snap.size(); ++i) {
-    for (std::size_t k = 0; k < 3; ++k)
-      if (!std::isfinite(snap.x[3 * i + k]) || !std::isfinite(snap.v[3 * i + k]) || !std::isfinite(snap.w[3 * i + k]))
-        throw bad(i, "non-finite position or velocity");
-    if (!(snap.r[i] > 0) || !std::isfinite(snap.r[i])) throw bad(i, "radius must be > 0");
-    if (i > 0 && snap.id[i] <= snap.id[i - 1]) throw bad(i, "ids are not unique and increasing");
-    for (int w = 0; w < 6; ++w) {
-      const int axis = w / 2;
-      const double c = snap.x[3 * i + axis];
-      if (s.domain.walls[w] && (w % 2 == 0 ? c < s.domain.min[axis] : c > s.domain.max[axis]))
-        throw bad(i, std::string("centre beyond the wall ") + kWallNames[w]);
-    }
-    if (s.stirrer) {
-      const double* p = &snap.x[3 * i];
-      const StirrerSpec& b = *s.stirrer;
-      if (p[0] > b.start[0] && p[0] < b.start[0] + b.size[0] && p[1] > b.start[1] && p[1] < b.start[1] + b.size[1])
-        throw bad(i, "centre inside the stirrer bar at rest");
-    }
-  }
-  auto store = make_store(snap);
-  set_sphere_properties(store, s.material.density);
-  return store;
 }
 
 void print_summary(std::ostream& out, const RunSummary& s) {
@@ -310,16 +281,37 @@ RunJob<ExecSpace>::RunJob(Scene scene, const RunOptions& options, std::ostream* 
       *log_ << "note: --restart: continuing from " << options_.restart_file << " at t = " << c.time() << " s (step "
             << c.step << ") to t = " << static_cast<double>(schedule_.total_steps) * schedule_.dt << " s\n";
   } else {
-    const bool from_file = !options_.initial_file.empty();
+    const bool from_checkpoint = !options_.initial_checkpoint.empty();
+    const bool from_file = !options_.initial_file.empty() || from_checkpoint;
     PreparedBed bed;
     if (from_file) {
-      if (same_file(options_.initial_file, scene_.output.file))
-        throw InputError("-o", "the output " + scene_.output.file + " is the --initial file; it would be overwritten");
-      bed.particles = read_initial_bed(options_.initial_file, scene_);
-      bed.extent = measure_bed(scene_, bed.particles);
+      const std::string& initial_path = from_checkpoint ? options_.initial_checkpoint : options_.initial_file;
+      const char* option = from_checkpoint ? "--initial-checkpoint" : "--initial";
+      if (same_file(initial_path, scene_.output.file))
+        throw InputError("-o", "the output " + scene_.output.file + " is the " + option + " file; it would be overwritten");
+      if (from_checkpoint) {
+        InitialState initial = read_initial_checkpoint(initial_path, scene_);
+        bed.particles = std::move(initial.particles);
+        // The bed's own extent: with the bed's forces the engine is the one the bed settled in.
+        bed.extent = *initial.extent;
+        initial_history_ = std::move(initial.history);
+        resettle_keys_ = granmix::resettle_keys(*initial.scene, scene_);
+      } else {
+        bed.particles = read_initial_bed(initial_path, scene_);
+        bed.extent = measure_bed(scene_, bed.particles);
+      }
       check_domain_scale(scene_, bed.extent.rmax);
-      if (log_ && scene_.time.settle > 0 && !options_.settle_only)
-        *log_ << "note: --initial: starting from " << options_.initial_file << " as it is (time.settle ignored)\n";
+      if (log_ && !options_.settle_only) {
+        *log_ << "note: " << option << ": starting from " << initial_path
+              << (from_checkpoint ? " with its contact history" : " (its last snapshot, no contact history)")
+              << " (time.settle ignored)";
+        if (!resettle_keys_.empty()) {
+          *log_ << "; re-settling for at most time.resettle = " << scene_.time.resettle << " s first, as";
+          for (const std::string& k : resettle_keys_) *log_ << " " << k;
+          *log_ << " differ" << (resettle_keys_.size() == 1 ? "s" : "") << " from the checkpoint's scene";
+        }
+        *log_ << "\n";
+      }
     } else {
       bed = make_initial_bed(scene_);
     }
@@ -327,11 +319,16 @@ RunJob<ExecSpace>::RunJob(Scene scene, const RunOptions& options, std::ostream* 
     extent_ = bed.extent;
     const EngineConfig config = make_engine_config(scene_, bed);
     schedule_ = make_schedule(scene_, config.dt, !from_file, options_.settle_only);
+    if (!resettle_keys_.empty() && scene_.time.resettle > 0 && !options_.settle_only)
+      schedule_.settle_steps = whole_steps(scene_.time.resettle, config.dt, "time.resettle");
     note_rounding(log_, "output.timeseries_interval", scene_.output.timeseries_interval, schedule_.steps_per_row, config.dt);
     note_rounding(log_, "output.snapshot_interval", scene_.output.snapshot_interval, schedule_.steps_per_snapshot, config.dt);
     if (!options_.settle_only) note_rounding(log_, "time.duration", scene_.time.duration, schedule_.total_steps, config.dt);
     apply_time_step_check(scene_, extent_, config.dt, log_);
-    sim_ = std::make_unique<Simulation<ExecSpace>>(config, bed.particles);
+    sim_ = std::make_unique<Simulation<ExecSpace>>(config, bed.particles,
+                                                   initial_history_ ? StartMode::resume : StartMode::fresh);
+    if (initial_history_) sim_->import_history(*initial_history_);
+    initial_history_.reset();
   }
   note_rounding(log_, "output.checkpoint_interval", scene_.output.checkpoint_interval, schedule_.steps_per_checkpoint,
                 schedule_.dt);
@@ -421,7 +418,8 @@ void RunJob<ExecSpace>::settle() {
   if (schedule_.settle_steps == 0) return;
   sim_->set_bar_moving(false);
   const std::int64_t chunk = whole_steps(rule_.check_interval, schedule_.dt);
-  Progress progress(log_, terminal_, "settling", scene_.time.settle, schedule_.settle_steps);
+  Progress progress(log_, terminal_, resettle_keys_.empty() ? "settling" : "re-settling",
+                    static_cast<double>(schedule_.settle_steps) * schedule_.dt, schedule_.settle_steps);
   int quiet_checks = 0;
   settling_ = true;
   while (settled_.steps < schedule_.settle_steps) {

@@ -5,10 +5,14 @@
 //!  1. resolve_scene: the scene (a file or the built-in paper scene), --set overrides and -o
 //!     applied, fully validated before any work.
 //!  2. The bed: --initial FILE gives the last snapshot of a granmix file (x, v, w, r, id; mass
-//!     and inertia from material.density; no settling), else make_initial_bed(scene).
+//!     and inertia from material.density; no settling), --initial-checkpoint CKPT a
+//!     checkpoint's full state with its contact history (initial_state.hpp: re-settling when
+//!     the forces at rest differ), else make_initial_bed(scene).
 //!  3. The engine configuration from the scene and the bed's extent (make_engine_config).
 //!  4. Settling (time.settle > 0, no --initial): bar at rest, until the bed is at rest (see
 //!     SettleRule) or time.settle has passed. Then the clock restarts at t = 0 and the bar moves.
+//!     A run from a checkpoint (--initial-checkpoint) whose forces at rest differ from the
+//!     checkpoint's scene re-settles the same way for at most time.resettle (initial_state.hpp).
 //!  5. The main loop: time.duration in chunks of one timeseries interval; a /timeseries row
 //!     after each chunk, a snapshot every snapshot interval, both at t = 0 too (the settled bed
 //!     is snapshot 000000), and a last snapshot at the end if the duration is not a whole
@@ -47,6 +51,7 @@
 //! naming another file, a new file starts at the checkpoint: its first row and snapshot
 //! 000000 are the checkpoint's state at t = step * dt.
 #include <analysis/state.hpp>
+#include <driver/initial_state.hpp>
 #include <driver/progress.hpp>
 #include <io/output_file.hpp>
 #include <scene/engine_config.hpp>
@@ -66,6 +71,7 @@ struct RunOptions {
   std::string scene_file;              //!< empty: the built-in paper scene
   std::vector<std::string> overrides;  //!< --set table.key=value, in order
   std::string initial_file;            //!< --initial: start from this file's last snapshot
+  std::string initial_checkpoint;      //!< --initial-checkpoint: start from this checkpoint's state (initial_state.hpp)
   std::string output_file;             //!< -o: replaces output.file when non-empty
   std::string backend;                 //!< "serial", "openmp"; empty: default_backend()
   int threads = 0;                     //!< --threads; 0: Kokkos's default
@@ -153,12 +159,6 @@ void print_summary(std::ostream& out, const RunSummary& s);
 //! The /timeseries columns, in order (the five run columns, then analysis::state_columns()).
 const std::vector<std::string>& timeseries_column_names();
 
-//! --initial: the last snapshot of a granmix file as a host store (mass, inertia from the
-//! scene's density). Throws InputError (key "--initial") when the file is missing, not HDF5,
-//! truncated, has no snapshot, or holds non-finite values, r <= 0, repeated ids, or a centre
-//! beyond one of the scene's walls or inside the bar.
-ParticleStore<Kokkos::HostSpace> read_initial_bed(const std::string& path, const Scene& scene);
-
 //! One run on ExecSpace (Kokkos::Serial or Kokkos::OpenMP); Kokkos must be initialized.
 //! run() does it all, and stops early (interrupt) when stop_signal() is set, which it checks
 //! between rows and between settling checks; start() / step() / finish() let a test watch the
@@ -193,6 +193,8 @@ class RunJob {
   const Scene& scene() const { return scene_; }
   const Schedule& schedule() const { return schedule_; }
   const SettleResult& settle_result() const { return settled_; }
+  //! --initial-checkpoint: the keys that made this run re-settle (empty: none, or not from a checkpoint).
+  const std::vector<std::string>& resettle_keys() const { return resettle_keys_; }
   const EnergyJumpRule& energy_rule() const { return energy_rule_; }
   Simulation<ExecSpace>& simulation() { return *sim_; }
   //! Snapshots written so far (the index of the next one).
@@ -235,6 +237,8 @@ class RunJob {
   BedExtent extent_;  //!< what the EngineConfig was made from (checkpointed)
   std::optional<analysis::AnalysisParams> analysis_;  //!< none: the analysis columns are NaN
   std::optional<RestartPoint> restart_;
+  std::optional<PairHistory> initial_history_;  //!< --initial-checkpoint: its pair history (until imported)
+  std::vector<std::string> resettle_keys_;      //!< --initial-checkpoint: why the run re-settles (none: it does not)
   std::string checkpoint_path_, last_checkpoint_;
   std::vector<double> last_row_;  //!< the last /timeseries row written (the checkpoint's fingerprint)
   bool settle_interrupted_ = false;

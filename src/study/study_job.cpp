@@ -6,6 +6,7 @@
 #include "study/run_claim.hpp"
 #include "study/slurm_script.hpp"
 
+#include <driver/checkpoint.hpp>
 #include <driver/run_job.hpp>
 #include <driver/stop_signal.hpp>
 #include <io/h5_util.hpp>
@@ -39,6 +40,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 //! The bed's name among the claims and attempt folders: a run name cannot start with '.'.
 constexpr const char* kBedClaim = ".bed";
+
+//! How a run starts from the bed, part of its fingerprint: a run finished by a granmix that
+//! started from the bed's last snapshot without contact history is redone.
+constexpr const char* kRunStart = "--initial-checkpoint bed.checkpoint.h5 (with contact history; re-settled when the forces at rest differ)";
 
 //! FNV-1a, 64 bit: a stable fingerprint of a text (not for security, only to notice change).
 std::string fingerprint_of(const std::string& text) {
@@ -211,9 +216,11 @@ std::string csv_cell(const std::string& s) {
 
 //! Moves a finished child's files from its attempt folder into place (by rename: each file
 //! is there whole or not at all).
-void move_into_place(const std::string& attempt_dir, const std::string& stem, const std::string& dest_dir) {
+void move_into_place(const std::string& attempt_dir, const std::string& stem, const std::string& dest_dir,
+                     bool with_checkpoint = false) {
   fs::create_directories(dest_dir);
-  for (const char* ext : {".h5", ".xdmf"}) {
+  for (const char* ext : {".h5", ".xdmf", ".checkpoint.h5"}) {
+    if (!with_checkpoint && std::string(ext) == ".checkpoint.h5") continue;
     const fs::path from = fs::path(attempt_dir) / (stem + ext);
     if (fs::exists(from)) fs::rename(from, fs::path(dest_dir) / (stem + ext));
   }
@@ -277,7 +284,7 @@ StudyPlan plan_study(const StudyOptions& options) {
     p.name = run.name;
     p.run_args = run_arguments(spec, overrides);
     p.scene_toml = scene;
-    p.fingerprint = fingerprint_of(scene + "\nbed " + plan.bed_fingerprint);
+    p.fingerprint = fingerprint_of(scene + "\nbed " + plan.bed_fingerprint + "\n" + kRunStart);
     plan.runs.push_back(std::move(p));
   }
   plan.parameter_keys.assign(keys.begin(), keys.end());
@@ -292,6 +299,8 @@ class StudyFolder {
   explicit StudyFolder(const StudyPlan& plan) : plan_(plan), dir_(plan.out_dir) {}
 
   std::string bed() const { return dir_ + "/bed.h5"; }
+  //! The settled bed's full state with its contact history: what every run starts from.
+  std::string bed_checkpoint() const { return dir_ + "/bed.checkpoint.h5"; }
   std::string output(const PlannedRun& r) const { return dir_ + "/runs/" + r.name + ".h5"; }
   std::string done_marker(const PlannedRun& r) const { return dir_ + "/runs/" + r.name + ".done"; }
   std::string failed_marker(const PlannedRun& r) const { return dir_ + "/runs/" + r.name + ".failed"; }
@@ -303,7 +312,7 @@ class StudyFolder {
     const auto m = read_marker(dir_ + "/bed.done");
     if (!m || m->fingerprint != plan_.bed_fingerprint) return false;
     try {
-      return count_snapshots(bed()) >= 1;
+      return count_snapshots(bed()) >= 1 && read_checkpoint_header(bed_checkpoint()).step == 0;
     } catch (const IoError&) {
       return false;
     }
@@ -388,7 +397,7 @@ int ensure_bed(const StudyPlan& plan, const StudyOptions& options, const StudyFo
     if (const int sig = stop_signal()) return 128 + sig;
     return o.exit_status == 2 ? 2 : 1;
   }
-  move_into_place(attempt, "bed", plan.out_dir);
+  move_into_place(attempt, "bed", plan.out_dir, true);
   folder.finish_attempt(kBedClaim, claim);
   write_marker(plan.out_dir + "/bed.done", {plan.bed_fingerprint, o.wall_seconds, 0});
   out << "bed: settled in " << std::fixed << std::setprecision(1) << o.wall_seconds << " s" << std::defaultfloat << std::endl;
@@ -457,7 +466,7 @@ void run_runs(const StudyPlan& plan, const StudyOptions& options, const StudyFol
     const std::string attempt = folder.attempt_dir(r.name);
     Command c{r.name, {plan.granmix, "run"}, folder.log(r.name)};
     c.argv.insert(c.argv.end(), r.run_args.begin(), r.run_args.end());
-    c.argv.insert(c.argv.end(), {"--initial", folder.bed(), "-o", attempt + "/" + r.name + ".h5", "--threads",
+    c.argv.insert(c.argv.end(), {"--initial-checkpoint", folder.bed_checkpoint(), "-o", attempt + "/" + r.name + ".h5", "--threads",
                                  std::to_string(options.threads_per_job)});
     commands.push_back(std::move(c));
     command_run.push_back(i);

@@ -4,6 +4,9 @@
 //!
 //! Layout of the output folder DIR:
 //!   bed.h5, bed.done          the settled bed (`granmix run --settle-only`) and its marker
+//!   bed.checkpoint.h5         the settled bed's full state with its contact history, at t = 0:
+//!                             every run starts from it (`granmix run --initial-checkpoint`, which re-settles
+//!                             a run whose forces at rest differ: driver/initial_state.hpp)
 //!   runs/NAME.h5, NAME.done   one output per distinct run, and its completion marker
 //!   runs/NAME.failed          the last attempt failed (exit status, wall time); gone on success
 //!   logs/NAME.log             stdout + stderr of each child (bed.log for the settle)
@@ -20,7 +23,8 @@
 //! A later invocation skips a run whose marker exists, whose fingerprint matches and whose
 //! output opens and has /summary P_B; anything else (interrupted, failed, truncated, changed
 //! in the study file) is run again from the bed. The fingerprint is a hash of the resolved
-//! scene (every key, with output.file left out) and of the bed's fingerprint, so that thread
+//! scene (every key, with output.file left out), of the bed's fingerprint and of how a run
+//! starts from the bed (kRunStart in study_job.cpp), so that thread
 //! counts and folders do not matter but any physics change does.
 //!
 //! Modes besides the whole study: --settle-only (the bed only), --only NAME (one run from the

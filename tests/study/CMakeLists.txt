@@ -9,6 +9,7 @@ add_executable(granmix_study_tests
   test_study_run.cpp
   test_slurm.cpp
   test_run_claim.cpp
+  test_initial_checkpoint.cpp
   ${PROJECT_SOURCE_DIR}/tests/app/app_test_support.cpp
 )
 target_include_directories(granmix_study_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
