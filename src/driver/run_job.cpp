@@ -478,6 +478,22 @@ void RunJob<ExecSpace>::write_row(const ParticleStore<Kokkos::HostSpace>& host, 
 }
 
 template <class ExecSpace>
+std::optional<AlignedBox> RunJob<ExecSpace>::bar_position() const {
+  if (!sim_->config().has_bar) return std::nullopt;
+  // The schedule: the engine drives the bar along it whatever it costs.
+  const BarState b = sim_->bar_state(sim_->time());
+  return AlignedBox{{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}};
+}
+
+template <class ExecSpace>
+Snapshot RunJob<ExecSpace>::snapshot_of(const ParticleStore<Kokkos::HostSpace>& host) const {
+  Snapshot snap = make_snapshot(sim_->time(), host);
+  snap.box = AlignedBox{scene_.domain.min, scene_.domain.max};
+  snap.bar = bar_position();
+  return snap;
+}
+
+template <class ExecSpace>
 void RunJob<ExecSpace>::write_snapshot(const Snapshot& snap) {
   out_->write_snapshot(snap);
   last_snapshot_step_ = sim_->step_count();
@@ -558,7 +574,7 @@ void RunJob<ExecSpace>::start_restart() {
     a.dt = schedule_.dt;
     out_ = std::make_unique<OutputFile>(OutputFile::create(path, a, timeseries_column_names()));
     const auto host = sim_->host_state();
-    const Snapshot snap = make_snapshot(sim_->time(), host);
+    const Snapshot snap = snapshot_of(host);
     write_row(host, snap);
     write_snapshot(snap);
     if (log_)
@@ -591,7 +607,7 @@ void RunJob<ExecSpace>::start() {
     sim_->reset_clock(0);
     sim_->set_bar_moving(true);
     const auto host = sim_->host_state();
-    const Snapshot snap = make_snapshot(sim_->time(), host);
+    const Snapshot snap = snapshot_of(host);
     write_row(host, snap);
     write_snapshot(snap);
   }
@@ -612,7 +628,7 @@ void RunJob<ExecSpace>::step() {
   advance(n);
   const auto host = sim_->host_state();
   check_energy_jump(host);
-  const Snapshot snap = make_snapshot(sim_->time(), host);
+  const Snapshot snap = snapshot_of(host);
   write_row(host, snap);
   const std::int64_t step = sim_->step_count();
   if (step % schedule_.steps_per_snapshot == 0) write_snapshot(snap);
@@ -672,7 +688,7 @@ RunSummary RunJob<ExecSpace>::summary_so_far() {
 
 template <class ExecSpace>
 RunSummary RunJob<ExecSpace>::finish() {
-  if (sim_->step_count() != last_snapshot_step_) write_snapshot(make_snapshot(sim_->time(), sim_->host_state()));
+  if (sim_->step_count() != last_snapshot_step_) write_snapshot(snapshot_of(sim_->host_state()));
   write_checkpoint();
   if (progress_ && schedule_.total_steps > 0)
     progress_->finish(sim_->time(), sim_->step_count() - (restart_ ? restart_->step : 0));

@@ -216,6 +216,12 @@ class RunJob {
                                   std::int64_t step, bool bar_moving);
   void write_row(const ParticleStore<Kokkos::HostSpace>& host, const Snapshot& snap);
   void write_snapshot(const Snapshot& snap);
+  //! The bar where it stands now, as snapshots record it (none without a bar): the one place
+  //! that says where that number comes from (today the schedule, Simulation::bar_state; the
+  //! bar_x column stays the schedule whatever this returns).
+  std::optional<AlignedBox> bar_position() const;
+  //! The snapshot of a host copy of the current state, with the domain box and bar_position().
+  Snapshot snapshot_of(const ParticleStore<Kokkos::HostSpace>& host) const;
   void start_restart();
   RunSummary summary_so_far();
 

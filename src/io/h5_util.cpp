@@ -229,6 +229,31 @@ double read_double_attribute(hid_t loc, const std::string& name, const std::stri
   return value;
 }
 
+void write_double_array_attribute(hid_t loc, const std::string& name, const double* values, std::size_t count,
+                                  const std::string& path) {
+  const std::string action = "cannot write attribute " + name + " to";
+  if (attribute_exists(loc, name)) check_status(H5Adelete(loc, name.c_str()), path, action);
+  const hsize_t n = count;
+  Handle space(check(H5Screate_simple(1, &n, nullptr), path, action), H5Sclose);
+  Handle attr(check(H5Acreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), path, action),
+              H5Aclose);
+  check_status(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, values), path, action);
+}
+
+std::vector<double> read_double_array_attribute(hid_t loc, const std::string& name, std::size_t count,
+                                                const std::string& path, const std::string& where) {
+  Handle attr = open_attribute(loc, name, path, where);
+  Handle space(check(H5Aget_space(attr.get()), path, "cannot read attribute " + name + " in"), H5Sclose);
+  if (H5Sget_simple_extent_npoints(space.get()) != static_cast<hssize_t>(count))
+    fail_with(path, "wrong shape of attribute " + name + " on " + where + " in",
+              "expected " + std::to_string(count) + " values");
+  Handle type(check(H5Aget_type(attr.get()), path, "cannot read attribute " + name + " in"), H5Tclose);
+  if (H5Tget_class(type.get()) != H5T_FLOAT) fail_with(path, "wrong type of attribute " + name + " in", "not floats");
+  std::vector<double> values(count);
+  check_status(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, values.data()), path, "cannot read attribute " + name + " in");
+  return values;
+}
+
 long long read_int_attribute(hid_t loc, const std::string& name, const std::string& path, const std::string& where) {
   Handle attr = open_attribute(loc, name, path, where);
   require_scalar(attr.get(), name, path);

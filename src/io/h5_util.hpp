@@ -102,6 +102,12 @@ void write_int_attribute(hid_t loc, const std::string& name, long long value, co
 std::string read_string_attribute(hid_t loc, const std::string& name, const std::string& path, const std::string& where);
 double read_double_attribute(hid_t loc, const std::string& name, const std::string& path, const std::string& where);
 long long read_int_attribute(hid_t loc, const std::string& name, const std::string& path, const std::string& where);
+//! A 1-D float64 attribute of `count` values (replacing one of the same name), and its reader,
+//! which checks that it holds exactly `count` numbers.
+void write_double_array_attribute(hid_t loc, const std::string& name, const double* values, std::size_t count,
+                                  const std::string& path);
+std::vector<double> read_double_array_attribute(hid_t loc, const std::string& name, std::size_t count,
+                                                const std::string& path, const std::string& where);
 
 //! Writes a whole contiguous dataset of the given shape (float64 or int64 by mem_type).
 void write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,

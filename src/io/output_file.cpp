@@ -256,7 +256,7 @@ void OutputFile::write_snapshot(const Snapshot& snap) {
   const std::size_t index = self.next_index();
   h5::write_snapshot_group(self.snapshots.get(), index, snap, self.path);
   self.flush();
-  self.snapshot_list.push_back({index, snap.t, n});
+  self.snapshot_list.push_back({index, snap.t, n, snap.box, snap.bar});
   self.write_sidecar();
 }
 

@@ -7,9 +7,12 @@
 //! components) in Snapshot that the writer stores and lists in the XDMF; the reader reads the
 //! required five and ignores datasets it does not know, so old readers keep working.
 #include <granmix/particles.hpp>
+#include <io/aligned_box.hpp>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace granmix {
@@ -19,6 +22,9 @@ struct Snapshot {
   std::vector<double> x, v, w;  //!< 3 per particle, row-major
   std::vector<double> r;
   std::vector<std::int64_t> id;  //!< the store's gid; increasing when produced by make_snapshot
+  //! Where the domain box and the stirrer bar stood at t (optional: stored as the group
+  //! attributes box_lo, box_hi, bar_lo, bar_hi when given; the XDMF sidecar draws them).
+  std::optional<AlignedBox> box, bar;
 
   std::size_t size() const { return id.size(); }
 };

@@ -18,6 +18,12 @@ void write_snapshot_group(hid_t snapshots, std::size_t index, const Snapshot& sn
   write_dataset(group.get(), "r", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, scalar, snap.r.data(), path);
   write_dataset(group.get(), "id", H5T_STD_I64LE, H5T_NATIVE_INT64, scalar, snap.id.data(), path);
   write_double_attribute(group.get(), "t", snap.t, path);
+  const std::pair<const char*, const std::optional<AlignedBox>*> boxes[] = {{"box", &snap.box}, {"bar", &snap.bar}};
+  for (const auto& [prefix, box] : boxes) {
+    if (!*box) continue;
+    write_double_array_attribute(group.get(), std::string(prefix) + "_lo", (*box)->lo.data(), 3, path);
+    write_double_array_attribute(group.get(), std::string(prefix) + "_hi", (*box)->hi.data(), 3, path);
+  }
   check_status(H5Olink(group.get(), snapshots, name.c_str(), H5P_DEFAULT, H5P_DEFAULT), path, action);
 }
 
@@ -41,6 +47,18 @@ std::vector<double> read_field(hid_t group, const char* field, std::size_t n, bo
                  "cannot read " + what + " in");
   }
   return values;
+}
+
+//! The optional box PREFIX_lo, PREFIX_hi of a snapshot group (nothing when absent).
+std::optional<AlignedBox> read_box(hid_t group, const std::string& prefix, const std::string& where,
+                                   const std::string& path) {
+  if (!attribute_exists(group, prefix + "_lo") && !attribute_exists(group, prefix + "_hi")) return std::nullopt;
+  AlignedBox b;
+  const std::vector<double> lo = read_double_array_attribute(group, prefix + "_lo", 3, path, where);
+  const std::vector<double> hi = read_double_array_attribute(group, prefix + "_hi", 3, path, where);
+  std::copy(lo.begin(), lo.end(), b.lo.begin());
+  std::copy(hi.begin(), hi.end(), b.hi.begin());
+  return b;
 }
 
 }  // namespace
@@ -71,6 +89,8 @@ Snapshot read_snapshot_group(hid_t snapshots, std::size_t index, const std::stri
   snap.v = read_field(group.get(), "v", n, true, where, path);
   snap.w = read_field(group.get(), "w", n, true, where, path);
   snap.r = read_field(group.get(), "r", n, false, where, path);
+  snap.box = read_box(group.get(), "box", where, path);
+  snap.bar = read_box(group.get(), "bar", where, path);
   return snap;
 }
 
@@ -92,7 +112,8 @@ std::vector<XdmfSnapshot> list_snapshots(hid_t snapshots, const std::string& pat
     Handle id = open_dataset(group.get(), "id", path);
     const std::vector<hsize_t> dims = dataset_dims(id.get(), path, where + "/id");
     if (dims.size() != 1) fail_with(path, "wrong shape of " + where + "/id in", "expected one dimension");
-    list.push_back({index, read_double_attribute(group.get(), "t", path, where), static_cast<std::size_t>(dims[0])});
+    list.push_back({index, read_double_attribute(group.get(), "t", path, where), static_cast<std::size_t>(dims[0]),
+                    read_box(group.get(), "box", where, path), read_box(group.get(), "bar", where, path)});
   }
   return list;
 }

@@ -3,6 +3,7 @@
 #include <io/io_error.hpp>
 #include <io/layout.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -39,6 +40,47 @@ void attribute(std::ostream& out, const char* name, const char* kind, const std:
   out << "        </Attribute>\n";
 }
 
+//! The 8 corners of a box in VTK hexahedron order: the lower z face counter-clockwise seen
+//! from +z, then the upper one.
+std::string corners(const AlignedBox& b) {
+  std::ostringstream out;
+  out.precision(17);
+  const double xs[4] = {b.lo[0], b.hi[0], b.hi[0], b.lo[0]};
+  const double ys[4] = {b.lo[1], b.lo[1], b.hi[1], b.hi[1]};
+  for (int face = 0; face < 2; ++face)
+    for (int k = 0; k < 4; ++k) out << (face || k ? " " : "") << xs[k] << " " << ys[k] << " " << (face ? b.hi[2] : b.lo[2]);
+  return out.str();
+}
+
+//! One grid per snapshot that records the box `which` selects; nothing when none does.
+void box_collection(std::ostream& out, const char* name, const std::vector<XdmfSnapshot>& snapshots,
+                    const std::optional<AlignedBox> XdmfSnapshot::*which, bool edges) {
+  if (std::none_of(snapshots.begin(), snapshots.end(), [which](const XdmfSnapshot& s) { return (s.*which).has_value(); }))
+    return;
+  // The box's 12 edges: the lower face, the upper face, the 4 uprights.
+  const char* edge_list = "0 1 1 2 2 3 3 0 4 5 5 6 6 7 7 4 0 4 1 5 2 6 3 7";
+  out << "    <Grid Name=\"" << name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const XdmfSnapshot& s : snapshots) {
+    if (!(s.*which)) continue;
+    out << "      <Grid Name=\"" << name << "_" << layout::snapshot_name(s.index) << "\" GridType=\"Uniform\">\n"
+        << "        <Time Value=\"" << s.t << "\"/>\n";
+    if (edges)
+      out << "        <Topology TopologyType=\"Polyline\" NumberOfElements=\"12\" NodesPerElement=\"2\">\n"
+          << "          <DataItem Dimensions=\"12 2\" NumberType=\"Int\" Format=\"XML\">" << edge_list
+          << "</DataItem>\n";
+    else
+      out << "        <Topology TopologyType=\"Hexahedron\" NumberOfElements=\"1\">\n"
+          << "          <DataItem Dimensions=\"1 8\" NumberType=\"Int\" Format=\"XML\">0 1 2 3 4 5 6 7</DataItem>\n";
+    out << "        </Topology>\n"
+        << "        <Geometry GeometryType=\"XYZ\">\n"
+        << "          <DataItem Dimensions=\"8 3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
+        << corners(*(s.*which)) << "</DataItem>\n"
+        << "        </Geometry>\n"
+        << "      </Grid>\n";
+  }
+  out << "    </Grid>\n";
+}
+
 }  // namespace
 
 std::string xdmf_path_for(const std::string& h5_path) {
@@ -70,8 +112,10 @@ std::string xdmf_document(const std::string& h5_file_name, const std::vector<Xdm
     attribute(out, "id", "Scalar", n, "Int", ref + "id");
     out << "      </Grid>\n";
   }
-  out << "    </Grid>\n"
-      << "  </Domain>\n"
+  out << "    </Grid>\n";
+  box_collection(out, "box", snapshots, &XdmfSnapshot::box, true);
+  box_collection(out, "bar", snapshots, &XdmfSnapshot::bar, false);
+  out << "  </Domain>\n"
       << "</Xdmf>\n";
   return out.str();
 }

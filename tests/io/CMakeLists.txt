@@ -9,6 +9,7 @@ add_executable(granmix_io_tests
   test_independent_reader.cpp
   test_output_file.cpp
   test_snapshot.cpp
+  test_xdmf_frames.cpp
 )
 target_link_libraries(granmix_io_tests PRIVATE granmix_io GTest::gtest granmix_warnings)
 

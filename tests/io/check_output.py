@@ -112,6 +112,43 @@ def check_xdmf(h5_path, f, names):
             check(item.get("NumberType") == kind and item.get("Precision") == "8", f"XDMF {dataset} number type")
 
 
+def check_frames(h5_path, f):
+    """The box and bar collections of the sidecar: one grid per snapshot recording the box, at its
+    time, whose 8 corners are the box [PREFIX_lo, PREFIX_hi] the snapshot group records."""
+    root = ET.parse(os.path.splitext(h5_path)[0] + ".xdmf").getroot()
+    collections = {g.get("Name"): g for g in root.findall("Domain/Grid")}
+    for prefix, topology, elements in (("box", "Polyline", 12), ("bar", "Hexahedron", 1)):
+        recording = sorted(name for name, g in f["snapshots"].items() if prefix + "_lo" in g.attrs)
+        collection = collections.get(prefix)
+        if not recording:
+            check(collection is None, f"XDMF has a {prefix} collection but no snapshot records {prefix}_lo")
+            continue
+        if not check(collection is not None and collection.get("CollectionType") == "Temporal",
+                     f"XDMF has no temporal {prefix} collection"):
+            continue
+        grids = collection.findall("Grid")
+        check([g.get("Name") for g in grids] == [f"{prefix}_{n}" for n in recording],
+              f"XDMF {prefix} grids {[g.get('Name') for g in grids]}, snapshots {recording}")
+        for grid in grids:
+            group = f["snapshots"].get(grid.get("Name").partition("_")[2])
+            if not check(group is not None, f"XDMF grid {grid.get('Name')} has no snapshot"):
+                continue
+            check(float(grid.find("Time").get("Value")) == group.attrs["t"], f"XDMF {grid.get('Name')} time")
+            topo = grid.find("Topology")
+            check(topo.get("TopologyType") == topology and int(topo.get("NumberOfElements")) == elements,
+                  f"XDMF {grid.get('Name')} topology {topo.get('TopologyType')} x {topo.get('NumberOfElements')}")
+            nodes = np.array(topo.find("DataItem").text.split(), dtype=int)
+            check(nodes.size == elements * (2 if topology == "Polyline" else 8) and nodes.min() == 0 and nodes.max() == 7,
+                  f"XDMF {grid.get('Name')} connectivity {nodes}")
+            corners = np.array(grid.find("Geometry/DataItem").text.split(), dtype=float).reshape(8, 3)
+            lo, hi = group.attrs[prefix + "_lo"], group.attrs[prefix + "_hi"]
+            expected = {(x, y, z) for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])}
+            check({tuple(c) for c in corners} == expected, f"XDMF {grid.get('Name')} corners {corners} for {lo}, {hi}")
+            if topology == "Polyline":  # every edge joins two corners that differ along one axis
+                for a, b in nodes.reshape(12, 2):
+                    check(np.count_nonzero(corners[a] != corners[b]) == 1, f"XDMF {grid.get('Name')} edge {a}-{b}")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("h5")
@@ -129,6 +166,7 @@ def main():
             if name in f["snapshots"]:
                 check_snapshot(f["snapshots"][name], name, args.particles, i, args.synthetic)
         check_xdmf(args.h5, f, names)
+        check_frames(args.h5, f)
     for p in problems:
         print("check_output.py:", p, file=sys.stderr)
     return 1 if problems else 0

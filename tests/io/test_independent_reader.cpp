@@ -53,7 +53,7 @@ TEST(IndependentReader, H5pyReadsWhileWriterIsOpen) {
 }
 
 TEST(Xdmf, ReferencesTheH5ByBareName) {
-  const std::string text = xdmf_document("run.h5", {{0, 0.0, 5}, {1, 0.25, 5}});
+  const std::string text = xdmf_document("run.h5", {{0, 0.0, 5, {}, {}}, {1, 0.25, 5, {}, {}}});
   EXPECT_NE(text.find(">run.h5:/snapshots/000001/x<"), std::string::npos) << text;
   EXPECT_NE(text.find("<Time Value=\"0.25\"/>"), std::string::npos) << text;
   EXPECT_EQ(xdmf_path_for("/some/dir/run.h5"), "/some/dir/run.xdmf");
