@@ -6,6 +6,7 @@
 #include "app_test_support.hpp"
 
 #include <driver/initial_state.hpp>
+#include <io/h5_util.hpp>
 #include <io/reader.hpp>
 #include <scene/scene.hpp>
 
@@ -36,11 +37,22 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
-//! A settled 200-particle bed: dir/bed.h5 and dir/bed.checkpoint.h5.
+//! Rows of the checkpoint's particle-particle history.
+hsize_t pair_history_rows(const std::string& checkpoint) {
+  h5::QuietErrors quiet;
+  const h5::Handle file = h5::open_file(checkpoint, H5F_ACC_RDONLY);
+  const h5::Handle group = h5::open_group(file.get(), "pair_history", checkpoint);
+  const h5::Handle owner = h5::open_dataset(group.get(), "owner", checkpoint);
+  return h5::dataset_dims(owner.get(), checkpoint, "/pair_history/owner").at(0);
+}
+
+//! A 200-particle bed settled for 0.1 s (long enough for particles to touch and their
+//! tangential springs to load): dir/bed.h5 and dir/bed.checkpoint.h5.
 void settle_bed(const std::string& dir) {
-  const auto r = run_granmix(small({"run"}, {"--settle-only", "-q", "-o", "bed.h5"}), dir);
+  const auto r = run_granmix(small({"run"}, {"--set", "time.settle=0.1", "--settle-only", "-q", "-o", "bed.h5"}), dir);
   ASSERT_EQ(r.rc, 0) << r.err;
   ASSERT_TRUE(fs::exists(dir + "/bed.checkpoint.h5"));
+  ASSERT_GT(pair_history_rows(dir + "/bed.checkpoint.h5"), 0u);  // there is a history to keep or lose
 }
 
 TEST(InitialCheckpoint, ContinuesTheSettledBedBitForBitWithItsHistory) {
