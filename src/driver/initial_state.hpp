@@ -22,6 +22,12 @@
 //! rest rule as the first settling (RunJob, SettleRule: kinetic energy below 1e-6 M |g| r_max
 //! at two checks 0.01 s apart), for at most time.resettle seconds, before its t = 0. The
 //! damping keys are not among them: they act only on moving contacts.
+//!
+//! Why 0.5 s by default: the paper study's bed (paper.toml, 2 s of settling) itself ends its
+//! settling by the time limit, at 3.74e-6 J (its rest threshold is 8.98e-7 J). Re-settled from
+//! its checkpoint for 0.5 s, the study's largest changes end at 1.75e-6 J (E = 0.6e7 Pa) and
+//! 1.31e-6 J (density 500 kg/m^3; threshold 6.42e-7 J): quieter than the bed they start from,
+//! though not at rest by the rule either, which 0.5 s of the study's 100 s runs cannot buy.
 #include <granmix/simulation.hpp>
 
 #include <scene/bed.hpp>
