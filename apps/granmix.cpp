@@ -44,6 +44,12 @@ int main_or_throw(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run->add_option("--initial", run_options.initial_file,
                   "Start from the last snapshot of this granmix .h5 file (no settling)");
+  run->add_option("--initial-checkpoint", run_options.initial_checkpoint,
+                  "Start a new run at t = 0 from this checkpoint's state with its contact history (the bed a "
+                  "--settle-only run leaves in <stem>.checkpoint.h5); re-settles first, for at most time.resettle, when "
+                  "the scene changes the forces on the bed at rest")
+      ->type_name("CKPT")
+      ->excludes(run->get_option("--initial"));
   run->add_option("-o,--output", run_options.output_file, "Output file (replaces output.file)")
       ->check([](const std::string& path) { return path.empty() ? std::string("must not be empty") : std::string(); });
   run->add_option("--threads", run_options.threads, "OpenMP threads (default: Kokkos's, i.e. OMP_NUM_THREADS or all cores)")
@@ -60,7 +66,10 @@ int main_or_throw(int argc, char** argv) {
                       "Continue the run of this checkpoint (<output stem>.checkpoint.h5) up to time.duration "
                       "(--set time.duration=T to go further); without -o it continues the output beside it")
           ->type_name("CKPT");
-  restart_opt->excludes(run->get_option("scene"))->excludes(run->get_option("--initial"))->excludes(run->get_option("--settle-only"));
+  restart_opt->excludes(run->get_option("scene"))
+      ->excludes(run->get_option("--initial"))
+      ->excludes(run->get_option("--initial-checkpoint"))
+      ->excludes(run->get_option("--settle-only"));
   run->footer(
       "Settling (time.settle > 0, not with --initial): bar at rest until the kinetic energy stays below\n"
       "1e-6 * total mass * |g| * largest radius at two checks 0.01 s apart, or time.settle is over; then\n"
@@ -86,7 +95,18 @@ int main_or_throw(int argc, char** argv) {
           ->expected(2);
   CLI::Option* rv_opt =
       analyze->add_option("--rv", rv, "Averaging radius R_V [m] (default: the scene's analysis.rv)")->type_name("R");
-  analyze->footer("Exit codes: 0 success, 2 unreadable file or bad option, 1 the results cannot be written.");
+  double exclude_stroke_ends = 0;
+  CLI::Option* exclude_opt =
+      analyze->add_option("--exclude-stroke-ends", exclude_stroke_ends,
+                          "Also P_B from the /timeseries rows with [t_k - H, t_k + H] left out around each stroke end "
+                          "t_k = k period / 2 of the bar's schedule, beside the full P_B; H in [0, period / 4) "
+                          "(default: the scene's analysis.exclude_stroke_ends; 0 there: not computed)")
+          ->type_name("H");
+  analyze->footer(
+      "The run's own P_B (from its /timeseries rows, written at the end of the run) stays in /summary; the P_B\n"
+      "recomputed from the snapshots goes beside it as P_B_snapshots, ..., and P_B without the stroke ends as\n"
+      "P_B_without_stroke_ends, ... (README.md, \"Layout of the output file\").\n"
+      "Exit codes: 0 success, 2 unreadable file or bad option, 1 the results cannot be written.");
 
   int info_threads = 0;
   CLI::App* info_cmd = app.add_subcommand("info", "Versions, Kokkos backends and thread count");
@@ -150,6 +170,7 @@ int main_or_throw(int argc, char** argv) {
   if (*analyze) {
     if (*window_opt) analyze_options.window = std::array<double, 2>{window[0], window[1]};
     if (*rv_opt) analyze_options.rv = rv;
+    if (*exclude_opt) analyze_options.exclude_stroke_ends = exclude_stroke_ends;
     return granmix::analyze_job(analyze_options, std::cout);
   }
   return granmix::run_job(run_options);

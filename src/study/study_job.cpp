@@ -6,6 +6,7 @@
 #include "study/run_claim.hpp"
 #include "study/slurm_script.hpp"
 
+#include <driver/checkpoint.hpp>
 #include <driver/run_job.hpp>
 #include <driver/stop_signal.hpp>
 #include <io/h5_util.hpp>
@@ -39,6 +40,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 //! The bed's name among the claims and attempt folders: a run name cannot start with '.'.
 constexpr const char* kBedClaim = ".bed";
+
+//! How a run starts from the bed, part of its fingerprint: a run finished by a granmix that
+//! started from the bed's last snapshot without contact history is redone.
+constexpr const char* kRunStart = "--initial-checkpoint bed.checkpoint.h5 (with contact history; re-settled when the forces at rest differ)";
 
 //! FNV-1a, 64 bit: a stable fingerprint of a text (not for security, only to notice change).
 std::string fingerprint_of(const std::string& text) {
@@ -138,6 +143,7 @@ void write_marker(const std::string& path, const Marker& m) {
 
 struct RunResult {
   double p_b = kNaN, p_b_x = kNaN, p_b_y = kNaN, p_b_z = kNaN, t1 = kNaN, t2 = kNaN;
+  double p_b_without_stroke_ends = kNaN;  //!< with analysis.exclude_stroke_ends > 0 (NaN otherwise)
   std::array<double, 3> y_final{kNaN, kNaN, kNaN}, y_mean{kNaN, kNaN, kNaN};  // small, large, all
 };
 
@@ -158,6 +164,8 @@ std::optional<RunResult> read_summary(const std::string& path) {
     r.p_b_z = h5::read_double_attribute(g.get(), "P_B_z", path, "/summary");
     r.t1 = h5::read_double_attribute(g.get(), "t1", path, "/summary");
     r.t2 = h5::read_double_attribute(g.get(), "t2", path, "/summary");
+    if (h5::attribute_exists(g.get(), "P_B_without_stroke_ends"))
+      r.p_b_without_stroke_ends = h5::read_double_attribute(g.get(), "P_B_without_stroke_ends", path, "/summary");
     return r;
   } catch (const IoError&) {
     return std::nullopt;
@@ -208,9 +216,11 @@ std::string csv_cell(const std::string& s) {
 
 //! Moves a finished child's files from its attempt folder into place (by rename: each file
 //! is there whole or not at all).
-void move_into_place(const std::string& attempt_dir, const std::string& stem, const std::string& dest_dir) {
+void move_into_place(const std::string& attempt_dir, const std::string& stem, const std::string& dest_dir,
+                     bool with_checkpoint = false) {
   fs::create_directories(dest_dir);
-  for (const char* ext : {".h5", ".xdmf"}) {
+  for (const char* ext : {".h5", ".xdmf", ".checkpoint.h5"}) {
+    if (!with_checkpoint && std::string(ext) == ".checkpoint.h5") continue;
     const fs::path from = fs::path(attempt_dir) / (stem + ext);
     if (fs::exists(from)) fs::rename(from, fs::path(dest_dir) / (stem + ext));
   }
@@ -274,7 +284,7 @@ StudyPlan plan_study(const StudyOptions& options) {
     p.name = run.name;
     p.run_args = run_arguments(spec, overrides);
     p.scene_toml = scene;
-    p.fingerprint = fingerprint_of(scene + "\nbed " + plan.bed_fingerprint);
+    p.fingerprint = fingerprint_of(scene + "\nbed " + plan.bed_fingerprint + "\n" + kRunStart);
     plan.runs.push_back(std::move(p));
   }
   plan.parameter_keys.assign(keys.begin(), keys.end());
@@ -289,6 +299,8 @@ class StudyFolder {
   explicit StudyFolder(const StudyPlan& plan) : plan_(plan), dir_(plan.out_dir) {}
 
   std::string bed() const { return dir_ + "/bed.h5"; }
+  //! The settled bed's full state with its contact history: what every run starts from.
+  std::string bed_checkpoint() const { return dir_ + "/bed.checkpoint.h5"; }
   std::string output(const PlannedRun& r) const { return dir_ + "/runs/" + r.name + ".h5"; }
   std::string done_marker(const PlannedRun& r) const { return dir_ + "/runs/" + r.name + ".done"; }
   std::string failed_marker(const PlannedRun& r) const { return dir_ + "/runs/" + r.name + ".failed"; }
@@ -300,7 +312,7 @@ class StudyFolder {
     const auto m = read_marker(dir_ + "/bed.done");
     if (!m || m->fingerprint != plan_.bed_fingerprint) return false;
     try {
-      return count_snapshots(bed()) >= 1;
+      return count_snapshots(bed()) >= 1 && read_checkpoint_header(bed_checkpoint()).step == 0;
     } catch (const IoError&) {
       return false;
     }
@@ -385,7 +397,7 @@ int ensure_bed(const StudyPlan& plan, const StudyOptions& options, const StudyFo
     if (const int sig = stop_signal()) return 128 + sig;
     return o.exit_status == 2 ? 2 : 1;
   }
-  move_into_place(attempt, "bed", plan.out_dir);
+  move_into_place(attempt, "bed", plan.out_dir, true);
   folder.finish_attempt(kBedClaim, claim);
   write_marker(plan.out_dir + "/bed.done", {plan.bed_fingerprint, o.wall_seconds, 0});
   out << "bed: settled in " << std::fixed << std::setprecision(1) << o.wall_seconds << " s" << std::defaultfloat << std::endl;
@@ -454,7 +466,7 @@ void run_runs(const StudyPlan& plan, const StudyOptions& options, const StudyFol
     const std::string attempt = folder.attempt_dir(r.name);
     Command c{r.name, {plan.granmix, "run"}, folder.log(r.name)};
     c.argv.insert(c.argv.end(), r.run_args.begin(), r.run_args.end());
-    c.argv.insert(c.argv.end(), {"--initial", folder.bed(), "-o", attempt + "/" + r.name + ".h5", "--threads",
+    c.argv.insert(c.argv.end(), {"--initial-checkpoint", folder.bed_checkpoint(), "-o", attempt + "/" + r.name + ".h5", "--threads",
                                  std::to_string(options.threads_per_job)});
     commands.push_back(std::move(c));
     command_run.push_back(i);
@@ -502,7 +514,7 @@ void write_summary_csv(const StudyPlan& plan, const RunStates& states, const std
   csv << "run,aliases";
   for (const auto& k : plan.parameter_keys) csv << "," << k;
   csv << ",P_B_cm_s,P_B_x_cm_s,P_B_y_cm_s,P_B_z_cm_s,t1,t2,Y_small_final,Y_large_final,Y_all_final,"
-         "Y_small_mean,Y_large_mean,Y_all_mean,wall_seconds,exit_status,state\n";
+         "Y_small_mean,Y_large_mean,Y_all_mean,P_B_without_stroke_ends_cm_s,wall_seconds,exit_status,state\n";
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     const PlannedRun& r = plan.runs[i];
     const toml::table scene = toml::parse(r.scene_toml);
@@ -517,6 +529,7 @@ void write_summary_csv(const StudyPlan& plan, const RunStates& states, const std
         << csv_number(v.p_b_z, 100) << "," << csv_number(v.t1) << "," << csv_number(v.t2);
     for (double y : v.y_final) csv << "," << csv_number(y);
     for (double y : v.y_mean) csv << "," << csv_number(y);
+    csv << "," << csv_number(v.p_b_without_stroke_ends, 100);
     csv << "," << csv_number(states.marker[i].wall_seconds) << "," << states.marker[i].exit_status << "," << states.state[i]
         << "\n";
   }
