@@ -101,18 +101,18 @@ TEST(AnalysisRun, AnalyzePrintsPBOfAFinishedRun) {
   const double printed = std::stod(r.out.substr(at + 6), &used);
   EXPECT_EQ(r.out.substr(at + 6 + used, 5), " cm/s") << r.out;
   const std::string file = dir + "/run.h5";
-  const double p_b = summary_attribute(file, "P_B");  // m/s, snapshot-based now
-  EXPECT_EQ(summary_string(file, "source"), "snapshots");
+  const double p_b = summary_attribute(file, "P_B");  // m/s: the run's own, from its rows
+  EXPECT_EQ(summary_string(file, "source"), "timeseries") << "analyze keeps the run's P_B";
   EXPECT_NEAR(printed, 100 * p_b, 1e-4) << r.out;
   EXPECT_GT(p_b, 0.0);
-  EXPECT_EQ(summary_attribute(file, "samples"), 4.0);  // snapshots at 0, 0.02, 0.04, 0.05
+  EXPECT_EQ(summary_attribute(file, "samples_snapshots"), 4.0);  // snapshots at 0, 0.02, 0.04, 0.05
   EXPECT_NE(r.out.find("4 snapshots"), std::string::npos) << r.out;
 
   const Result w = run_granmix({"analyze", "run.h5", "--window", "0", "0.04", "--rv", "0.02"}, dir);
   ASSERT_EQ(w.rc, 0) << w.err;
   EXPECT_NE(w.out.find("[0, 0.04] s used (3 snapshots)"), std::string::npos) << w.out;
   EXPECT_NE(w.out.find("R_V = 0.02 m"), std::string::npos) << w.out;
-  EXPECT_EQ(summary_attribute(file, "rv"), 0.02);
+  EXPECT_EQ(summary_attribute(file, "rv_snapshots"), 0.02);
 }
 
 TEST(AnalysisRun, AnalyzeOfBadInputIsExit2) {
