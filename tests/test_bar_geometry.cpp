@@ -79,3 +79,42 @@ TEST(BarGeometry, TriangleWaveMotion) {
   EXPECT_EQ(m.at(5, false).lo.x, 0.03);
   EXPECT_EQ(m.at(5, false).velocity.x, 0.0);
 }
+
+TEST(BarGeometry, ACentreInsideNeverLeavesThroughAFaceOnAWall) {
+  // The paper's bar: on the floor, spanning the box across z.
+  PlaneWalls planes;
+  const real pos[6] = {0.0, 0.2, 0.0, 0.4, 0.0, 0.2};
+  for (int k = 0; k < 6; ++k) {
+    planes.position[k] = pos[k];
+    planes.active[k] = k != 3;  // open top
+  }
+  BarState bar;
+  bar.lo = {0.03, 0.0, 0.0};
+  bar.hi = {0.07, 0.05, 0.2};
+  const BarState unmarked = bar;
+  bar.mark_faces_on(planes);
+  EXPECT_FALSE(bar.face_on_wall[0] || bar.face_on_wall[1] || bar.face_on_wall[3]);
+  EXPECT_TRUE(bar.face_on_wall[2] && bar.face_on_wall[4] && bar.face_on_wall[5]);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<real> ux(0.031, 0.069), uy(0.001, 0.049), uz(0.0001, 0.2 - 0.0001);
+  int near_z_wall = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    const Vec3 p{ux(rng), uy(rng), trial % 2 == 0 ? 0.0001 + 0.004 * uz(rng) : uz(rng)};
+    // The way out: the nearest of the -x, +x and +y faces (the others lie on the floor and the z walls).
+    const real gaps[3] = {p.x - bar.lo.x, bar.hi.x - p.x, bar.hi.y - p.y};
+    const Vec3 normals[3] = {{-1, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    int best = 0;
+    for (int k = 1; k < 3; ++k)
+      if (gaps[k] < gaps[best]) best = k;
+    const BodyContact c = bar.closest(p);
+    ASSERT_EQ(c.distance, -gaps[best]) << p.x << " " << p.y << " " << p.z;
+    ASSERT_EQ(c.normal.x, normals[best].x);
+    ASSERT_EQ(c.normal.y, normals[best].y);
+    ASSERT_EQ(c.normal.z, 0.0);
+    if (p.z < gaps[best] && p.z < p.y - bar.lo.y) {
+      ++near_z_wall;
+      EXPECT_EQ(unmarked.closest(p).normal.z, -1.0) << "without the marks the -z face, on the wall, was the way out";
+    }
+  }
+  EXPECT_GT(near_z_wall, 1000);
+}

@@ -96,7 +96,11 @@ class Simulation {
   void reset_clock(std::int64_t step = 0) { step_ = step; }
   void set_bar_moving(bool moving) { bar_moving_ = moving; }
   bool bar_moving() const { return bar_moving_; }
-  BarState bar_state(real t) const { return config_.bar.at(t, bar_moving_); }
+  BarState bar_state(real t) const {
+    BarState b = config_.bar.at(t, bar_moving_);
+    b.mark_faces_on(config_.planes);
+    return b;
+  }
 
   const EngineConfig& config() const { return config_; }
   //! Changes dt (the derivatives are unscaled, so the state stays valid).

@@ -35,6 +35,19 @@ struct BodyContact {
 struct BarState {
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
   Vec3 velocity{0, 0, 0};
+  //! Faces (in PlaneWalls order: -x, +x, -y, +y, -z, +z) that lie on an active box wall (the
+  //! paper's bar spans the box across z and stands on the floor): a centre inside the bar
+  //! never leaves through them, since that way is the wall.
+  bool face_on_wall[6] = {false, false, false, false, false, false};
+
+  //! Marks the faces lying on (or beyond) an active plane of `planes`.
+  void mark_faces_on(const PlaneWalls& planes) {
+    const real lo_[3] = {lo.x, lo.y, lo.z}, hi_[3] = {hi.x, hi.y, hi.z};
+    for (int a = 0; a < 3; ++a) {
+      face_on_wall[2 * a] = planes.active[2 * a] && lo_[a] <= planes.position[2 * a];
+      face_on_wall[2 * a + 1] = planes.active[2 * a + 1] && hi_[a] >= planes.position[2 * a + 1];
+    }
+  }
 
   // Plain comparisons: fmin/fmax are out-of-line library calls on the host.
   KOKKOS_INLINE_FUNCTION static real clamp(real v, real a, real b) { return v < a ? a : (v > b ? b : v); }
@@ -45,7 +58,7 @@ struct BarState {
   }
 
   //! Closest point on the box to p: faces, edges and corners alike (clamping), or, for p
-  //! inside, the face of least penetration.
+  //! inside, the face of least penetration among those not lying on a wall.
   KOKKOS_FORCEINLINE_FUNCTION BodyContact closest(const Vec3& p) const {
     const Vec3 q{clamp(p.x, lo.x, hi.x), clamp(p.y, lo.y, hi.y), clamp(p.z, lo.z, hi.z)};
     const Vec3 d = p - q;
@@ -56,9 +69,10 @@ struct BarState {
     }
     // Inside: the nearest face gives the way out.
     const real gaps[6] = {p.x - lo.x, hi.x - p.x, p.y - lo.y, hi.y - p.y, p.z - lo.z, hi.z - p.z};
-    int best = 0;
-    for (int k = 1; k < 6; ++k)
-      if (gaps[k] < gaps[best]) best = k;
+    int best = -1;
+    for (int k = 0; k < 6; ++k)
+      if (!face_on_wall[k] && (best < 0 || gaps[k] < gaps[best])) best = k;
+    if (best < 0) best = 0;  // every face on a wall: a bar filling the box, no way out
     const real s = (best % 2 == 0) ? -1.0 : 1.0;
     const int a = best / 2;
     const Vec3 n = a == 0 ? Vec3{s, 0, 0} : (a == 1 ? Vec3{0, s, 0} : Vec3{0, 0, s});

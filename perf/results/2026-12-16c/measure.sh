@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Speed step 2, second part: the measurements of perf/RESULTS.md ("Speed, step 2, second
-# part"), on a quiet machine, in one go. OLD: binaries of the commit before (9673de0) in
-# $OLD; STATIC: this step's kernels with the static schedule (c3dd35c) in $STATIC; NEW: build/.
-#   OLD=/tmp/main0 STATIC=/tmp/static bash perf/results/2026-12-16c/measure.sh
+# part"), on a quiet machine, in one go. OLD: benchmark binaries of the commit before
+# (9673de0) in $OLD; OLDRUN: the granmix binary of the analysis branch (17e8d77: the kernels
+# of 9673de0, the analysis columns of this tree, so whole output files compare); STATIC:
+# this step's kernels with the static schedule (c3dd35c) in $STATIC; NEW: build/.
+#   OLD=/tmp/main0 OLDRUN=/tmp/oldrun STATIC=/tmp/static bash perf/results/2026-12-16c/measure.sh
 set -u
 cd "$(dirname "$0")/../../.."
 out=perf/results/2026-12-16c
@@ -41,7 +43,7 @@ build/perf/granmix_bench_kernels --benchmark_filter='(ContactBatches_(hooke|hert
 echo "== the main job, shortened (settle 2 s + 4 s stirring, 2 threads): old / new interleaved, twice"
 for round in 1 2; do
   for b in old new; do
-    exe=build/apps/granmix; [ $b = old ] && exe=$OLD/granmix
+    exe=build/apps/granmix; [ $b = old ] && exe=$OLDRUN/granmix
     rm -f /tmp/mj_$b.h5 /tmp/mj_$b.checkpoint.h5
     /usr/bin/time -f "$b round $round: %e s wall, %U s user" $exe run -q --threads 2 --set time.duration=4 -o /tmp/mj_$b.h5 >/dev/null
   done
