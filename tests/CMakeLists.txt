@@ -31,8 +31,20 @@ function(granmix_add_backend_tests exe)
 endfunction()
 granmix_add_backend_tests(granmix_kernel_tests)
 
-foreach(part scene io app analysis fuzz hard study)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
+# Every suite folder must have its CMakeLists.txt: a missing one is a configure error, not a
+# suite dropped silently.
+set(granmix_test_suites scene io app analysis fuzz hard study)
+foreach(part ${granmix_test_suites})
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    message(FATAL_ERROR "granmix tests: tests/${part}/CMakeLists.txt is missing (the ${part} suite would not be built)")
+  endif()
+  add_subdirectory(${part})
+endforeach()
+# A suite folder not in the list above is an error too.
+file(GLOB granmix_test_entries LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(entry ${granmix_test_entries})
+  list(FIND granmix_test_suites "${entry}" listed)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${entry} AND listed EQUAL -1)
+    message(FATAL_ERROR "granmix tests: tests/${entry}/ is not a listed suite (add it to tests/CMakeLists.txt)")
   endif()
 endforeach()

@@ -254,13 +254,15 @@ TEST(Restart, SignalsWriteACheckpointAndExit128PlusSignal) {
 
 TEST(Restart, KillNineLeavesAReadableOutputAndARestartableCheckpoint) {
   const std::string dir = scratch_dir();
-  // Snapshots every 3 rows, a checkpoint every 5 rows, 0.6 s (60 rows).
+  // Snapshots every 3 rows, a checkpoint every 5 rows. The killed run is set to 60 s (6000
+  // rows, minutes of wall time even in the Release build), so it is always still running when
+  // the kill comes (0.15 s after its first checkpoint): the test never has to skip. The
+  // restart then ends 0.05-0.2 s after the checkpoint, and so does the uninterrupted reference.
   const std::vector<std::string> args{"run",  "--set", "particles.count=200", "--set", "time.settle=0", "--set",
-                                      "time.duration=0.6", "--set", "output.snapshot_interval=0.03", "--set",
-                                      "output.checkpoint_interval=0.05", "--threads", "1", "-q"};
-  std::vector<std::string> ref_args = args, run_args = args;
-  ref_args.insert(ref_args.end(), {"-o", "ref.h5"});
-  run_args.insert(run_args.end(), {"-o", "run.h5"});
+                                      "output.snapshot_interval=0.03", "--set", "output.checkpoint_interval=0.05",
+                                      "--threads", "1", "-q"};
+  std::vector<std::string> run_args = args;
+  run_args.insert(run_args.end(), {"--set", "time.duration=60", "-o", "run.h5"});
   const int pid = spawn_granmix(run_args, dir, dir + "/out.txt", dir + "/err.txt");
   const std::string ckpt = dir + "/run.checkpoint.h5";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -270,7 +272,7 @@ TEST(Restart, KillNineLeavesAReadableOutputAndARestartableCheckpoint) {
   ::kill(pid, SIGKILL);
   const int rc = wait_child(pid, 60);
   ASSERT_TRUE(fs::exists(ckpt)) << read_text(dir + "/err.txt");
-  if (rc != -SIGKILL) GTEST_SKIP() << "the run ended (rc " << rc << ") before the kill; the machine is too fast";
+  ASSERT_EQ(rc, -SIGKILL) << "the 60 s run ended before the kill: " << read_text(dir + "/err.txt");
 
   // The output opens and reads up to its last flush: equal column lengths, whole snapshots.
   const std::string run = dir + "/run.h5";
@@ -284,12 +286,21 @@ TEST(Restart, KillNineLeavesAReadableOutputAndARestartableCheckpoint) {
   const CheckpointHeader h = read_checkpoint_header(ckpt);
   EXPECT_EQ(h.step % 5000, 0);
   EXPECT_LE(static_cast<std::size_t>(h.step / 1000 + 1), t.size());
-  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--threads", "1", "-q"}, dir);
+  // At least 0.05 s after the checkpoint, on a whole number of snapshot and checkpoint periods.
+  const std::int64_t end_step = (h.step / 15000 + 1) * 15000 + (h.step % 15000 >= 10000 ? 15000 : 0);
+  const std::string duration = "time.duration=" + std::to_string(static_cast<double>(end_step) * 1e-5);
+  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", duration, "--threads", "1", "-q"}, dir);
   ASSERT_EQ(rest.rc, 0) << rest.err;
+  std::vector<std::string> ref_args = args;
+  ref_args.insert(ref_args.end(), {"--set", duration, "-o", "ref.h5"});
   ASSERT_EQ(run_granmix(ref_args, dir).rc, 0);
-  EXPECT_EQ(read_timeseries(run, "t").size(), 61u);
-  EXPECT_EQ(count_snapshots(run), 21u);
-  EXPECT_EQ(expect_snapshots_equal(dir + "/ref.h5", run), 21u);
+  const std::size_t rows = static_cast<std::size_t>(end_step / 1000 + 1);
+  EXPECT_EQ(read_timeseries(run, "t").size(), rows);
+  EXPECT_EQ(read_timeseries(dir + "/ref.h5", "t").size(), rows);
+  const std::size_t ref_snapshots = count_snapshots(dir + "/ref.h5");
+  EXPECT_EQ(ref_snapshots, static_cast<std::size_t>(end_step / 3000 + 1));
+  EXPECT_EQ(count_snapshots(run), ref_snapshots);
+  EXPECT_EQ(expect_snapshots_equal(dir + "/ref.h5", run), ref_snapshots);
   expect_timeseries_equal(run, dir + "/ref.h5");
   // Any temporary file of a checkpoint write the kill interrupted is left, never read.
   for (const auto& e : fs::directory_iterator(dir)) {

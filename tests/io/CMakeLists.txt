@@ -13,7 +13,8 @@ add_executable(granmix_io_tests
 target_link_libraries(granmix_io_tests PRIVATE granmix_io GTest::gtest granmix_warnings)
 
 # The independent reader: Debian's python3-h5py lives under /usr/bin/python3 (a pyenv or venv
-# python found first on PATH usually lacks it). Without h5py those checks are skipped.
+# python found first on PATH usually lacks it). Without h5py those checks are skipped, except
+# under CI=true in the environment (.ci/run sets it), where they fail.
 set(GRANMIX_H5PY_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python 3 with h5py and numpy, for the io tests")
 execute_process(COMMAND ${GRANMIX_H5PY_PYTHON} -c "import h5py, numpy"
                 RESULT_VARIABLE granmix_h5py_status OUTPUT_QUIET ERROR_QUIET)

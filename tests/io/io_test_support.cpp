@@ -1,5 +1,7 @@
 #include "io_test_support.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -82,6 +84,19 @@ void write_synthetic_file(const std::string& path, int snapshots, int n, int row
 }
 
 bool have_h5py() { return std::string(GRANMIX_IO_PYTHON).size() > 0; }
+
+bool in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci != nullptr && std::string(ci) == "true";
+}
+
+bool h5py_or_ci_failure() {
+  if (have_h5py()) return true;
+  if (in_ci())
+    ADD_FAILURE() << "no python3 with h5py found at configure time (GRANMIX_H5PY_PYTHON): CI=true requires the "
+                     "independent reader (install python3-h5py, or set GRANMIX_H5PY_PYTHON)";
+  return false;
+}
 
 int run_h5py_check(const std::string& path, int snapshots, int n, int rows, bool synthetic, std::string* messages) {
   const std::string log = path + ".check.log";

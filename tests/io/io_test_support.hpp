@@ -39,6 +39,11 @@ void write_synthetic_file(const std::string& path, int snapshots, int n, int row
 
 //! True where the h5py interpreter was found at configure time.
 bool have_h5py();
+//! CI=true in the environment (set by .ci/run, and by most CI services).
+bool in_ci();
+//! have_h5py(); without h5py, under CI=true, also a test failure (a skipped independent check
+//! must not pass as a check in CI).
+bool h5py_or_ci_failure();
 //! Runs check_output.py on path; returns its exit status and fills messages with its stderr.
 int run_h5py_check(const std::string& path, int snapshots, int n, int rows, bool synthetic, std::string* messages);
 

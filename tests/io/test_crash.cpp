@@ -59,7 +59,7 @@ TEST(Crash, KilledWriterLeavesFileReadableUpToLastFlush) {
   for (const std::string& column : kColumns) ASSERT_EQ(read_timeseries(path, column).size(), 13u) << column;
   EXPECT_EQ(read_timeseries(path, "bar_x").back(), -12.0);
 
-  if (have_h5py()) {
+  if (h5py_or_ci_failure()) {
     std::string messages;
     EXPECT_EQ(run_h5py_check(path, 3, 20, 13, true, &messages), 0) << messages;
   }
@@ -72,7 +72,7 @@ TEST(Crash, KilledWriterLeavesFileReadableUpToLastFlush) {
   out.close();
   EXPECT_EQ(count_snapshots(path), 4u);
   EXPECT_EQ(read_last_snapshot(path).t, synthetic_time(3));
-  if (have_h5py()) {
+  if (h5py_or_ci_failure()) {
     std::string messages;
     EXPECT_EQ(run_h5py_check(path, 4, 20, 14, true, &messages), 0) << messages;
   }

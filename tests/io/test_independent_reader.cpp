@@ -11,8 +11,9 @@
 namespace granmix::iotest {
 namespace {
 
+// Without h5py these tests skip, except under CI=true, where they fail (h5py_or_ci_failure).
 #define SKIP_WITHOUT_H5PY() \
-  if (!have_h5py()) GTEST_SKIP() << "no python3 with h5py found at configure time (GRANMIX_H5PY_PYTHON)"
+  if (!h5py_or_ci_failure()) GTEST_SKIP() << "no python3 with h5py found at configure time (GRANMIX_H5PY_PYTHON)"
 
 TEST(IndependentReader, H5pyAcceptsFinishedFile) {
   SKIP_WITHOUT_H5PY();
