@@ -131,11 +131,20 @@ int main_or_throw(int argc, char** argv) {
                 "the bed or the figures failed or a run is unfinished (--collect-only), 2 bad study file or option, 130/143 "
                 "stopped (run again to resume).");
 
-  // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
+  // CLI11 reports a mistyped command, or an option before any command, only as "a subcommand
+  // is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !run->check_name(argv[1]) && !info_cmd->check_name(argv[1]) &&
       !analyze->check_name(argv[1]) && !plot->check_name(argv[1]) && !study->check_name(argv[1])) {
     std::cerr << "granmix: unknown command '" << argv[1] << "' (commands: run, analyze, plot, study, info; see granmix --help)\n";
     return 2;
+  }
+  if (argc > 1 && argv[1][0] == '-') {
+    const std::string first = argv[1];
+    if (first != "-h" && first != "--help" && first != "--version") {
+      std::cerr << "granmix: unknown option '" << first
+                << "' before the command (commands: run, analyze, plot, study, info; see granmix --help)\n";
+      return 2;
+    }
   }
   try {
     app.parse(argc, argv);

@@ -217,6 +217,24 @@ void check_schema(const toml::table& root, const Reader& r) {
     if (!root.contains(required)) r.fail(required, nullptr, std::string("missing table [") + required + "] (required)");
 }
 
+//! An override's text for a message, quoted, its control characters but tab escaped (\n, \r,
+//! \xNN), so that the message stays one line.
+std::string override_text(const std::string& text) {
+  std::string q = "'";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') q += "\\n";
+    else if (c == '\r') q += "\\r";
+    else if ((u < 0x20 && c != '\t') || u == 0x7f) {
+      static const char* const hex = "0123456789abcdef";
+      q += "\\x";
+      q += hex[u >> 4];
+      q += hex[u & 15];
+    } else q += c;
+  }
+  return q + "'";
+}
+
 //! Applies "table.key=value" overrides to the document; records which keys they set.
 std::map<std::string, std::string> apply_overrides(toml::table& root, const std::vector<std::string>& overrides) {
   std::map<std::string, std::string> set;  // key -> override text
@@ -227,7 +245,7 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
     const auto dot = key.find('.');
     if (eq == std::string::npos || dot == std::string::npos || dot == 0 || dot + 1 == key.size() ||
         key.find('.', dot + 1) != std::string::npos)
-      throw InputError(key, "scene error: override '" + o + "': expected table.key=value (e.g. time.duration=5)");
+      throw InputError(key, "scene error: override " + override_text(o) + ": expected table.key=value (e.g. time.duration=5)");
     parsed.emplace_back(key, trim(o.substr(eq + 1)));
     set[key] = o;
   }
@@ -251,11 +269,11 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
       holder.insert("v", value);
     }
     if (holder.size() != 1 || !holder.contains("v"))
-      throw InputError(key, "scene error: override '" + set[key] + "': the value must be a single TOML value");
+      throw InputError(key, "scene error: override " + override_text(set[key]) + ": the value must be a single TOML value");
     toml::node* target = root.get(t);
     if (!target) target = &root.insert(t, toml::table{}).first->second;
     auto* tab = target->as_table();
-    if (!tab) throw InputError(t, "scene error: override '" + set[key] + "': '" + t + "' is not a table in the scene");
+    if (!tab) throw InputError(t, "scene error: override " + override_text(set[key]) + ": '" + t + "' is not a table in the scene");
     holder.get("v")->visit([&](auto&& v) { tab->insert_or_assign(k, v); });
   }
   return set;

@@ -12,10 +12,19 @@
 //   files      unreadable scene / --initial / --restart / analyze files (missing, a folder,
 //              empty, text, random bytes, HDF5 files truncated at many sizes)
 // Each case runs the real binary in a scratch folder with a timeout; it must exit with 2 and
-// write a message on stderr. The "absurd" set (values the documented ranges allow, e.g.
+// write one line of the documented form on stderr ("granmix: ...", or CLI11's line and its
+// "Run with --help" hint) that names what it is about (the key, the file, the option: each case
+// lists the names it accepts). A refused case leaves no output (o.h5 and its checkpoint), and
+// the valid files the cases use (output and checkpoint of the base run and their copies) are
+// compared byte for byte with pristine copies after every case. Before the bad cases, a
+// positive control of every command-line family (scene file, --set, run options, info,
+// --initial, --restart, analyze and its options), written like the bad cases (-o o.h5
+// included), must exit with 0: a bad case is refused for what was mutated.
+// The "absurd" set (values the documented ranges allow, e.g.
 // domain.max = 1e308 or youngs_modulus = 1e308) must end within the timeout with 0, 2 (bad
-// input) or 3 (a guard trip), a message with a non-zero code; never 1 (an internal failure, or
-// a sanitizer's report in the instrumented build). The counts are printed.
+// input, a message naming the key) or 3 (a guard trip, with its diagnostic), 0 and 3 with an
+// output; never 1 (an internal failure, or a sanitizer's report in the instrumented build).
+// The counts are printed.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -23,11 +32,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -115,6 +126,8 @@ struct Case {
   std::vector<std::string> args;
   std::string scene;      //!< written to the scene file first when non-empty
   bool write_scene = false;
+  //! What the message must name: at least one of these (a key, a file, an option) appears in it.
+  std::vector<std::string> names;
 };
 
 struct Outcome {
@@ -136,6 +149,43 @@ std::string read_file(const std::string& path) {
   std::ostringstream s;
   s << f.rdbuf();
   return s.str();
+}
+
+//! The bytes of a file, or nothing when it cannot be read: a missing file never compares equal
+//! to another missing file.
+std::optional<std::string> file_bytes(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return std::nullopt;
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+//! The documented form of a refusal on stderr: one line "granmix: ..." (the program's own
+//! messages), or, for a command line CLI11 refuses, CLI11's one-line message followed by its
+//! hint "Run with --help for more information.". Returns what is wrong, or "" when it fits.
+std::string message_form_problem(const std::string& err) {
+  if (err.empty()) return "no message";
+  if (err.back() != '\n') return "the message does not end with a newline";
+  std::vector<std::string> lines;
+  std::istringstream in(err);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  const std::string hint = "Run with --help for more information.";
+  if (lines.size() == 1 && lines[0].rfind("granmix: ", 0) == 0 && lines[0].size() > 9) return "";
+  if (lines.size() == 2 && lines[1] == hint && !lines[0].empty() && lines[0].rfind("granmix: ", 0) != 0) return "";
+  return "not one line of the documented form (" + std::to_string(lines.size()) + " lines)";
+}
+
+//! "" when the message names one of `names`, else what it should have named.
+std::string naming_problem(const std::string& err, const std::vector<std::string>& names) {
+  if (names.empty()) return "";
+  for (const std::string& n : names)
+    if (err.find(n) != std::string::npos) return "";
+  std::string list;
+  for (std::size_t i = 0; i < names.size() && i < 4; ++i) list += (i ? ", '" : "'") + names[i].substr(0, 40) + "'";
+  return "the message names none of " + list + (names.size() > 4 ? ", ..." : "");
 }
 
 Outcome run(const std::vector<std::string>& args, double timeout_s) {
@@ -213,6 +263,9 @@ std::vector<KeyLine> keys_of(const std::vector<std::string>& lines) {
   }
   return keys;
 }
+
+//! How a TOML syntax error names a line of the scene file: "scene.toml:LINE:" (line 0-based here).
+std::string at_line(std::size_t line) { return "scene.toml:" + std::to_string(line + 1) + ":"; }
 
 std::string with_value(const std::vector<std::string>& lines, const KeyLine& k, const std::string& value) {
   std::vector<std::string> copy = lines;
@@ -323,9 +376,12 @@ std::vector<Case> scene_cases() {
   const std::vector<std::string> lines = lines_of(kBaseScene);
   const std::vector<KeyLine> keys = keys_of(lines);
   std::vector<Case> cases;
-  auto add = [&cases](const std::string& category, const std::string& label, const std::string& scene) {
-    cases.push_back({category, label, {}, scene, true});
-  };
+  auto add = [&cases](const std::string& category, const std::string& label, const std::string& scene,
+                      std::vector<std::string> names) { cases.push_back({category, label, {}, scene, true, std::move(names)}); };
+  // A truncated file is refused for its syntax (the message names the file) or for what the cut
+  // removed (it names a key).
+  std::vector<std::string> file_or_key{"scene.toml"};  // (a truncation can hit any line)
+  for (const KeyLine& k : keys) file_or_key.push_back(k.table + "." + k.key);
   // Required keys and tables, deleted.
   const std::vector<std::string> required = {
       "domain.min",        "domain.max",          "particles.count",         "particles.radius_min",
@@ -334,8 +390,8 @@ std::vector<Case> scene_cases() {
       "stirrer.size",      "stirrer.start",       "stirrer.stroke",          "stirrer.period"};
   for (const KeyLine& k : keys)
     if (std::find(required.begin(), required.end(), k.table + "." + k.key) != required.end())
-      add("missing", k.table + "." + k.key, without_line(lines, k.line));
-  for (const std::string t : {"domain", "particles", "material"}) add("missing", "[" + t + "]", without_table(lines, t));
+      add("missing", k.table + "." + k.key, without_line(lines, k.line), {k.table + "." + k.key});
+  for (const std::string t : {"domain", "particles", "material"}) add("missing", "[" + t + "]", without_table(lines, t), {t});
 
   // Wrong types for every key.
   for (const KeyLine& k : keys) {
@@ -349,13 +405,15 @@ std::vector<Case> scene_cases() {
       wrong.insert(wrong.end(), {"\"text\"", "[]"});
     }
     if (k.table + "." + k.key == "particles.count" || k.key == "seed") wrong.insert(wrong.end(), {"1.5", "1e12", "50.0"});
-    for (const std::string& w : wrong) add("type", k.table + "." + k.key + " = " + w, with_value(lines, k, w));
+    for (const std::string& w : wrong)
+      add("type", k.table + "." + k.key + " = " + w, with_value(lines, k, w), {k.table + "." + k.key, at_line(k.line)});
   }
   // Out-of-range values.
   for (const KeyLine& k : keys) {
     const auto it = out_of_range().find(k.table + "." + k.key);
     if (it == out_of_range().end()) continue;
-    for (const std::string& v : it->second) add("range", it->first + " = " + v, with_value(lines, k, v));
+    for (const std::string& v : it->second)
+      add("range", it->first + " = " + v, with_value(lines, k, v), {it->first, at_line(k.line)});
   }
   // Truncations (before the final ']').
   const std::string base = kBaseScene;
@@ -363,24 +421,32 @@ std::vector<Case> scene_cases() {
   std::mt19937_64 rng(20240611);
   std::vector<std::size_t> cuts{0, 1, last, last - 1};
   for (int i = 0; i < 150; ++i) cuts.push_back(static_cast<std::size_t>(rng() % last));
-  for (std::size_t c : cuts) add("truncated", "first " + std::to_string(c) + " bytes", base.substr(0, c));
+  for (std::size_t c : cuts) add("truncated", "first " + std::to_string(c) + " bytes", base.substr(0, c), file_or_key);
   // Unknown tables (prepended) and keys (inserted into their table).
-  for (const std::string t : {"[foo]\nx = 1\n", "[Domain]\nx = 1\n", "[domain.extra]\nx = 1\n", "x = 1\n",
-                              "[[extra]]\nx = 1\n", "[materials]\ndensity = 700.0\n", "[]\n", "[ ]\nx = 1\n"})
-    add("unknown", "table " + t.substr(0, t.find('\n')), t + "\n" + base);
-  const std::vector<std::pair<std::string, std::string>> unknown_keys = {
-      {"time", "durattion = 1.0"},  {"output", "files = \"a.h5\""},      {"physics", "g = [0.0, -10.0, 0.0]"},
-      {"analysis", "window2 = [0.0, 1.0]"}, {"domain", "walls2 = []"}, {"particles", "file = \"bed.csv\""},
-      {"material", "colour = \"red\""},   {"stirrer", "speed = 1.0"},  {"contact", "tangential = \"mindlin\""},
-      {"integrator", "order = 6"},         {"time", "dt.x = 1"},       {"output", "\"\" = 1"}};
-  for (const auto& [table, line] : unknown_keys) {
+  // Unknown tables: the message names the table (or, for TOML that does not parse, the file).
+  const std::vector<std::pair<std::string, std::string>> unknown_tables = {
+      {"[foo]\nx = 1\n", "foo"},         {"[Domain]\nx = 1\n", "Domain"},        {"[domain.extra]\nx = 1\n", "extra"},
+      {"x = 1\n", "'x'"},                 {"[[extra]]\nx = 1\n", "extra"},        {"[materials]\ndensity = 700.0\n", "materials"},
+      {"[]\n", "scene.toml"},            {"[ ]\nx = 1\n", "scene.toml"}};
+  for (const auto& [t, name] : unknown_tables)
+    add("unknown", "table " + t.substr(0, t.find('\n')), t + "\n" + base, {name, "scene.toml"});
+  const std::vector<std::array<std::string, 3>> unknown_keys = {
+      {"time", "durattion = 1.0", "durattion"},        {"output", "files = \"a.h5\"", "files"},
+      {"physics", "g = [0.0, -10.0, 0.0]", "physics.g"}, {"analysis", "window2 = [0.0, 1.0]", "window2"},
+      {"domain", "walls2 = []", "walls2"},             {"particles", "file = \"bed.csv\"", "particles.file"},
+      {"material", "colour = \"red\"", "colour"},      {"stirrer", "speed = 1.0", "speed"},
+      {"contact", "tangential = \"mindlin\"", "tangential"}, {"integrator", "order = 6", "order"},
+      {"time", "dt.x = 1", "time.dt"},                 {"output", "\"\" = 1", "output"}};
+  for (const auto& [table, line, name] : unknown_keys) {
     std::vector<std::string> copy = lines;
     const auto at = std::find(copy.begin(), copy.end(), "[" + table + "]");
+    const auto inserted = static_cast<std::size_t>(at - copy.begin()) + 1;
     copy.insert(at + 1, line);
-    add("unknown", "[" + table + "] " + line, join(copy));
+    // (A key that TOML refuses is named by its line, or by the next, which it made invalid.)
+    add("unknown", "[" + table + "] " + line, join(copy), {name, at_line(inserted), at_line(inserted + 1)});
   }
-  add("unknown", "duplicate key", base + "max = [0.2, 0.4, 0.2]\n");
-  add("unknown", "duplicate table", base + "[time]\nduration = 1.0\n");
+  add("unknown", "duplicate key", base + "max = [0.2, 0.4, 0.2]\n", {"scene.toml"});
+  add("unknown", "duplicate table", base + "[time]\nduration = 1.0\n", {"scene.toml"});
   return cases;
 }
 
@@ -439,81 +505,87 @@ std::vector<Case> override_cases() {
   }
   std::vector<Case> cases;
   for (const std::string& b : bad) {
+    // The message names the override (its text, or '' when empty) or the key it sets.
+    std::vector<std::string> names{b.empty() ? std::string("''") : b.substr(0, 30)};
+    const std::string key = b.substr(0, b.find('='));
+    if (key.find('.') != std::string::npos && key.find('.') > 0) names.push_back(key.substr(0, 30));
     // On the built-in paper scene and on the base scene file.
     cases.push_back({"set", "--set '" + b.substr(0, 60) + "'", {"run", "--set", b, "-q", "--threads", "1", "-o", "o.h5"}, "",
-                     false});
-    cases.push_back(
-        {"set", "scene + --set '" + b.substr(0, 60) + "'", {"run", "SCENE", "--set", b, "-q", "--threads", "1"}, "", false});
+                     false, names});
+    cases.push_back({"set", "scene + --set '" + b.substr(0, 60) + "'",
+                     {"run", "SCENE", "--set", b, "-q", "--threads", "1", "-o", "o.h5"}, "", false, names});
   }
   return cases;
 }
 
 std::vector<Case> cli_cases() {
-  const std::vector<std::vector<std::string>> bad = {
-      {},
-      {"frobnicate"},
-      {"-"},
-      {"--"},
-      {"--bogus"},
-      {"RUN"},
-      {"run", "--bogus"},
-      {"run", "--threads", "0"},
-      {"run", "--threads", "-1"},
-      {"run", "--threads", "abc"},
-      {"run", "--threads", "1e9"},
-      {"run", "--threads", "99999999999"},
-      {"run", "--threads", ""},
-      {"run", "--threads"},
-      {"run", "--backend", "cuda"},
-      {"run", "--backend", ""},
-      {"run", "--backend", "SERIAL"},
-      {"run", "--backend"},
-      {"run", "-o", ""},
-      {"run", "-o"},
-      {"run", "--set"},
-      {"run", "a.toml", "b.toml"},
-      {"run", "--initial"},
-      {"run", "--restart"},
-      {"run", "--restart", "x.h5", "--initial", "y.h5"},
-      {"run", "--restart", "x.h5", "--settle-only"},
-      {"run", "--restart", "x.h5", "SCENE"},
-      {"run", "--quiet=5"},
-      {"run", "--settle-only=2"},
-      {"info", "--threads", "0"},
-      {"info", "--bogus"},
-      {"info", "extra"},
-      {"analyze"},
-      {"analyze", "a.h5", "b.h5"},
-      {"analyze", "OUTPUT", "--window"},
-      {"analyze", "OUTPUT", "--window", "1"},
-      {"analyze", "OUTPUT", "--window", "a", "b"},
-      {"analyze", "OUTPUT", "--window", "2", "1"},
-      {"analyze", "OUTPUT", "--window", "-1", "1"},
-      {"analyze", "OUTPUT", "--window", "nan", "1"},
-      {"analyze", "OUTPUT", "--window", "0", "inf"},
-      {"analyze", "OUTPUT", "--window", "1e300", "1e301"},
-      {"analyze", "OUTPUT", "--rv"},
-      {"analyze", "OUTPUT", "--rv", "0"},
-      {"analyze", "OUTPUT", "--rv", "-0"},
-      {"analyze", "OUTPUT", "--rv", "nan"},
-      {"analyze", "OUTPUT", "--rv", "inf"},
-      {"analyze", "OUTPUT", "--rv", "x"},
-      {"analyze", "OUTPUT", "--bogus"},
-      {"run", "--restart", "CHECKPOINT", "--set", "material.friction=0.1"},
-      {"run", "--restart", "CHECKPOINT", "--set", "time.duration=0.001"},
-      {"run", "--restart", "CHECKPOINT", "--set", "time.duration=nan"},
-      {"run", "--restart", "CHECKPOINT", "--set", "time.duration=1e308"},
-      {"run", "--restart", "CHECKPOINT", "--set", "output.checkpoint_interval=-1"},
-      {"run", "--restart", "CHECKPOINT", "-o", "CHECKPOINT"},
-      {"run", "--restart", "CHECKPOINT"},  // already at its duration
-      {"run", "--initial", "OUTPUT", "-o", "OUTPUT"},
-      {"run", "--initial", "CHECKPOINT"},  // a checkpoint has no snapshots
+  // Each bad command line with what its message must name (the option, the command, the file).
+  using Names = std::vector<std::string>;
+  const std::vector<std::pair<std::vector<std::string>, Names>> bad = {
+      {{}, {"subcommand"}},
+      {{"frobnicate"}, {"frobnicate"}},
+      {{"-"}, {"'-'", "-"}},
+      {{"--"}, {"--"}},
+      {{"--bogus"}, {"--bogus"}},
+      {{"RUN"}, {"RUN"}},
+      {{"run", "--bogus"}, {"--bogus"}},
+      {{"run", "--threads", "0"}, {"--threads"}},
+      {{"run", "--threads", "-1"}, {"--threads"}},
+      {{"run", "--threads", "abc"}, {"--threads"}},
+      {{"run", "--threads", "1e9"}, {"--threads"}},
+      {{"run", "--threads", "99999999999"}, {"--threads"}},
+      {{"run", "--threads", ""}, {"--threads"}},
+      {{"run", "--threads"}, {"--threads"}},
+      {{"run", "--backend", "cuda"}, {"--backend"}},
+      {{"run", "--backend", ""}, {"--backend"}},
+      {{"run", "--backend", "SERIAL"}, {"--backend"}},
+      {{"run", "--backend"}, {"--backend"}},
+      {{"run", "-o", ""}, {"--output", "-o"}},
+      {{"run", "-o"}, {"--output", "-o"}},
+      {{"run", "--set"}, {"--set"}},
+      {{"run", "a.toml", "b.toml"}, {"b.toml"}},
+      {{"run", "--initial"}, {"--initial"}},
+      {{"run", "--restart"}, {"--restart"}},
+      {{"run", "--restart", "x.h5", "--initial", "y.h5"}, {"--initial"}},
+      {{"run", "--restart", "x.h5", "--settle-only"}, {"--settle-only"}},
+      {{"run", "--restart", "x.h5", "SCENE"}, {"scene", "--restart"}},
+      {{"run", "--quiet=5"}, {"--quiet", "quiet was given"}},  // CLI11 names a flag without its dashes
+      {{"run", "--settle-only=2"}, {"--settle-only", "settle-only was given"}},
+      {{"info", "--threads", "0"}, {"--threads"}},
+      {{"info", "--bogus"}, {"--bogus"}},
+      {{"info", "extra"}, {"extra"}},
+      {{"analyze"}, {"file"}},
+      {{"analyze", "a.h5", "b.h5"}, {"b.h5"}},
+      {{"analyze", "OUTPUT", "--window"}, {"--window", "the window"}},
+      {{"analyze", "OUTPUT", "--window", "1"}, {"--window", "the window"}},
+      {{"analyze", "OUTPUT", "--window", "a", "b"}, {"--window", "the window"}},
+      {{"analyze", "OUTPUT", "--window", "2", "1"}, {"--window", "the window"}},
+      {{"analyze", "OUTPUT", "--window", "-1", "1"}, {"--window", "the window"}},
+      {{"analyze", "OUTPUT", "--window", "nan", "1"}, {"--window", "the window"}},
+      {{"analyze", "OUTPUT", "--window", "0", "inf"}, {"--window", "the window"}},
+      {{"analyze", "OUTPUT", "--window", "1e300", "1e301"}, {"--window", "the window"}},
+      {{"analyze", "OUTPUT", "--rv"}, {"--rv"}},
+      {{"analyze", "OUTPUT", "--rv", "0"}, {"--rv"}},
+      {{"analyze", "OUTPUT", "--rv", "-0"}, {"--rv"}},
+      {{"analyze", "OUTPUT", "--rv", "nan"}, {"--rv"}},
+      {{"analyze", "OUTPUT", "--rv", "inf"}, {"--rv"}},
+      {{"analyze", "OUTPUT", "--rv", "x"}, {"--rv"}},
+      {{"analyze", "OUTPUT", "--bogus"}, {"--bogus"}},
+      {{"run", "--restart", "CHECKPOINT", "--set", "material.friction=0.1"}, {"material.friction"}},
+      {{"run", "--restart", "CHECKPOINT", "--set", "time.duration=0.001"}, {"time.duration"}},
+      {{"run", "--restart", "CHECKPOINT", "--set", "time.duration=nan"}, {"time.duration"}},
+      {{"run", "--restart", "CHECKPOINT", "--set", "time.duration=1e308"}, {"time.duration"}},
+      {{"run", "--restart", "CHECKPOINT", "--set", "output.checkpoint_interval=-1"}, {"output.checkpoint_interval"}},
+      {{"run", "--restart", "CHECKPOINT", "-o", "CHECKPOINT"}, {"good.checkpoint.h5"}},
+      {{"run", "--restart", "CHECKPOINT"}, {"time.duration"}},  // already at its duration
+      {{"run", "--initial", "OUTPUT", "-o", "OUTPUT"}, {"good.h5"}},
+      {{"run", "--initial", "CHECKPOINT"}, {"good.checkpoint.h5"}},  // a checkpoint has no snapshots
   };
   std::vector<Case> cases;
-  for (const auto& b : bad) {
+  for (const auto& [b, names] : bad) {
     std::string label;
     for (const auto& a : b) label += (label.empty() ? "" : " ") + (a.empty() ? std::string("''") : a);
-    cases.push_back({"cli", label.empty() ? "(no arguments)" : label, b, "", false});
+    cases.push_back({"cli", label.empty() ? "(no arguments)" : label, b, "", false, names});
   }
   return cases;
 }
@@ -537,7 +609,7 @@ std::vector<Case> file_cases(const std::string& output, const std::string& check
   fs::create_directories(w + "folder.h5");
   for (const std::string f : {"missing.toml", "no/such/dir/scene.toml", "folder.toml", "empty.toml", "random.toml",
                               "nul.toml", "long.toml", "latin1.toml", "/dev/null", "/", "."})
-    cases.push_back({"files", "scene " + f, {"run", f, "-q", "--threads", "1"}, "", false});
+    cases.push_back({"files", "scene " + f, {"run", f, "-q", "--threads", "1", "-o", "o.h5"}, "", false, {f}});
   std::vector<std::string> broken_h5 = {"missing.h5", "folder.h5", "empty.h5", "text.h5", "random.h5", "/dev/null"};
   // HDF5 files truncated at many sizes.
   for (const auto& [source, stem] : {std::pair{output, std::string("out")}, std::pair{checkpoint, std::string("ckpt")}}) {
@@ -553,18 +625,60 @@ std::vector<Case> file_cases(const std::string& output, const std::string& check
   }
   for (const std::string& f : broken_h5) {
     cases.push_back({"files", "--initial " + f, {"run", "SCENE", "--initial", f, "-q", "--threads", "1", "-o", "o.h5"}, "",
-                     false});
+                     false, {f}});
     cases.push_back({"files", "--restart " + f, {"run", "--restart", f, "--set", "time.duration=1", "-q", "--threads", "1"},
-                     "", false});
-    cases.push_back({"files", "analyze " + f, {"analyze", f}, "", false});
+                     "", false, {f}});
+    cases.push_back({"files", "analyze " + f, {"analyze", f}, "", false, {f}});
   }
   return cases;
+}
+
+//! The arguments with the placeholders replaced: SCENE (the base scene, written again),
+//! OUTPUT and CHECKPOINT (the valid output and checkpoint of the base run, copies).
+std::vector<std::string> resolve_args(std::vector<std::string> args) {
+  for (std::string& a : args) {
+    if (a == "SCENE") {
+      write_file(scratch() + "/work/base.toml", kBaseScene);
+      a = "base.toml";
+    } else if (a == "OUTPUT") {
+      a = "good.h5";
+    } else if (a == "CHECKPOINT") {
+      a = "good.checkpoint.h5";
+    }
+  }
+  return args;
+}
+
+//! The files of the work folder that no case may change, and the pristine copies (outside
+//! the work folder) they are compared with after every case.
+const std::vector<std::string> kGuarded = {"good.h5", "good.checkpoint.h5", "fuzz.h5", "fuzz.checkpoint.h5"};
+
+//! The pristine bytes of a guarded file (read once).
+const std::optional<std::string>& pristine(const std::string& f) {
+  static std::map<std::string, std::optional<std::string>> cache;
+  const auto it = cache.find(f);
+  if (it != cache.end()) return it->second;
+  return cache[f] = file_bytes(scratch() + "/pristine/" + f);
+}
+
+std::string guarded_problem() {
+  std::string problems;
+  for (const std::string& f : kGuarded) {
+    const auto now = file_bytes(scratch() + "/work/" + f);
+    const auto& before = pristine(f);
+    if (!before) return "the pristine copy of " + f + " is missing";
+    if (!now) problems += " " + f + " removed;";
+    else if (*now != *before) problems += " " + f + " changed;";
+  }
+  return problems;
 }
 
 TEST(Fuzz, BadInputAlwaysEndsWithExitCode2AndAMessage) {
   fs::remove_all(scratch());
   fs::create_directories(scratch() + "/work");
-  const std::string scene = scratch() + "/work/scene.toml";
+  fs::create_directories(scratch() + "/pristine");
+  const std::string work = scratch() + "/work/";
+  const std::string scene = work + "scene.toml";
   const auto t0 = std::chrono::steady_clock::now();
 
   // The base scene is valid and runs (so the mutations are what makes the cases bad); its
@@ -572,10 +686,58 @@ TEST(Fuzz, BadInputAlwaysEndsWithExitCode2AndAMessage) {
   write_file(scene, kBaseScene);
   const Outcome base = run({"run", "scene.toml", "-q", "--threads", "1"}, 60);
   ASSERT_EQ(base.rc, 0) << base.err;
-  const std::string output = scratch() + "/work/fuzz.h5", checkpoint = scratch() + "/work/fuzz.checkpoint.h5";
+  const std::string output = work + "fuzz.h5", checkpoint = work + "fuzz.checkpoint.h5";
   ASSERT_TRUE(fs::exists(output) && fs::exists(checkpoint));
-  fs::copy_file(output, scratch() + "/work/good.h5");
-  fs::copy_file(checkpoint, scratch() + "/work/good.checkpoint.h5");
+  fs::copy_file(output, work + "good.h5");
+  fs::copy_file(checkpoint, work + "good.checkpoint.h5");
+  for (const std::string& f : kGuarded) fs::copy_file(work + f, scratch() + "/pristine/" + f);
+  ASSERT_EQ(guarded_problem(), "");
+
+  // Positive controls: a valid command line of every family the bad cases mutate, written
+  // as they are (same options, -o o.h5 where they have it), exits with 0 and writes its output.
+  // So a bad case is refused for what was mutated, not for the rest of its command line.
+  write_file(work + "base.toml", kBaseScene);
+  fs::copy_file(output, work + "ctl.h5");
+  fs::copy_file(output, work + "ctl2.h5");
+  // The restart control continues the output its checkpoint names (fuzz.h5, beside it) and
+  // writes the checkpoint again: copies of both in a folder of their own.
+  fs::create_directories(work + "ctl");
+  fs::copy_file(output, work + "ctl/fuzz.h5");
+  fs::copy_file(checkpoint, work + "ctl/fuzz.checkpoint.h5");
+  struct Control {
+    std::string family;
+    std::vector<std::string> args;
+    std::string writes;  //!< the file it must write (removed first)
+  };
+  const std::vector<Control> controls = {
+      {"scene file", {"run", "scene.toml", "-q", "--threads", "1", "-o", "o.h5"}, "o.h5"},
+      {"--set, paper scene", {"run", "--set", "particles.count=50", "--set", "time.settle=0", "--set", "time.duration=0.002",
+                              "-q", "--threads", "1", "-o", "o.h5"}, "o.h5"},
+      {"scene + --set", {"run", "base.toml", "--set", "time.duration=0.003", "-q", "--threads", "1", "-o", "o.h5"}, "o.h5"},
+      {"cli: run options", {"run", "base.toml", "--backend", "serial", "--threads", "1", "-q", "-o", "o.h5"}, "o.h5"},
+      {"cli: info", {"info", "--threads", "1"}, ""},
+      {"files: --initial", {"run", "base.toml", "--initial", "good.h5", "-q", "--threads", "1", "-o", "o.h5"}, "o.h5"},
+      {"files: --restart", {"run", "--restart", "ctl/fuzz.checkpoint.h5", "--set", "time.duration=0.003", "-q", "--threads",
+                            "1"}, ""},
+      {"files: analyze", {"analyze", "ctl.h5"}, ""},
+      {"analyze options", {"analyze", "ctl2.h5", "--window", "0", "0.002", "--rv", "0.03"}, ""},
+  };
+  for (const Control& c : controls) {
+    if (!c.writes.empty()) fs::remove(work + c.writes);
+    const auto before = file_bytes(work + c.args[1]);
+    const Outcome o = run(c.args, 60);
+    EXPECT_EQ(o.rc, 0) << "positive control (" << c.family << ") failed: " << o.err;
+    if (!c.writes.empty()) {
+      EXPECT_TRUE(fs::is_regular_file(work + c.writes)) << c.family << ": no " << c.writes;
+    }
+    if (c.family == "files: --restart") {
+      EXPECT_NE(file_bytes(work + "ctl/fuzz.h5"), file_bytes(output)) << "the restart did not continue its output";
+    }
+    if (c.args[0] == "analyze") {
+      EXPECT_NE(file_bytes(work + c.args[1]), before) << c.family << ": no results stored";
+    }
+  }
+  ASSERT_EQ(guarded_problem(), "") << "a positive control changed a guarded file";
 
   std::vector<Case> cases = scene_cases();
   for (auto* more : {&override_cases, &cli_cases}) {
@@ -594,44 +756,63 @@ TEST(Fuzz, BadInputAlwaysEndsWithExitCode2AndAMessage) {
       write_file(scene, c.scene);
       c.args = {"run", "scene.toml", "-q", "--threads", "1", "-o", "o.h5"};
     }
-    for (std::string& a : c.args) {
-      if (a == "SCENE") {
-        write_file(scratch() + "/work/base.toml", kBaseScene);
-        a = "base.toml";
-      } else if (a == "OUTPUT") {
-        a = "good.h5";
-      } else if (a == "CHECKPOINT") {
-        a = "good.checkpoint.h5";
-      }
-    }
+    c.args = resolve_args(c.args);
+    fs::remove(work + "o.h5");
+    fs::remove(work + "o.checkpoint.h5");
     const Outcome o = run(c.args, 20);
     if (o.seconds > slowest) {
       slowest = o.seconds;
       slowest_label = c.category + ": " + c.label;
     }
-    std::string outcome;
+    std::string outcome, detail;
     if (o.timed_out) outcome = "hang (timeout)";
     else if (o.rc < 0) outcome = "crash (signal " + std::to_string(-o.rc) + ")";
     else if (o.rc != 2) outcome = "exit " + std::to_string(o.rc);
-    else if (o.err.empty()) outcome = "exit 2, no message";
+    else if (!(detail = message_form_problem(o.err)).empty()) outcome = "exit 2, malformed message";
+    else if (!(detail = naming_problem(o.err, c.names)).empty()) outcome = "exit 2, message names nothing";
     else outcome = "exit 2 + message";
+    // A refused run writes no output, and the valid files it was given stay as they were.
+    const std::string guarded = guarded_problem();
+    if (outcome == "exit 2 + message") {
+      if (fs::exists(work + "o.h5") || fs::exists(work + "o.checkpoint.h5")) {
+        outcome = "exit 2, left an output";
+        detail = "o.h5 or o.checkpoint.h5 exists after the refusal";
+      } else if (!guarded.empty()) {
+        outcome = "exit 2, changed a guarded file";
+        detail = guarded;
+      }
+    } else if (!guarded.empty()) {
+      detail += " (and" + guarded + ")";
+    }
     ++table[c.category][outcome];
     if (outcome != "exit 2 + message")
-      failures.push_back(c.category + ": " + c.label + " -> " + outcome + ": " + o.err.substr(0, 300));
+      failures.push_back(c.category + ": " + c.label + " -> " + outcome + (detail.empty() ? "" : " (" + detail + ")") +
+                         ": " + o.err.substr(0, 300));
+    // Put back what a failing case damaged, so the next cases are judged on their own.
+    if (!guarded.empty()) for (const std::string& f : kGuarded) {
+      if (file_bytes(work + f) != pristine(f)) {
+        fs::remove(work + f);
+        fs::copy_file(scratch() + "/pristine/" + f, work + f);
+      }
+    }
   }
-  // The good files were not harmed by any of it.
-  EXPECT_EQ(read_file(scratch() + "/work/good.h5"), read_file(output));
 
   // Absurd values inside the documented ranges: a normal exit, never a crash or a hang.
   const std::vector<std::string> lines = lines_of(kBaseScene);
   std::map<std::string, int> absurd;
   std::vector<std::string> absurd_failures;
   int absurd_count = 0;
+  // A refusal names a key: often another than the absurd one (the time-step check names
+  // time.dt when a tiny radius makes the contact time short; a tiny dt makes an interval too
+  // many steps).
+  std::vector<std::string> every_key;
+  for (const KeyLine& k : keys_of(lines)) every_key.push_back(k.table + "." + k.key);
   for (const KeyLine& k : keys_of(lines)) {
     const auto it = absurd_in_range().find(k.table + "." + k.key);
     if (it == absurd_in_range().end()) continue;
     for (const std::string& v : it->second) {
       write_file(scene, with_value(lines, k, v));
+      fs::remove(work + "o.h5");
       const Outcome o = run({"run", "scene.toml", "-q", "--threads", "1", "-o", "o.h5"}, 20);
       ++absurd_count;
       std::string outcome = o.timed_out ? "hang (timeout)"
@@ -640,17 +821,23 @@ TEST(Fuzz, BadInputAlwaysEndsWithExitCode2AndAMessage) {
       ++absurd[outcome];
       // 3: the stability guard stopped a run the values make unstable (gravity = 1e308). Not 1:
       // that is the code of an internal failure, and of a sanitizer's report in the
-      // instrumented build (undefined behaviour on the way to the guard).
-      if (o.timed_out || o.rc < 0 || o.rc == 1 || o.rc > 3 || (o.rc != 0 && o.err.empty()))
-        absurd_failures.push_back(it->first + " = " + v + " -> " + outcome + ": " + o.err.substr(0, 300));
+      // instrumented build (undefined behaviour on the way to the guard). A refusal (2) is
+      // one line of the documented form naming the key; 0 and 3 leave an output.
+      std::string problem;
+      if (o.timed_out || o.rc < 0 || o.rc == 1 || o.rc > 3) problem = outcome;
+      else if (o.rc == 2 && !message_form_problem(o.err).empty()) problem = "exit 2, " + message_form_problem(o.err);
+      else if (o.rc == 2 && !naming_problem(o.err, every_key).empty()) problem = "exit 2, " + naming_problem(o.err, every_key);
+      else if (o.rc == 3 && o.err.empty()) problem = "exit 3 without a diagnostic";
+      else if ((o.rc == 0 || o.rc == 3) && !fs::is_regular_file(work + "o.h5")) problem = outcome + " without an output";
+      if (!problem.empty()) absurd_failures.push_back(it->first + " = " + v + " -> " + problem + ": " + o.err.substr(0, 300));
       std::printf("  absurd %s = %s: %s%s%s\n", it->first.c_str(), v.c_str(), outcome.c_str(), o.rc ? ": " : "",
                   o.rc ? o.err.substr(0, o.err.find('\n')).substr(0, 160).c_str() : "");
     }
   }
 
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("granmix fuzz: %zu bad-input cases in %.1f s (slowest %.2f s: %s)\n", cases.size(), total, slowest,
-              slowest_label.c_str());
+  std::printf("granmix fuzz: %zu positive controls, %zu bad-input cases in %.1f s (slowest %.2f s: %s)\n", controls.size(),
+              cases.size(), total, slowest, slowest_label.c_str());
   for (const auto& [category, outcomes] : table) {
     int n = 0;
     for (const auto& [o, k] : outcomes) n += k;
