@@ -1,8 +1,9 @@
 # Tests of the granmix program and its driver: exit codes and messages of the CLI (the built
 # binary, run as a child process), the output file of a short run, --initial, settling, the
 # snapshot-equals-memory check (in-process, through RunJob), the analysis columns and
-# `granmix analyze`, checkpoint/restart (bitwise continuation, SIGINT/SIGTERM, kill -9). All
-# names start with "app.".
+# `granmix analyze`, checkpoint/restart (bitwise continuation, SIGINT/SIGTERM, kill -9), the
+# binary's whole output files across threads, backends and rebuild schedules (same_file.py).
+# All names start with "app.".
 add_executable(granmix_app_tests
   main.cpp
   app_test_support.cpp
@@ -11,6 +12,8 @@ add_executable(granmix_app_tests
   test_snapshot_state.cpp
   test_analysis_run.cpp
   test_restart_run.cpp
+  test_cli_determinism.cpp
+  test_observables.cpp
 )
 # Settling the 400-particle paper box takes ~10 s; its checks share one settled bed, so they
 # run in one process (one CTest test, app.settle) instead of one process per check.
@@ -21,7 +24,8 @@ foreach(exe granmix_app_tests granmix_app_settle_tests)
   target_compile_definitions(${exe} PRIVATE
     GRANMIX_EXE="$<TARGET_FILE:granmix>"
     GRANMIX_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/scenes"
-    GRANMIX_APP_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+    GRANMIX_APP_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch"
+    GRANMIX_SAME_FILE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/same_file.py")
 endforeach()
 # One thread: the in-process runs use Serial and the children are asked for --threads 1 or
 # the serial backend, so the tests behave the same on a busy machine.
