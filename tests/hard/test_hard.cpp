@@ -99,16 +99,36 @@ std::size_t check_every_snapshot(const std::string& path, const BoxCheck& box) {
 }
 
 //! Largest overlap / reduced radius over all particle pairs of a snapshot, by brute force:
-//! independent of the engine's neighbor search, so a contact it missed shows up here.
+//! independent of the engine's neighbor search, so a contact it missed shows up here. Every
+//! pair is considered; the particles are swept in order of x so that a pair further apart in
+//! x than the largest sum of radii (which cannot overlap) is skipped, which keeps a 20000-particle
+//! snapshot cheap without a cell grid of its own.
 double brute_force_max_overlap(const Snapshot& snap) {
+  const std::size_t n = snap.size();
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return snap.x[3 * a] < snap.x[3 * b]; });
+  double rmax = 0;
+  for (double r : snap.r) rmax = std::max(rmax, r);
   double worst = 0;
-  for (std::size_t i = 0; i < snap.size(); ++i)
-    for (std::size_t j = i + 1; j < snap.size(); ++j) {
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::size_t i = order[a];
+    for (std::size_t b = a + 1; b < n; ++b) {
+      const std::size_t j = order[b];
+      if (snap.x[3 * j] - snap.x[3 * i] >= snap.r[i] + rmax) break;
       double d2 = 0;
-      for (int a = 0; a < 3; ++a) d2 += (snap.x[3 * i + a] - snap.x[3 * j + a]) * (snap.x[3 * i + a] - snap.x[3 * j + a]);
+      for (int k = 0; k < 3; ++k) d2 += (snap.x[3 * i + k] - snap.x[3 * j + k]) * (snap.x[3 * i + k] - snap.x[3 * j + k]);
       const double h = snap.r[i] + snap.r[j] - std::sqrt(d2);
       if (h > 0) worst = std::max(worst, h / (snap.r[i] * snap.r[j] / (snap.r[i] + snap.r[j])));
     }
+  }
+  return worst;
+}
+
+//! The brute-force largest overlap over every snapshot of a file.
+double brute_force_max_overlap(const std::string& path) {
+  double worst = 0;
+  for (std::size_t s = 0; s < count_snapshots(path); ++s) worst = std::max(worst, brute_force_max_overlap(read_snapshot(path, s)));
   return worst;
 }
 
@@ -134,7 +154,8 @@ const std::string kImpactScene = std::string(GRANMIX_SCENES_DIR) + "/impact.toml
 
 // Stiff material: E = 1e9 Pa (100x the paper's, wall material follows), dt = "auto" (0.05 of
 // the contact time, which shrinks 10x). A 150-particle bed falls for 0.1 s. Checks: the run
-// ends normally without a time-step warning, the largest overlap stays below 0.02 of the
+// ends normally without a time-step warning, the largest overlap (by brute force over all
+// pairs of a snapshot at every row, not the engine's neighbor list) stays below 0.02 of the
 // reduced radius, and the kinetic energy never exceeds what the fall can release.
 //   Bound: after 0.1 s of fall a particle moves at most g t = 1 m/s, so two meet at <= 2 m/s;
 //   a Hooke pair overlaps at most v_rel / (r_eff omega0) = 2 / 266 = 0.0075 (E = 1e9:
@@ -145,14 +166,17 @@ TEST(Hard, StiffMaterialAutoDt) {
   const Result r = run_granmix(with({"run", "-q", "--threads", "1", "-o", "stiff.h5"},
                                     {"particles.count=150", "material.youngs_modulus=1e9", "time.dt=auto",
                                      "time.settle=0", "time.duration=0.1", "output.timeseries_interval=0.001",
-                                     "output.snapshot_interval=0.02"}),
+                                     "output.snapshot_interval=0.001"}),
                                dir);
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   const std::string out = dir + "/stiff.h5";
-  const auto overlap = read_timeseries(out, "max_overlap_ratio");
-  EXPECT_GT(max_of(overlap), 0) << "no contact at all: the case checks nothing";
-  EXPECT_LT(max_of(overlap), 0.02);
+  // A snapshot at every row (101), the overlap by brute force over all pairs of each.
+  EXPECT_EQ(count_snapshots(out), 101u);
+  const double worst = brute_force_max_overlap(out);
+  std::printf("  stiff: largest overlap %g of the reduced radius (brute force)\n", worst);
+  EXPECT_GT(worst, 0) << "no contact at all: the case checks nothing";
+  EXPECT_LT(worst, 0.02);
   const Snapshot first = read_snapshot(out, 0);
   const Material m;
   double budget = 0;
@@ -261,8 +285,7 @@ TEST(Hard, RadiusRatioTenBed) {
   BoxCheck box;
   box.particles = 300;
   EXPECT_GE(check_every_snapshot(out, box), 6u);
-  double worst = 0;
-  for (std::size_t s = 0; s < count_snapshots(out); ++s) worst = std::max(worst, brute_force_max_overlap(read_snapshot(out, s)));
+  const double worst = brute_force_max_overlap(out);
   EXPECT_GT(worst, 0) << "no contact: the case checks nothing";
   EXPECT_LT(worst, 0.25);
 }
@@ -270,10 +293,25 @@ TEST(Hard, RadiusRatioTenBed) {
 // The paper's bar read literally: stirrer.start = [0, 0], flush with the x- wall, so at the
 // end of each return stroke it closes on the wall and crushes what fell behind it. A small
 // bed (200 particles, settled 0.2 s) and a period of 1 s (the bar moves 20x faster than the
-// paper's, so one return stroke is cheap: it reaches the wall at t = 1 s). Checks: either the
-// run ends normally and every particle of every snapshot (every 0.05 s) is in the box and not
-// inside the bar, or it stops with the guard's diagnostic (exit 3) and the snapshots before
-// the trip pass the same check: never a particle lost silently.
+// paper's, so one return stroke is cheap: it goes out from t = 0 to 0.5 s at 0.2 m/s and back,
+// reaching the wall at t = 1 s). Checks: either the run ends normally, or it stops with the
+// guard's diagnostic (exit 3), and then only after the return stroke has begun (t > 0.5 s:
+// a trip while the bar moves away from the wall, or at t ~ 0, is a failure); every particle
+// of every snapshot (every 0.05 s) written is in the box, and no particle penetrates the bar
+// by more than
+//   - 0.15 of its radius in the forward stroke (t <= 0.5 s: the bar moves away from the wall
+//     behind it, and ahead of it the gap to the x+ wall stays >= 0.06 m, two largest
+//     diameters): a particle meets the bar at most at its fall speed sqrt(2 g H) = 2.8 m/s
+//     (H = 0.4 m) plus the bar's 0.2 m/s; a Hooke contact with the bar (reduced radius r,
+//     reduced mass m) overlaps at most v / (r omega0) = 3 / 53.3 = 0.056 of r (paper material:
+//     r omega0 = sqrt(k_n / (4/3 pi rho)) = 53.3 m/s); 0.15 leaves the same factor 2.7 for
+//     several contacts as the stiff case;
+//   - 1 of its radius in the return stroke, where the bar wedges what lies behind it against
+//     the wall (a driven bar: no force bound, the depth grows as the gap closes, so the only
+//     limit is the guard's for bar contacts, where the centre reaches the face): a deeper
+//     particle is one the guard missed.
+// The penetration is measured from the sphere to the bar's cross-section (it spans z), not
+// from the centre, so a particle half through a face shows. Never a particle lost silently.
 TEST(Hard, FlushBarReturnStroke) {
   const std::string dir = scratch_dir();
   const int count = reduced() ? 100 : 200;
@@ -283,32 +321,49 @@ TEST(Hard, FlushBarReturnStroke) {
                                      "output.snapshot_interval=0.05", "output.timeseries_interval=0.01"}),
                                dir);
   ASSERT_TRUE(r.rc == 0 || r.rc == 3) << r.rc << ": " << r.err;
-  if (r.rc == 3) {
-    EXPECT_NE(r.err.find("stability guard tripped"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("particle id"), std::string::npos) << r.err;
-  }
   std::printf("  flush bar: exit %d%s\n", r.rc, r.rc ? (": " + r.err.substr(0, 300)).c_str() : "");
   const std::string out = dir + "/flush.h5";
   const auto t = read_timeseries(out, "t"), bar_x = read_timeseries(out, "bar_x");
+  ASSERT_FALSE(t.empty());
   if (r.rc == 0) {
     EXPECT_GE(t.back(), 1.0) << "the run did not cover the return stroke";
+  } else {
+    EXPECT_NE(r.err.find("stability guard tripped"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("particle id"), std::string::npos) << r.err;
+    const std::size_t at = r.err.find("(t = ");
+    ASSERT_NE(at, std::string::npos) << "the diagnostic names no time: " << r.err;
+    const double t_trip = std::strtod(r.err.c_str() + at + 5, nullptr);
+    EXPECT_GT(t_trip, 0.5) << "the guard tripped before the bar started its return stroke: " << r.err;
+    EXPECT_LE(t.back(), t_trip) << "a row after the trip";
   }
   BoxCheck box;
   box.particles = static_cast<std::size_t>(count);
   check_every_snapshot(out, box);
-  // Not inside the bar (0.04 x 0.05 m, left face at bar_x of the snapshot's row).
+  // Penetration into the bar (0.04 x 0.05 m, left face at bar_x of the snapshot's row).
   std::map<double, double> bar_at;
   for (std::size_t k = 0; k < t.size(); ++k) bar_at[t[k]] = bar_x[k];
+  double worst_open = 0, worst_crush = 0;
   for (std::size_t s = 0; s < count_snapshots(out); ++s) {
     const Snapshot snap = read_snapshot(out, s);
     const auto it = bar_at.find(snap.t);
     ASSERT_NE(it, bar_at.end()) << "snapshot " << s << " has no row at its time";
+    const double x0 = it->second, x1 = x0 + 0.04, y0 = 0.0, y1 = 0.05;
+    const bool open = snap.t <= 0.5;  // the forward stroke
     for (std::size_t i = 0; i < snap.size(); ++i) {
-      const double x = snap.x[3 * i], y = snap.x[3 * i + 1];
-      EXPECT_FALSE(x > it->second && x < it->second + 0.04 && y < 0.05)
-          << "snapshot " << s << ": particle " << snap.id[i] << " inside the bar";
+      const double x = snap.x[3 * i], y = snap.x[3 * i + 1], rad = snap.r[i];
+      const double dx = std::max({x0 - x, 0.0, x - x1}), dy = std::max({y0 - y, 0.0, y - y1});
+      // Outside: the radius less the distance to the box; inside: the radius plus the depth.
+      const double inside = std::min({x - x0, x1 - x, y - y0, y1 - y});
+      const double depth = (dx > 0 || dy > 0) ? rad - std::hypot(dx, dy) : rad + inside;
+      const double ratio = depth / rad;
+      (open ? worst_open : worst_crush) = std::max(open ? worst_open : worst_crush, ratio);
+      EXPECT_LT(ratio, open ? 0.15 : 1.0) << "snapshot " << s << " (t = " << snap.t << " s, bar_x = " << x0
+                                          << "): particle " << snap.id[i] << " penetrates the bar by " << ratio
+                                          << " of its radius";
     }
   }
+  std::printf("  flush bar: deepest penetration into the bar %g of the radius (forward stroke), %g (return)\n", worst_open,
+              worst_crush);
 }
 
 // A 20000-particle column (paper radii) settling on 2 threads (1 in a Serial-only build) for
@@ -316,8 +371,9 @@ TEST(Hard, FlushBarReturnStroke) {
 // landing at once. dt = "auto" with dt_safety 0.08 (0.089 of the Rayleigh time: no warning),
 // skin 2 mm (fewer rebuilds of the falling bed). Cost: 2100 steps x 20000 particles, 2.1 s of
 // wall time on 2 threads here (ctest -R TwentyThousandColumn, 2026-12-16). Checks: the run ends
-// normally, no particle is lost or outside the box in any snapshot (every 0.025 s), and the
-// largest overlap stays below 0.15 of the reduced radius.
+// normally, no particle is lost or outside the box in any snapshot (every 0.005 s, at every
+// row), and the largest overlap (by brute force over all pairs of every snapshot, not the
+// engine's neighbor list) stays below 0.15 of the reduced radius.
 //   Bound: after 0.05 s a particle moves at most g t = 0.5 m/s, 1 m/s relative; a Hooke pair
 //   overlaps at most v_rel / (r_eff omega0) = 1 / 26.7 = 0.037 (paper material: r_eff omega0
 //   = 26.7 m/s for any equal pair); a particle squeezed between several neighbours overlaps
@@ -331,7 +387,7 @@ TEST(Hard, TwentyThousandColumnSettling) {
       with({"run", "-q", "--threads", two_threads_if_openmp(), "-o", "column.h5"},
            {"particles.count=" + std::to_string(count), "domain.max=[" + num(side) + ",0.4," + num(side) + "]",
             "stirrer.start=[0.03,0.0]", "stirrer.stroke=0.0", "time.dt=auto", "time.dt_safety=0.08", "time.settle=0",
-            "integrator.skin=0.002", "time.duration=0.05", "output.snapshot_interval=0.025",
+            "integrator.skin=0.002", "time.duration=0.05", "output.snapshot_interval=0.005",
             "output.timeseries_interval=0.005"}),
       dir);
   ASSERT_EQ(r.rc, 0) << r.err;
@@ -340,9 +396,9 @@ TEST(Hard, TwentyThousandColumnSettling) {
   BoxCheck box;
   box.hi = {side, 0.4, side};
   box.particles = static_cast<std::size_t>(count);
-  EXPECT_GE(check_every_snapshot(out, box), 3u);  // t = 0, 0.025, 0.05 (and one at the rounded end)
-  const double worst = max_of(read_timeseries(out, "max_overlap_ratio"));
-  std::printf("  column: largest overlap %g of the reduced radius\n", worst);
+  EXPECT_GE(check_every_snapshot(out, box), 11u);  // t = 0, 0.005, ..., 0.05 (and one at the rounded end)
+  const double worst = brute_force_max_overlap(out);
+  std::printf("  column: largest overlap %g of the reduced radius (brute force)\n", worst);
   EXPECT_GT(worst, 0);
   EXPECT_LT(worst, 0.15);
 }
