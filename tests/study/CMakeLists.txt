@@ -1,7 +1,8 @@
 # Tests of `granmix study` and `granmix plot`: the study file (sweep expansion, duplicate
 # removal, bad files exit 2 naming the key, in-process and through the binary), a tiny study end
 # to end (2 jobs, CSV and figures), resuming (finished runs skipped, truncated or unmarked ones
-# redone), claims (a run another process works on is left alone), and the Slurm script (its
+# redone), claims (a run another process works on is left alone), each run's resolved scene
+# against its summary.csv row, and the Slurm script (its
 # header and site settings; run under a stand-in sbatch, slurm_stub/sbatch, and by hand).
 # The children are real granmix runs of a few dozen particles on one thread. Names start with "study.".
 add_executable(granmix_study_tests
@@ -9,6 +10,7 @@ add_executable(granmix_study_tests
   test_study_run.cpp
   test_slurm.cpp
   test_run_claim.cpp
+  test_study_scenes.cpp
   ${PROJECT_SOURCE_DIR}/tests/app/app_test_support.cpp
 )
 target_include_directories(granmix_study_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
