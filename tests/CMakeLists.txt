@@ -25,7 +25,10 @@ function(granmix_add_backend_tests exe)
   if(GRANMIX_HAVE_OPENMP)
     foreach(t 1 2)
       add_test(NAME ${exe}.openmp${t} COMMAND ${exe} --backend=openmp --kokkos-threads=${t})
-      set_tests_properties(${exe}.openmp${t} PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+      # PROCESSORS: under ctest -j 2 the 2-thread entry runs alone; beside another test its
+      # threads' barriers wait on a descheduled thread (measured on the shared 2-core machine at
+      # -j 2: 474 s, against 42 s for the 1-thread entry).
+      set_tests_properties(${exe}.openmp${t} PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" PROCESSORS ${t})
     endforeach()
   endif()
 endfunction()
