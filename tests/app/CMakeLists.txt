@@ -12,13 +12,16 @@ add_executable(granmix_app_tests
   test_snapshot_state.cpp
   test_analysis_run.cpp
   test_restart_run.cpp
-  test_cli_determinism.cpp
   test_observables.cpp
 )
 # Settling the 400-particle paper box takes ~10 s; its checks share one settled bed, so they
 # run in one process (one CTest test, app.settle) instead of one process per check.
 add_executable(granmix_app_settle_tests main.cpp app_test_support.cpp test_settle.cpp)
-foreach(exe granmix_app_tests granmix_app_settle_tests)
+# The whole-file determinism checks run the binary on 2 threads: one CTest test
+# (app.cli_determinism) that asks for 2 processors, so that under ctest -j 2 it runs alone
+# (beside another test, its 2-thread runs wait at every barrier on a descheduled thread).
+add_executable(granmix_app_determinism_tests main.cpp app_test_support.cpp test_cli_determinism.cpp)
+foreach(exe granmix_app_tests granmix_app_settle_tests granmix_app_determinism_tests)
   target_link_libraries(${exe} PRIVATE granmix_driver granmix_analysis GTest::gtest granmix_warnings)
   add_dependencies(${exe} granmix)
   target_compile_definitions(${exe} PRIVATE
@@ -33,3 +36,6 @@ gtest_discover_tests(granmix_app_tests TEST_PREFIX "app." DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1" TIMEOUT 300)
 add_test(NAME app.settle COMMAND granmix_app_settle_tests)
 set_tests_properties(app.settle PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1" TIMEOUT 300)
+add_test(NAME app.cli_determinism COMMAND granmix_app_determinism_tests)
+set_tests_properties(app.cli_determinism PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1" TIMEOUT 600
+                     PROCESSORS 2)

@@ -74,6 +74,32 @@ void expect_timeseries_equal(const std::string& a, const std::string& b, std::si
   }
 }
 
+// A restart continues from the checkpoint's state, not from t = 0: the runs are deterministic,
+// so a re-run from the start would give the uninterrupted run's rows too. Here one particle's
+// velocity in the checkpoint is changed by 1 mm/s (the checkpoint written again with the
+// driver's own writer): the rows up to the checkpoint stay the reference's, and every row
+// after it differs from the reference in the kinetic energy.
+TEST(Restart, ContinuesFromTheCheckpointsStateNotFromTheStart) {
+  const std::string dir = scratch_dir();
+  ASSERT_EQ(run_granmix(small_run("0.08", {"-o", "ref.h5"}), dir).rc, 0);
+  ASSERT_EQ(run_granmix(small_run("0.04", {"-o", "run.h5"}), dir).rc, 0);
+  const std::string ckpt = dir + "/run.checkpoint.h5";
+  Checkpoint c = read_checkpoint(ckpt);
+  ASSERT_EQ(c.step, 4000);
+  ASSERT_GT(c.particles.size(), 0);
+  c.particles.v(0, 0) += 1e-3;
+  write_checkpoint(ckpt, c);
+  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads",
+                                   "1", "-q"},
+                                  dir);
+  ASSERT_EQ(rest.rc, 0) << rest.err;
+  const auto ke = read_timeseries(dir + "/run.h5", "kinetic_energy"), ref = read_timeseries(dir + "/ref.h5", "kinetic_energy");
+  ASSERT_EQ(ke.size(), 9u);
+  ASSERT_EQ(ref.size(), 9u);
+  for (std::size_t k = 0; k <= 4; ++k) EXPECT_EQ(ke[k], ref[k]) << "row " << k << " (up to the checkpoint's)";
+  for (std::size_t k = 5; k < 9; ++k) EXPECT_NE(ke[k], ref[k]) << "row " << k << ": the restart did not start from the checkpoint";
+}
+
 TEST(Restart, ContinuedRunIsBitwiseEqualToTheUninterruptedRun) {
   const std::string dir = scratch_dir();
   // Reference: 0.08 s in one go (snapshots at 0, 0.02, ..., 0.08; 9 rows).

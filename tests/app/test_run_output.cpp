@@ -95,6 +95,66 @@ TEST(RunOutput, SettleOnlyWritesTheSettledBedAtTimeZero) {
   EXPECT_EQ(read_snapshot(dir + "/bed.h5", 0).t, 0.0);
 }
 
+//! Translational and rotational kinetic energy and potential energy (height y above 0) of a
+//! snapshot, summed here from its radii and velocities (solid spheres of the given density,
+//! m = 4/3 pi rho r^3, I = 2/5 m r^2), independently of the program's bed_energies.
+struct SnapshotEnergies {
+  double kinetic = 0, rotational = 0, potential = 0;
+};
+SnapshotEnergies energies_of(const Snapshot& s, double density, double g) {
+  SnapshotEnergies e;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double r = s.r[i], m = density * 4.0 / 3.0 * 3.14159265358979323846 * r * r * r, inertia = 0.4 * m * r * r;
+    double v2 = 0, w2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      v2 += s.v[3 * i + a] * s.v[3 * i + a];
+      w2 += s.w[3 * i + a] * s.w[3 * i + a];
+    }
+    e.kinetic += 0.5 * m * v2;
+    e.rotational += 0.5 * inertia * w2;
+    e.potential += m * g * s.x[3 * i + 1];
+  }
+  return e;
+}
+
+// --settle-only settles: its bed is the inserted bed (the same particles) moved, the energy it
+// holds is what its fall released (kinetic + rotational <= the potential energy lost, the rest
+// dissipated), and the t = 0 row's energy columns are the snapshot's energies summed here.
+// The inserted bed is the t = 0 snapshot of the same run without settling.
+TEST(RunOutput, SettleOnlyBedIsTheInsertedBedSettledAndItsRowHoldsItsEnergies) {
+  const std::string dir = scratch_dir();
+  std::vector<std::string> args{"run"};
+  args.insert(args.end(), kSmallRun.begin(), kSmallRun.end());
+  std::vector<std::string> settled = args, inserted = args;
+  settled.insert(settled.end(), {"--settle-only", "-q", "-o", "bed.h5"});
+  inserted.insert(inserted.end(), {"--set", "time.settle=0", "--set", "time.duration=0.01", "-q", "-o", "inserted.h5"});
+  ASSERT_EQ(run_granmix(settled, dir).rc, 0);
+  ASSERT_EQ(run_granmix(inserted, dir).rc, 0);
+  const Snapshot bed = read_snapshot(dir + "/bed.h5", 0), start = read_snapshot(dir + "/inserted.h5", 0);
+  ASSERT_EQ(bed.size(), 200u);
+  ASSERT_EQ(bed.id, start.id);
+  EXPECT_TRUE(bitwise_equal(bed.r, start.r)) << "not the inserted particles";
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < 3 * bed.size(); ++i) moved += bed.x[i] != start.x[i];
+  EXPECT_GT(moved, bed.size()) << "the settle moved (almost) nothing";
+
+  const Scene scene = parse_scene(read_run_attributes(dir + "/bed.h5").scene);
+  const double rho = scene.material.density, g = std::abs(scene.gravity[1]);
+  ASSERT_GT(g, 0);
+  const SnapshotEnergies e0 = energies_of(start, rho, g), e1 = energies_of(bed, rho, g);
+  const double released = e0.potential - e1.potential;
+  EXPECT_GT(released, 0) << "the bed did not fall";
+  EXPECT_GT(e1.kinetic, 0);
+  EXPECT_LE(e1.kinetic + e1.rotational, e0.kinetic + e0.rotational + released) << "energy from nowhere";
+  // The row at t = 0: the same sums (rounding apart: the program's masses come from its own
+  // arithmetic).
+  const double ke = read_timeseries(dir + "/bed.h5", "kinetic_energy").at(0);
+  const double rot = read_timeseries(dir + "/bed.h5", "rotational_energy").at(0);
+  EXPECT_NEAR(ke, e1.kinetic, 1e-12 * e1.kinetic);
+  EXPECT_NEAR(rot, e1.rotational, 1e-12 * e1.rotational + 1e-300);
+  EXPECT_GT(e1.rotational, 0) << "no particle spins: the rotational column is not checked";
+}
+
 TEST(RunOutput, ZeroDurationOnlySettlesLikeSettleOnly) {
   const std::string dir = scratch_dir();
   std::vector<std::string> args{"run"};
