@@ -74,6 +74,32 @@ void expect_timeseries_equal(const std::string& a, const std::string& b, std::si
   }
 }
 
+// A restart continues from the checkpoint's state, not from t = 0: the runs are deterministic,
+// so a re-run from the start would give the uninterrupted run's rows too. Here one particle's
+// velocity in the checkpoint is changed by 1 mm/s (the checkpoint written again with the
+// driver's own writer): the rows up to the checkpoint stay the reference's, and every row
+// after it differs from the reference in the kinetic energy.
+TEST(Restart, ContinuesFromTheCheckpointsStateNotFromTheStart) {
+  const std::string dir = scratch_dir();
+  ASSERT_EQ(run_granmix(small_run("0.08", {"-o", "ref.h5"}), dir).rc, 0);
+  ASSERT_EQ(run_granmix(small_run("0.04", {"-o", "run.h5"}), dir).rc, 0);
+  const std::string ckpt = dir + "/run.checkpoint.h5";
+  Checkpoint c = read_checkpoint(ckpt);
+  ASSERT_EQ(c.step, 4000);
+  ASSERT_GT(c.particles.size(), 0);
+  c.particles.v(0, 0) += 1e-3;
+  write_checkpoint(ckpt, c);
+  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads",
+                                   "1", "-q"},
+                                  dir);
+  ASSERT_EQ(rest.rc, 0) << rest.err;
+  const auto ke = read_timeseries(dir + "/run.h5", "kinetic_energy"), ref = read_timeseries(dir + "/ref.h5", "kinetic_energy");
+  ASSERT_EQ(ke.size(), 9u);
+  ASSERT_EQ(ref.size(), 9u);
+  for (std::size_t k = 0; k <= 4; ++k) EXPECT_EQ(ke[k], ref[k]) << "row " << k << " (up to the checkpoint's)";
+  for (std::size_t k = 5; k < 9; ++k) EXPECT_NE(ke[k], ref[k]) << "row " << k << ": the restart did not start from the checkpoint";
+}
+
 TEST(Restart, ContinuedRunIsBitwiseEqualToTheUninterruptedRun) {
   const std::string dir = scratch_dir();
   // Reference: 0.08 s in one go (snapshots at 0, 0.02, ..., 0.08; 9 rows).
@@ -254,13 +280,15 @@ TEST(Restart, SignalsWriteACheckpointAndExit128PlusSignal) {
 
 TEST(Restart, KillNineLeavesAReadableOutputAndARestartableCheckpoint) {
   const std::string dir = scratch_dir();
-  // Snapshots every 3 rows, a checkpoint every 5 rows, 0.6 s (60 rows).
+  // Snapshots every 3 rows, a checkpoint every 5 rows. The killed run is set to 60 s (6000
+  // rows, minutes of wall time even in the Release build), so it is always still running when
+  // the kill comes (0.15 s after its first checkpoint): the test never has to skip. The
+  // restart then ends 0.05-0.2 s after the checkpoint, and so does the uninterrupted reference.
   const std::vector<std::string> args{"run",  "--set", "particles.count=200", "--set", "time.settle=0", "--set",
-                                      "time.duration=0.6", "--set", "output.snapshot_interval=0.03", "--set",
-                                      "output.checkpoint_interval=0.05", "--threads", "1", "-q"};
-  std::vector<std::string> ref_args = args, run_args = args;
-  ref_args.insert(ref_args.end(), {"-o", "ref.h5"});
-  run_args.insert(run_args.end(), {"-o", "run.h5"});
+                                      "output.snapshot_interval=0.03", "--set", "output.checkpoint_interval=0.05",
+                                      "--threads", "1", "-q"};
+  std::vector<std::string> run_args = args;
+  run_args.insert(run_args.end(), {"--set", "time.duration=60", "-o", "run.h5"});
   const int pid = spawn_granmix(run_args, dir, dir + "/out.txt", dir + "/err.txt");
   const std::string ckpt = dir + "/run.checkpoint.h5";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -270,7 +298,7 @@ TEST(Restart, KillNineLeavesAReadableOutputAndARestartableCheckpoint) {
   ::kill(pid, SIGKILL);
   const int rc = wait_child(pid, 60);
   ASSERT_TRUE(fs::exists(ckpt)) << read_text(dir + "/err.txt");
-  if (rc != -SIGKILL) GTEST_SKIP() << "the run ended (rc " << rc << ") before the kill; the machine is too fast";
+  ASSERT_EQ(rc, -SIGKILL) << "the 60 s run ended before the kill: " << read_text(dir + "/err.txt");
 
   // The output opens and reads up to its last flush: equal column lengths, whole snapshots.
   const std::string run = dir + "/run.h5";
@@ -284,12 +312,21 @@ TEST(Restart, KillNineLeavesAReadableOutputAndARestartableCheckpoint) {
   const CheckpointHeader h = read_checkpoint_header(ckpt);
   EXPECT_EQ(h.step % 5000, 0);
   EXPECT_LE(static_cast<std::size_t>(h.step / 1000 + 1), t.size());
-  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--threads", "1", "-q"}, dir);
+  // At least 0.05 s after the checkpoint, on a whole number of snapshot and checkpoint periods.
+  const std::int64_t end_step = (h.step / 15000 + 1) * 15000 + (h.step % 15000 >= 10000 ? 15000 : 0);
+  const std::string duration = "time.duration=" + std::to_string(static_cast<double>(end_step) * 1e-5);
+  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", duration, "--threads", "1", "-q"}, dir);
   ASSERT_EQ(rest.rc, 0) << rest.err;
+  std::vector<std::string> ref_args = args;
+  ref_args.insert(ref_args.end(), {"--set", duration, "-o", "ref.h5"});
   ASSERT_EQ(run_granmix(ref_args, dir).rc, 0);
-  EXPECT_EQ(read_timeseries(run, "t").size(), 61u);
-  EXPECT_EQ(count_snapshots(run), 21u);
-  EXPECT_EQ(expect_snapshots_equal(dir + "/ref.h5", run), 21u);
+  const std::size_t rows = static_cast<std::size_t>(end_step / 1000 + 1);
+  EXPECT_EQ(read_timeseries(run, "t").size(), rows);
+  EXPECT_EQ(read_timeseries(dir + "/ref.h5", "t").size(), rows);
+  const std::size_t ref_snapshots = count_snapshots(dir + "/ref.h5");
+  EXPECT_EQ(ref_snapshots, static_cast<std::size_t>(end_step / 3000 + 1));
+  EXPECT_EQ(count_snapshots(run), ref_snapshots);
+  EXPECT_EQ(expect_snapshots_equal(dir + "/ref.h5", run), ref_snapshots);
   expect_timeseries_equal(run, dir + "/ref.h5");
   // Any temporary file of a checkpoint write the kill interrupted is left, never read.
   for (const auto& e : fs::directory_iterator(dir)) {
