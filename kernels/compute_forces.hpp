@@ -9,8 +9,6 @@
 #include "gather_forces.hpp"
 #include "wall_contacts.hpp"
 
-#include <granmix/step_policy.hpp>
-
 namespace granmix {
 
 //! One range over the particle contacts' batches, then the wall candidates' batches.
@@ -35,7 +33,7 @@ void all_contacts(const ExecSpace& space, const ParticleStore<typename ExecSpace
   static_assert(kContactAlign % Pairs::W == 0, "contact arrays are padded to a multiple of the pack width");
   const int pair_batches = Pairs::batches(list.contacts), wall_batches = Walls::batches(walls.contacts);
   if (pair_batches + wall_batches == 0) return;
-  Kokkos::parallel_for("granmix::Contacts", step_policy(space, pair_batches + wall_batches, 16),
+  Kokkos::parallel_for("granmix::Contacts", Kokkos::RangePolicy<ExecSpace>(space, 0, pair_batches + wall_batches),
                        PairAndWallBatches<Pairs, Walls>{
                            Pairs{s.x, s.v, s.w, s.radius, s.gid, list, guard, params.particle, params.dt, params.guard_overlap},
                            Walls{s.x, s.v, s.w, s.radius, s.mass, s.gid, s.wall_history, walls, guard, params}, pair_batches});

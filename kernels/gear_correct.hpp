@@ -6,8 +6,6 @@
 //! read and written once per step instead of twice).
 #include "gear_predict.hpp"
 
-#include <granmix/step_policy.hpp>
-
 namespace granmix {
 
 //! x^(k) += gain[k] * delta for the six values of one column.
@@ -162,7 +160,7 @@ real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename E
                           const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g,
                           const Vec3& guard_lo, const Vec3& guard_hi) {
   real max_disp2 = 0;
-  Kokkos::parallel_reduce("granmix::GearCorrectPredict", step_policy(space, gear_chunks(s.size()), 8),
+  Kokkos::parallel_reduce("granmix::GearCorrectPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
                           GearCorrect<ExecSpace, ForceSource>{s, forces, x_at_build, guard, g, guard_lo, guard_hi, s.size()},
                           Kokkos::Max<real>(max_disp2));
   return max_disp2;

@@ -52,7 +52,13 @@ const char* law_name(NormalLaw law) { return law == NormalLaw::hertz ? "hertz" :
 
 TEST(StudyScenes, EveryRunRanTheParametersOfItsCsvRow) {
   const std::string dir = scratch_dir();
-  write_text(dir + "/tiny.toml", studytest::kTinyStudy);
+  // Without re-settling (time.resettle = 0), so that every run's t = 0 is the bed itself even
+  // where its friction or contact law differs from the bed's.
+  std::string study = studytest::kTinyStudy;
+  const std::string common = "\"analysis.window\" = [0.0, 100.0] }";
+  ASSERT_NE(study.find(common), std::string::npos);
+  study.replace(study.find(common), common.size(), "\"analysis.window\" = [0.0, 100.0], \"time.resettle\" = 0 }");
+  write_text(dir + "/tiny.toml", study);
   const auto r = run_granmix({"study", dir + "/tiny.toml", "--jobs", "2", "--threads-per-job", "1", "-o", dir + "/out",
                               "--no-figures"});
   ASSERT_EQ(r.rc, 0) << r.out << r.err;
