@@ -9,11 +9,12 @@
 //! The pack is GCC's std::experimental::simd (Parallelism TS 2, shipped with libstdc++ 12):
 //! its native ABI follows -march (2 lanes with SSE2, 4 with AVX2, 8 with AVX-512), its
 //! operators are plain vector arithmetic that -ffp-contract=off keeps unfused, and it needs no
-//! extra package. Measured: the batched contact kernel with it against the same kernel at
-//! width 1 (perf/RESULTS.md, "Speed, step 2"). Not yet measured: xsimd 8.1 (Debian's
-//! libxsimd-dev, the same operations; swapping it in means another Ops specialisation here).
-//! Highway's model (a target chosen per function at run time) does not fit functors compiled
-//! once per backend.
+//! extra package. Measured (perf/RESULTS.md, "Speed, step 2" and its second part): the batched
+//! contact kernel with it runs 1.3-1.9x the width-1 kernel, and the same kernel on xsimd 8.1
+//! (Debian's libxsimd-dev, perf/common/xsimd_pack.hpp) runs within 3-5 % of it, the noise of
+//! a rerun: both give the same AVX2 arithmetic, so the package buys nothing here. Highway's
+//! model (a target chosen per function at run time) does not fit functors compiled once per
+//! backend.
 #include <Kokkos_Core.hpp>
 
 #if !defined(KOKKOS_ENABLE_CUDA) && !defined(KOKKOS_ENABLE_HIP) && !defined(KOKKOS_ENABLE_SYCL) && \
