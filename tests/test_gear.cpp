@@ -63,9 +63,12 @@ TEST(Gear, ConvergenceOrderOnHarmonicOscillator) {
       const real p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
       std::printf("Gear %s: errors %.3e %.3e %.3e, orders %.2f %.2f\n",
                   v == GearVariant::position_forces ? "c0=3/16" : "c0=3/20", e1, e2, e3, p1, p2);
+      // The order, loosely (5.1 and 5.5 measured, both still drifting toward 5), and the error
+      // itself at the finest step, within twice what the coefficients give (2.0e-10 for
+      // 3/16, 2.9e-11 for 3/20): a coefficient off by a few percent raises it tenfold or more.
       EXPECT_GT(p2, 4.7);
-      EXPECT_LT(p2, 5.6);
-      EXPECT_LT(e3, 1e-8);
+      EXPECT_LT(p2, 6.0);
+      EXPECT_LT(e3, v == GearVariant::position_forces ? 4e-10 : 6e-11);
     }
   });
 }

@@ -76,7 +76,9 @@ TEST(Impact, HookeHeadOnRestitutionAndDuration) {
     RecordProperty("restitution_rel_error", std::to_string(std::abs(e / e_analytic - 1)));
     std::printf("Hooke head-on: e = %.6f analytic %.6f (rel err %.2e); t_c = %.4e s analytic %.4e s (dt %.0e)\n", e,
                 e_analytic, std::abs(e / e_analytic - 1), duration, tc, c.dt);
-    EXPECT_NEAR(e / e_analytic, 1.0, 0.005);
+    // The scheme delivers 1.1e-3 at this dt (t_c / 59: the contact starts and ends within a
+    // step, a first-order error); 0.5 % would be 17 % of the energy loss (1 - e = 0.029).
+    EXPECT_NEAR(e / e_analytic, 1.0, 1.5e-3);
     EXPECT_NEAR(duration, tc, c.dt);
   });
 }
@@ -143,7 +145,7 @@ TEST(Impact, SphereOnWallNormalRestitution) {
     const real e_analytic = std::exp(-c.wall.gamma_n * tc / 2);
     const real e = after.v(0, 1) / vn;
     std::printf("Sphere-wall normal: e = %.6f analytic %.6f (rel err %.2e)\n", e, e_analytic, std::abs(e / e_analytic - 1));
-    EXPECT_NEAR(e / e_analytic, 1.0, 0.005);
+    EXPECT_NEAR(e / e_analytic, 1.0, 1.5e-3);  // measured 1.1e-3, as the pair's
     EXPECT_NEAR((rec.last_contact_step - rec.first_contact_step + 1) * c.dt, tc, c.dt);
     EXPECT_EQ(after.v(0, 0), 0.0);
     EXPECT_EQ(after.w(0, 2), 0.0);
@@ -186,6 +188,8 @@ TEST(Impact, SphereOnWallObliqueStickingRollsAway) {
     const real r = 0.01, vn = 0.5, vt = 0.2;
     const HostStore after = wall_impact<Space>(c, vt, vn, r);
     const real slip = after.v(0, 0) + after.w(0, 2) * r;  // contact-point velocity
+    std::printf("Oblique sticking: v_t' / v_t = %.4f (rigid 5/7 = %.4f), slip / v_t = %.4f\n", after.v(0, 0) / vt, 5.0 / 7.0,
+                slip / vt);
     EXPECT_LT(std::abs(slip), 0.35 * vt);
     EXPECT_GT(after.v(0, 0), 0.0);
     EXPECT_LT(after.v(0, 0), vt);
