@@ -28,21 +28,13 @@ struct ContactForces {
 
   static int batches(int contacts) { return (contacts + W - 1) / W; }
 
-  //! The vectors of the particles index[0..W) (a gather: one load per lane and component).
-  KOKKOS_FORCEINLINE_FUNCTION static Vec3T<R> vec(const VecView<mem>& view, const int* index) {
-    const real* base = view.data();
-    const std::size_t stride = view.stride(1);  // LayoutLeft: a column per component
-    return {Ops::make([&](const int l) { return base[index[l]]; }), Ops::make([&](const int l) { return base[stride + index[l]]; }),
-            Ops::make([&](const int l) { return base[2 * stride + index[l]]; })};
-  }
-
   KOKKOS_INLINE_FUNCTION void operator()(const int batch) const {
     const int c0 = batch * W;
     const int* own = &list.owner(c0);
     const int* par = &list.partner(c0);
     const R ri = Ops::make([&](const int l) { return radius(own[l]); });
     const R rj = Ops::make([&](const int l) { return radius(par[l]); });
-    const Vec3T<R> xij = vec(x, own) - vec(x, par);
+    const Vec3T<R> xij = simd::gather<R>(x, own) - simd::gather<R>(x, par);
     const R dist2 = norm2(xij);
     const R sum_r = ri + rj;
     const int live = list.contacts - c0;  // lanes at or past it are the padded tail
@@ -60,14 +52,15 @@ struct ContactForces {
       // Both levers reach the same contact point, the middle of the overlap.
       const Vec3T<R> lever_i = -(ri - 0.5 * h) * n;
       const Vec3T<R> lever_j = (rj - 0.5 * h) * n;
-      const Vec3T<R> v_rel = (vec(v, own) + cross(vec(w, own), lever_i)) - (vec(v, par) + cross(vec(w, par), lever_j));
+      const Vec3T<R> v_rel = (simd::gather<R>(v, own) + cross(simd::gather<R>(w, own), lever_i)) -
+                               (simd::gather<R>(v, par) + cross(simd::gather<R>(w, par), lever_j));
       const ContactForceT<R> c = evaluate_contact<Normal>(law, h, n, r_eff, Ops::load(&list.m_eff(c0)), v_rel, delta, dt);
-      force = keep(touching, c.force, force);
-      torque_i = keep(touching, cross(lever_i, c.tangential), torque_i);
-      torque_j = keep(touching, cross(lever_j, -c.tangential), torque_j);
+      force = simd::select(touching, c.force, force);
+      torque_i = simd::select(touching, cross(lever_i, c.tangential), torque_i);
+      torque_j = simd::select(touching, cross(lever_j, -c.tangential), torque_j);
     }
     // A pair that does not touch has no history (it restarts from zero at the next touch).
-    delta = keep(touching, delta, Vec3T<R>{R(0.0), R(0.0), R(0.0)});
+    delta = simd::select(touching, delta, Vec3T<R>{R(0.0), R(0.0), R(0.0)});
     Ops::store(&list.history(c0, 0), delta.x);
     Ops::store(&list.history(c0, 1), delta.y);
     Ops::store(&list.history(c0, 2), delta.z);
@@ -79,7 +72,7 @@ struct ContactForces {
     Ops::store(&list.owner_result(c0, 5), torque_i.z);
     // The partner's share goes to its reverse slot (lanes scatter; the masked tail writes to
     // the list's spare slot). The force is the owner's: the gather subtracts it.
-    const Vec3T<R> force_on_owner = keep(touching, force, Vec3T<R>{R(0.0), R(0.0), R(0.0)});
+    const Vec3T<R> force_on_owner = simd::select(touching, force, Vec3T<R>{R(0.0), R(0.0), R(0.0)});
     for (int l = 0; l < W; ++l) {
       const int m = list.partner_slot(c0 + l);
       list.received(m, 0) = Ops::lane(force_on_owner.x, l);
@@ -91,9 +84,6 @@ struct ContactForces {
     }
   }
 
-  KOKKOS_FORCEINLINE_FUNCTION static Vec3T<R> keep(const simd::Mask<R>& m, const Vec3T<R>& a, const Vec3T<R>& b) {
-    return {simd::select(m, a.x, b.x), simd::select(m, a.y, b.y), simd::select(m, a.z, b.z)};
-  }
 
   //! The rare path: each lane past the overlap limit reports its owner's id.
   KOKKOS_INLINE_FUNCTION void report_overlaps(const int* own, const simd::Mask<R>& over, const R& h, const R& r_eff) const {

@@ -68,15 +68,15 @@ struct WallContacts {
       if (simd::any(over)) report_overlaps(i_l, over, h, ri);
       const Vec3T<R> n{Ops::load(n_l[0]), Ops::load(n_l[1]), Ops::load(n_l[2])};
       const Vec3T<R> lever = -(ri - 0.5 * h) * n;
-      const Vec3T<R> vi = vec(v, i_l), wi = vec(w, i_l);
+      const Vec3T<R> vi = simd::gather<R>(v, i_l), wi = simd::gather<R>(w, i_l);
       const Vec3T<R> body{Ops::load(u_l[0]), Ops::load(u_l[1]), Ops::load(u_l[2])};
       const Vec3T<R> v_rel = (vi + cross(wi, lever)) - body;
       const ContactForceT<R> c = evaluate_contact<Normal>(p.wall, h, n, ri, Ops::load(m_l), v_rel, delta, p.dt);
-      force = keep(touching, c.force, force);
-      torque = keep(touching, cross(lever, c.tangential), torque);
+      force = simd::select(touching, c.force, force);
+      torque = simd::select(touching, cross(lever, c.tangential), torque);
     }
     // A wall the particle does not touch keeps no history (it restarts from zero at the next touch).
-    delta = keep(touching, delta, Vec3T<R>{R(0.0), R(0.0), R(0.0)});
+    delta = simd::select(touching, delta, Vec3T<R>{R(0.0), R(0.0), R(0.0)});
     Ops::store(&list.result(c0, 0), force.x);
     Ops::store(&list.result(c0, 1), force.y);
     Ops::store(&list.result(c0, 2), force.z);
@@ -89,16 +89,6 @@ struct WallContacts {
       wall_history(i, s, 1) = Ops::lane(delta.y, l);
       wall_history(i, s, 2) = Ops::lane(delta.z, l);
     }
-  }
-
-  //! The vectors of the particles index[0..W).
-  KOKKOS_FORCEINLINE_FUNCTION static Vec3T<R> vec(const VecView<mem>& view, const int* index) {
-    return {Ops::make([&](const int l) { return view(index[l], 0); }), Ops::make([&](const int l) { return view(index[l], 1); }),
-            Ops::make([&](const int l) { return view(index[l], 2); })};
-  }
-
-  KOKKOS_FORCEINLINE_FUNCTION static Vec3T<R> keep(const simd::Mask<R>& m, const Vec3T<R>& a, const Vec3T<R>& b) {
-    return {simd::select(m, a.x, b.x), simd::select(m, a.y, b.y), simd::select(m, a.z, b.z)};
   }
 
   //! The rare path: each lane past the overlap limit reports its particle's id.

@@ -12,6 +12,7 @@
 //! delta -> -delta) negates the results exactly in IEEE arithmetic: a full neighbor list then
 //! keeps two exactly opposite copies of each contact's history.
 #include <granmix/simd.hpp>
+#include <granmix/simd_vec.hpp>
 #include <granmix/types.hpp>
 
 namespace granmix {
@@ -88,7 +89,7 @@ KOKKOS_FORCEINLINE_FUNCTION ContactForceT<R> evaluate_contact(const ContactParam
     R f = 1.0 + x * (0.5 + 0.375 * x);
     if (simd::any(rescale && !near_plane)) f = simd::select(near_plane, f, simd::sqrt(delta_len2 / proj_len2));
     const Vec3T<R> scaled = f * d;
-    d = {simd::select(rescale, scaled.x, d.x), simd::select(rescale, scaled.y, d.y), simd::select(rescale, scaled.z, d.z)};
+    d = simd::select(rescale, scaled, d);
   }
   d = d + dt * vt;
 
@@ -108,12 +109,12 @@ KOKKOS_FORCEINLINE_FUNCTION ContactForceT<R> evaluate_contact(const ContactParam
     // codes do, pre-loads it against the slip and flips the friction force once
     // k_t sqrt(r h) grows during loading.)
     const Vec3T<R> capped = (cap / simd::sqrt(ft2)) * ft;
-    ft = {simd::select(sliding, capped.x, ft.x), simd::select(sliding, capped.y, ft.y), simd::select(sliding, capped.z, ft.z)};
+    ft = simd::select(sliding, capped, ft);
     const R spring2 = kt_eff * kt_eff * norm2(d);
     const simd::Mask<R> shrink = sliding && spring2 > cap * cap;
     if (simd::any(shrink)) {
       const Vec3T<R> shrunk = (cap / simd::sqrt(spring2)) * d;
-      d = {simd::select(shrink, shrunk.x, d.x), simd::select(shrink, shrunk.y, d.y), simd::select(shrink, shrunk.z, d.z)};
+      d = simd::select(shrink, shrunk, d);
     }
   }
   delta = d;
