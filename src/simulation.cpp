@@ -1,6 +1,7 @@
 // The engine driver and its explicit instantiations for every enabled backend.
 #include <granmix/simulation.hpp>
 
+#include "../kernels/bar_force.hpp"
 #include "../kernels/bin_particles.hpp"
 #include "../kernels/build_neighbors.hpp"
 #include "../kernels/build_wall_list.hpp"
@@ -54,8 +55,26 @@ Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostStore& i
   guard_hi_ = config.grid_hi + margin;
   list_.skin = config.skin;
   set_dt(config.dt);
-  rebuild(bar_state(time()));
+  rebuild(bar());
   if (mode == StartMode::fresh) prime();
+}
+
+template <class ExecSpace>
+BarState Simulation<ExecSpace>::bar_for_step(real t) const {
+  if (!bar_force_limited()) return bar_state(t);
+  BarState b = drive_.bar(config_.bar);
+  b.mark_faces_on(config_.planes);
+  return b;
+}
+
+template <class ExecSpace>
+real Simulation<ExecSpace>::bar_force_x() const {
+  if (!config_.has_bar) return 0;
+  if (bar_order_of_ != rebuilds_) {
+    order_bar_candidates(space_, walls_, state_.gid, bar_order_);
+    bar_order_of_ = rebuilds_;
+  }
+  return granmix::bar_force_x(space_, walls_, bar_order_);
 }
 
 template <class ExecSpace>
@@ -74,7 +93,7 @@ ForceParams Simulation<ExecSpace>::force_params(real t, real history_dt) const {
   p.gravity = config_.gravity;
   p.dt = history_dt;
   p.planes = config_.planes;
-  p.bar = bar_state(t);
+  p.bar = bar_for_step(t);
   p.guard_overlap = config_.guard_overlap > 0 ? config_.guard_overlap : 1e300;
   p.guard_body_overlap = body_overlap_limit(config_.guard_overlap);
   return p;
@@ -102,6 +121,7 @@ void Simulation<ExecSpace>::prime() {
         }
       });
   space_.fence();
+  if (bar_force_limited()) drive_.force_x = bar_force_x();
 }
 
 template <class ExecSpace>
@@ -129,7 +149,7 @@ void Simulation<ExecSpace>::rebuild(const BarState& bar) {
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::rebuild_now() {
-  rebuild(bar_state(time()));
+  rebuild(bar());
 }
 
 template <class ExecSpace>
@@ -146,8 +166,12 @@ void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
   const real trigger = 0.25 * config_.skin * config_.skin;  // (skin / 2)^2
   // Between calls the state is corrected; inside, each corrector pass also predicts the next step.
   real max_disp2 = gear_predict(space_, state_, x_at_build_, gear_);
+  const bool limited = bar_force_limited();
   for (std::int64_t k = 0; k < n; ++k) {
-    const ForceParams params = force_params(static_cast<real>(step_ + 1) * config_.dt, config_.dt);
+    const real t_next = static_cast<real>(step_ + 1) * config_.dt;
+    // The drive decides from the last evaluation's force where the bar stands for this one.
+    if (limited) drive_.step(config_.bar, t_next, bar_moving_, *config_.bar_max_force);
+    const ForceParams params = force_params(t_next, config_.dt);
     if (config_.rebuild_every_step || max_disp2 > trigger || bar_left_list(params.bar)) rebuild(params.bar);
     all_contacts<ExecSpace, Normal>(space_, state_, list_, walls_, guard_, params);
     // Two launches per step: the corrector gathers each particle's force itself.
@@ -157,6 +181,7 @@ void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
     } else {
       gear_correct(space_, state_, forces, guard_, gear_, guard_lo_, guard_hi_);
     }
+    if (limited) drive_.force_x = bar_force_x();
     ++step_;
   }
   space_.fence();
@@ -270,7 +295,7 @@ void Simulation<ExecSpace>::import_history(const PairHistory& h) {
 template <class ExecSpace>
 real Simulation<ExecSpace>::max_overlap_ratio() const {
   // The Max reduction starts from the lowest double: no contact at all means 0.
-  return std::max(real(0), granmix::max_overlap_ratio(space_, state_, list_, config_.planes, config_.has_bar, bar_state(time())));
+  return std::max(real(0), granmix::max_overlap_ratio(space_, state_, list_, config_.planes, config_.has_bar, bar()));
 }
 
 template class Simulation<Kokkos::Serial>;

@@ -13,6 +13,7 @@ add_executable(granmix_kernel_tests
   test_gear.cpp
   test_determinism.cpp
   test_restart.cpp
+  test_bar_drive.cpp
   test_guard.cpp
   test_float_index.cpp
   test_contact_batches.cpp

@@ -2,8 +2,11 @@
 //! The host-side engine driver: owns the device state and runs the step loop
 //!   [bin -> sort -> neighbor list -> remap history -> wall candidates] -> contacts (particle
 //!   pairs and walls, one launch) -> gather + correct + predict (+ skin check, one launch).
+//! A force-limited bar (EngineConfig::bar_max_force) adds, per step, the bar drive's decision
+//! before the forces (bar_drive.hpp) and the bar's force after them (kernels/bar_force.hpp).
 //! The contact law is a compile-time parameter of the step loop; the runtime choice is
 //! dispatched once per advance() call, outside the loop.
+#include <granmix/bar_drive.hpp>
 #include <granmix/force_params.hpp>
 #include <granmix/gear.hpp>
 #include <granmix/neighbor_list.hpp>
@@ -14,6 +17,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,6 +38,9 @@ struct EngineConfig {
   PlaneWalls planes;
   bool has_bar = false;
   BarMotion bar;
+  //! The drive's force limit [N] (bar_drive.hpp); none: the rigid drive, the bar where the
+  //! schedule puts it whatever the particles push back.
+  std::optional<real> bar_max_force;
   Vec3 grid_lo{0, 0, 0}, grid_hi{1, 1, 1};  //!< binning region; particles outside share border cells
   real skin = 1e-3;                          //!< Verlet skin [m]; the list is rebuilt at skin/2 displacement
   bool rebuild_every_step = false;           //!< for tests: ignore the skin criterion
@@ -41,9 +48,9 @@ struct EngineConfig {
   //! Stability guard, checked on the device at every step: an overlap above this fraction
   //! of the reduced radius, or a particle farther than guard_margin outside the binning
   //! region, or a NaN/Inf, raises an EngineError at the end of the advance() call.
-  //! 2: up to it the contact point stays inside both spheres; the paper's scene wedges
-  //! particles between the bar and an end wall at 1.3-1.4 of the reduced radius (measured,
-  //! apps/scenes/README.md); an unstable step overshoots any such bound within a few steps.
+  //! 2: up to it the contact point stays inside both spheres; the paper's scene with a rigid
+  //! drive wedges particles between the bar and an end wall at 1.3-1.4 of the reduced radius
+  //! (measured, apps/scenes/README.md); an unstable step overshoots any such bound within a few steps.
   //! Wall and bar contacts trip at min(guard_overlap, 1) of the radius: the centre at the face.
   real guard_overlap = 2.0;
   real guard_margin = 0.05;  //!< [m]
@@ -83,8 +90,8 @@ class Simulation {
   using mem = typename ExecSpace::memory_space;
   using HostStore = ParticleStore<Kokkos::HostSpace>;
 
-  //! A resumed run also needs its pair history back (import_history) and its clock
-  //! (reset_clock(step)) and bar state (set_bar_moving).
+  //! A resumed run also needs its pair history back (import_history), its clock
+  //! (reset_clock(step)) and its bar's motion flag and drive (set_bar_moving, set_bar_drive).
   Simulation(const EngineConfig& config, const HostStore& initial, StartMode mode = StartMode::fresh);
 
   //! Runs n steps. Throws EngineError if a kernel raised a device error flag.
@@ -96,11 +103,23 @@ class Simulation {
   void reset_clock(std::int64_t step = 0) { step_ = step; }
   void set_bar_moving(bool moving) { bar_moving_ = moving; }
   bool bar_moving() const { return bar_moving_; }
+  //! The bar where the schedule puts it at time t (the rigid drive's bar).
   BarState bar_state(real t) const {
     BarState b = config_.bar.at(t, bar_moving_);
     b.mark_faces_on(config_.planes);
     return b;
   }
+  //! The bar where the forces of the current step saw it: the schedule's with the rigid
+  //! drive, the drive's own with a force limit.
+  BarState bar() const { return bar_for_step(time()); }
+  bool bar_force_limited() const { return config_.has_bar && config_.bar_max_force.has_value(); }
+  //! The force-limited drive's state (offset 0 and no stalls with the rigid drive).
+  const BarDrive& bar_drive() const { return drive_; }
+  //! Resumes the drive of a checkpointed run (with StartMode::resume).
+  void set_bar_drive(const BarDrive& d) { drive_ = d; }
+  //! The x-force [N] the particles exerted on the bar at the last force evaluation (0 without
+  //! a bar), summed in increasing particle id.
+  real bar_force_x() const;
 
   const EngineConfig& config() const { return config_; }
   //! Changes dt (the derivatives are unscaled, so the state stays valid).
@@ -141,6 +160,7 @@ class Simulation {
   bool bar_left_list(const BarState& bar) const;
   void prime();
   void check_errors();
+  BarState bar_for_step(real t) const;
   ForceParams force_params(real t, real history_dt) const;
 
   EngineConfig config_;
@@ -152,6 +172,9 @@ class Simulation {
   VecView<mem> force_, torque_, x_at_build_;
   Kokkos::View<int*, mem> old_row_;
   WallList<mem> walls_;
+  mutable BarOrder<mem> bar_order_;        //!< the bar's candidates by gid, made on demand
+  mutable std::int64_t bar_order_of_ = -1;  //!< the list build (rebuild count) bar_order_ was made for
+  BarDrive drive_;
   GuardViews<mem> guard_;
   Vec3 guard_lo_{0, 0, 0}, guard_hi_{0, 0, 0};
   GearFactors gear_;

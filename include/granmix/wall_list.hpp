@@ -27,6 +27,15 @@ struct WallList {
   Vec3 bar_lo_at_build{0, 0, 0};
 };
 
+//! The bar's candidates of one WallList by increasing particle id, the order in which the bar's
+//! force is summed (kernels/bar_force.hpp).
+template <class MemSpace>
+struct BarOrder {
+  Kokkos::View<int*, MemSpace> candidate;  //!< wall-list indices of the bar's candidates, by increasing gid
+  Kokkos::View<int, MemSpace> count;
+  Kokkos::View<real, MemSpace> force_x;    //!< the last sum (device side)
+};
+
 //! Whether the particle at xi with radius ri is a candidate of `slot`: within the skin of an
 //! active plane, or of the bar's box (a per-axis test, a superset of the distance test). With
 //! every particle and the bar moving less than half the skin before the next build, a pair

@@ -88,9 +88,14 @@ struct BarMotion {
   real stroke = 0;      //!< travel along x [m]
   real period = 1;      //!< full back-and-forth period [s]
 
-  BarState at(real t, bool moving) const {
-    BarState s;
-    real offset = 0, speed = 0;
+  //! Where the schedule puts the left face at time t, as an offset from origin.x along x, and
+  //! its velocity there.
+  struct Scheduled {
+    real offset = 0;
+    real speed = 0;
+  };
+  Scheduled schedule(real t, bool moving) const {
+    Scheduled s;
     const real half = 0.5 * period;
     const real u = stroke / half;
     // A period too short to hold a finite speed (an absurd input, e.g. 1e-320 s) leaves the bar
@@ -99,17 +104,27 @@ struct BarMotion {
       const real cycles = t / period;
       const real phase = (std::isfinite(cycles) ? cycles - std::trunc(cycles) : 0.0) * period;
       if (phase < half) {
-        offset = u * phase;
-        speed = u;
+        s.offset = u * phase;
+        s.speed = u;
       } else {
-        offset = stroke - u * (phase - half);
-        speed = -u;
+        s.offset = stroke - u * (phase - half);
+        s.speed = -u;
       }
     }
+    return s;
+  }
+  //! The bar with its left face at origin.x + offset, moving at `speed` along x.
+  BarState placed(real offset, real speed) const {
+    BarState s;
     s.lo = {origin.x + offset, origin.y, origin.z};
     s.hi = {origin.x + offset + size.x, origin.y + size.y, origin.z + size.z};
     s.velocity = {speed, 0, 0};
     return s;
+  }
+  //! The bar where the schedule puts it (the rigid drive).
+  BarState at(real t, bool moving) const {
+    const Scheduled s = schedule(t, moving);
+    return placed(s.offset, s.speed);
   }
 };
 

@@ -138,6 +138,11 @@ void write_contents(hid_t root, const Checkpoint& c, const std::string& path) {
   h5::write_double_attribute(root, "dt", c.dt, path);
   h5::write_double_attribute(root, "t", c.time(), path);
   h5::write_int_attribute(root, "bar_moving", c.bar_moving ? 1 : 0, path);
+  h5::write_double_attribute(root, "bar_offset", c.bar_drive.offset, path);
+  h5::write_double_attribute(root, "bar_velocity", c.bar_drive.velocity, path);
+  h5::write_double_attribute(root, "bar_shift", c.bar_drive.shift, path);
+  h5::write_double_attribute(root, "bar_force_x", c.bar_drive.force_x, path);
+  h5::write_int_attribute(root, "bar_stalled_steps", c.bar_drive.stalled_steps, path);
   h5::write_int_attribute(root, "next_row", c.next_row, path);
   h5::write_int_attribute(root, "next_snapshot", c.next_snapshot, path);
   h5::write_int_attribute(root, "last_snapshot_step", c.last_snapshot_step, path);
@@ -262,6 +267,11 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.step = integer("step");
   c.dt = number("dt");
   c.bar_moving = integer("bar_moving") != 0;
+  c.bar_drive.offset = number("bar_offset");
+  c.bar_drive.velocity = number("bar_velocity");
+  c.bar_drive.shift = number("bar_shift");
+  c.bar_drive.force_x = number("bar_force_x");
+  c.bar_drive.stalled_steps = integer("bar_stalled_steps");
   c.next_row = integer("next_row");
   c.next_snapshot = integer("next_snapshot");
   c.last_snapshot_step = integer("last_snapshot_step");
@@ -297,6 +307,12 @@ Checkpoint read_checkpoint(const std::string& path) {
   }
 
   if (c.step < 0) bad("step < 0");
+  {
+    const BarDrive& d = c.bar_drive;
+    if (!std::isfinite(d.offset) || !std::isfinite(d.velocity) || !std::isfinite(d.shift) || !std::isfinite(d.force_x) ||
+        d.stalled_steps < 0 || d.stalled_steps > c.step)
+      bad("bad bar drive state (bar_offset, bar_velocity, bar_shift, bar_force_x finite; bar_stalled_steps in [0, step])");
+  }
   if (!(c.dt > 0) || !std::isfinite(c.dt)) bad("dt must be finite and > 0");
   if (c.next_row < 1 || c.next_snapshot < 1) bad("next_row and next_snapshot must be >= 1");
   if (c.last_snapshot_step < 0 || c.last_snapshot_step > c.step) bad("last_snapshot_step outside [0, step]");

@@ -10,6 +10,8 @@
 //!     output               the output file's name (the file beside the checkpoint it continues)
 //!     step, dt, t          the engine's clock: t = step * dt (t only for readers; step is exact)
 //!     bar_moving           the stirrer's motion flag (0/1); with step it fixes the bar's phase
+//!     bar_offset, bar_velocity, bar_shift, bar_force_x, bar_stalled_steps
+//!                          the force-limited drive's state (BarDrive; zeros with the rigid drive)
 //!     next_row             /timeseries rows written up to and including this state's row
 //!     next_snapshot        snapshots written (the index the next one gets)
 //!     last_snapshot_step   step of the last snapshot written (-1: none)
@@ -48,7 +50,7 @@
 
 namespace granmix {
 
-constexpr long long kCheckpointLayoutVersion = 1;
+constexpr long long kCheckpointLayoutVersion = 2;  //!< 2: the bar drive's state
 
 struct Checkpoint {
   std::string scene;   //!< the resolved scene (to_toml)
@@ -58,6 +60,7 @@ struct Checkpoint {
   std::int64_t step = 0;
   double dt = 0;
   bool bar_moving = false;
+  BarDrive bar_drive;
   std::int64_t next_row = 0, next_snapshot = 0, last_snapshot_step = -1;
   std::int64_t steps_per_row = 0, steps_per_snapshot = 0;
   BedExtent extent;

@@ -139,21 +139,21 @@ int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
   if (o.window) {
     const auto& w = *o.window;
     if (!std::isfinite(w[0]) || !std::isfinite(w[1]) || w[0] < 0 || !(w[1] > w[0]))
-      throw InputError("analyze", "granmix analyze: --window T1 T2 needs finite 0 <= T1 < T2");
+      throw InputError("analyze", "analyze: --window T1 T2 needs finite 0 <= T1 < T2");
   }
   if (o.rv && (!std::isfinite(*o.rv) || !(*o.rv > 0)))
-    throw InputError("analyze", "granmix analyze: --rv must be a finite length > 0 [m]");
+    throw InputError("analyze", "analyze: --rv must be a finite length > 0 [m]");
   analysis::AnalysisResult r;
   Scene scene;
   try {
     r = analysis::analyze_file(o.file, o.window, o.rv);
     scene = parse_scene(read_root_string_attribute(o.file, "scene"), {}, o.file + ":/scene");
   } catch (const IoError& e) {
-    throw InputError("analyze", std::string("granmix analyze: ") + e.what());
+    throw InputError("analyze", std::string("analyze: ") + e.what());
   } catch (const InputError& e) {
-    throw InputError("analyze", "granmix analyze: " + o.file + ": the stored scene: " + e.what());
+    throw InputError("analyze", "analyze: " + o.file + ": the stored scene: " + e.what());
   } catch (const std::invalid_argument& e) {
-    throw InputError("analyze", "granmix analyze: " + o.file + ": " + e.what());
+    throw InputError("analyze", "analyze: " + o.file + ": " + e.what());
   }
   // --exclude-stroke-ends, or the scene's analysis.exclude_stroke_ends: checked, and computed
   // from the run's rows, before anything is written.
@@ -162,7 +162,7 @@ int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
   std::string strokes_note;
   if (o.exclude_stroke_ends || h > 0) {
     const std::string key = o.exclude_stroke_ends ? "--exclude-stroke-ends" : "analysis.exclude_stroke_ends";
-    const std::string given = "granmix analyze: " + key + " = " + scene_detail::format_double(h) + " s";
+    const std::string given = "analyze: " + key + " = " + scene_detail::format_double(h) + " s";
     if (!scene.stirrer || !(scene.stirrer->stroke > 0))
       throw InputError(key, given + ": " + o.file + "'s scene has no moving stirrer, so no stroke ends");
     const double limit = 0.25 * scene.stirrer->period;
@@ -172,7 +172,7 @@ int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
     try {
       strokes = stroke_end_average(o.file, scene, r.window, h, &strokes_note);
     } catch (const IoError& e) {
-      throw InputError("analyze", std::string("granmix analyze: ") + e.what());
+      throw InputError("analyze", std::string("analyze: ") + e.what());
     }
     if (!strokes && o.exclude_stroke_ends)
       throw InputError(key, given + ": " + o.file + ": no P_B without the stroke ends: " + strokes_note);

@@ -201,7 +201,8 @@ Schedule make_schedule(const Scene& s, double dt, bool settle, bool settle_only)
 
 const std::vector<std::string>& timeseries_column_names() {
   static const std::vector<std::string> names = [] {
-    std::vector<std::string> n{"t", "kinetic_energy", "rotational_energy", "max_overlap_ratio", "bar_x"};
+    std::vector<std::string> n{"t",           "kinetic_energy", "rotational_energy", "max_overlap_ratio",
+                               "bar_x",       "bar_position",   "bar_force_x",       "bar_stalled_steps"};
     for (const std::string& c : analysis::state_columns()) n.push_back(c);
     return n;
   }();
@@ -277,6 +278,8 @@ RunJob<ExecSpace>::RunJob(Scene scene, const RunOptions& options, std::ostream* 
     sim_->import_history(c.history);
     sim_->reset_clock(c.step);
     sim_->set_bar_moving(c.bar_moving);
+    sim_->set_bar_drive(c.bar_drive);
+    row_stalled_steps_ = c.bar_drive.stalled_steps;
     if (log_)
       *log_ << "note: --restart: continuing from " << options_.restart_file << " at t = " << c.time() << " s (step "
             << c.step << ") to t = " << static_cast<double>(schedule_.total_steps) * schedule_.dt << " s\n";
@@ -378,6 +381,7 @@ void RunJob<ExecSpace>::keep_good_state(const ParticleStore<Kokkos::HostSpace>& 
   good_.history = sim_->export_history();
   good_.step = sim_->step_count();
   good_.bar_moving = sim_->bar_moving();
+  good_.drive = sim_->bar_drive();
 }
 
 template <class ExecSpace>
@@ -393,7 +397,7 @@ void RunJob<ExecSpace>::tripped(const EngineError& e) {
     if (!last_row_.empty()) m << " (t = " << last_row_[0] << " s)";
     if (!settling_ && good_.step >= 0) {
       try {
-        saved = write_checkpoint_of(good_.particles, good_.history, good_.step, good_.bar_moving);
+        saved = write_checkpoint_of(good_.particles, good_.history, good_.step, good_.bar_moving, good_.drive);
       } catch (const IoError& io) {
         m << "; the last good state could not be saved: " << io.what();
       }
@@ -452,7 +456,11 @@ void RunJob<ExecSpace>::write_row(const ParticleStore<Kokkos::HostSpace>& host, 
   const double t = sim_->time();
   const BedEnergies e = bed_energies(host);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const double bar_x = sim_->config().has_bar ? sim_->bar_state(t).lo.x : nan;
+  const bool has_bar = sim_->config().has_bar;
+  const double bar_x = has_bar ? sim_->bar_state(t).lo.x : nan;
+  const double bar_position = has_bar ? sim_->bar().lo.x : nan;
+  const double bar_force = sim_->bar_force_x();
+  const std::int64_t stalled = sim_->bar_drive().stalled_steps;
   // The engine's max reduction starts from the lowest double, which it returns when nothing
   // touches; the time series records that as no overlap.
   const double overlap = std::max(0.0, sim_->max_overlap_ratio());
@@ -464,7 +472,9 @@ void RunJob<ExecSpace>::write_row(const ParticleStore<Kokkos::HostSpace>& host, 
           << scene_.guard.max_overlap << "); the time series max_overlap_ratio has every row\n";
     overlap_noted_ = true;
   }
-  std::vector<double> row{t, e.kinetic, e.rotational, overlap, bar_x};
+  std::vector<double> row{t,     e.kinetic,    e.rotational, overlap,
+                          bar_x, bar_position, bar_force,    static_cast<double>(stalled - row_stalled_steps_)};
+  row_stalled_steps_ = stalled;
   if (analysis_) {
     const std::vector<double> a = analysis::to_row(analysis::analyze_state(snap.x, snap.v, snap.r, *analysis_));
     row.insert(row.end(), a.begin(), a.end());
@@ -480,8 +490,7 @@ void RunJob<ExecSpace>::write_row(const ParticleStore<Kokkos::HostSpace>& host, 
 template <class ExecSpace>
 std::optional<AlignedBox> RunJob<ExecSpace>::bar_position() const {
   if (!sim_->config().has_bar) return std::nullopt;
-  // The schedule: the engine drives the bar along it whatever it costs.
-  const BarState b = sim_->bar_state(sim_->time());
+  const BarState b = sim_->bar();
   return AlignedBox{{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}};
 }
 
@@ -502,14 +511,16 @@ void RunJob<ExecSpace>::write_snapshot(const Snapshot& snap) {
 
 template <class ExecSpace>
 std::string RunJob<ExecSpace>::write_checkpoint() {
-  return write_checkpoint_of(sim_->host_state(), sim_->export_history(), sim_->step_count(), sim_->bar_moving());
+  return write_checkpoint_of(sim_->host_state(), sim_->export_history(), sim_->step_count(), sim_->bar_moving(),
+                             sim_->bar_drive());
 }
 
 //! The state given is the one of the last row written (last_row_, out_'s counts): the current
 //! one, or the last good one after a trip (no row is written between the two).
 template <class ExecSpace>
 std::string RunJob<ExecSpace>::write_checkpoint_of(const ParticleStore<Kokkos::HostSpace>& particles,
-                                                   const PairHistory& history, std::int64_t step, bool bar_moving) {
+                                                   const PairHistory& history, std::int64_t step, bool bar_moving,
+                                                   const BarDrive& drive) {
   out_->flush();  // the rows and snapshots the checkpoint counts are on disk before it exists
   Checkpoint c;
   c.scene = to_toml(scene_);
@@ -520,6 +531,7 @@ std::string RunJob<ExecSpace>::write_checkpoint_of(const ParticleStore<Kokkos::H
   c.step = step;
   c.dt = schedule_.dt;
   c.bar_moving = bar_moving;
+  c.bar_drive = drive;
   c.next_row = static_cast<std::int64_t>(out_->row_count());
   c.next_snapshot = static_cast<std::int64_t>(out_->snapshot_count());
   c.last_snapshot_step = last_snapshot_step_;

@@ -34,7 +34,11 @@
 //! warning on the log (stderr without a log), or InputError per time.dt_check.
 //!
 //! /timeseries columns (timeseries_column_names()): t [s], kinetic_energy, rotational_energy
-//! [J], max_overlap_ratio [1], bar_x [m] (NaN without a stirrer), then the analysis of the
+//! [J], max_overlap_ratio [1], bar_x [m] (the schedule's left face, NaN without a stirrer),
+//! bar_position [m] (the left face where the bar stands: the schedule's with the rigid drive),
+//! bar_force_x [N] (the x-force the particles exert on the bar at the row's step; 0 without a
+//! stirrer), bar_stalled_steps [1] (steps since the previous row in which the force-limited
+//! drive stood still; 0 with the rigid drive), then the analysis of the
 //! state at that row (analysis::state_columns(), SI units): Pi, Pi_x, Pi_y, Pi_z [m/s],
 //! Y_small, Y_large, Y_all [1], H_PB [m] (NaN when the scene's gravity points up its axis, for
 //! which the analysis has no floor).
@@ -44,7 +48,7 @@
 //! after settling) and output.checkpoint_interval may be overridden. When time.duration is
 //! overridden and analysis.window was the default [0, old duration], the window follows it
 //! to [0, new duration]. The engine resumes bit for bit (StartMode::resume, the pair history,
-//! the clock, the bar's flag, the same EngineConfig from the recorded bed extent). Without
+//! the clock, the bar's flag and drive, the same EngineConfig from the recorded bed extent). Without
 //! -o the output beside the checkpoint (its recorded name, in the checkpoint's folder) is
 //! continued: rows and snapshots written after the checkpoint by an interrupted run are cut
 //! off first (truncate_output_for_restart) and written again, so none is duplicated. With -o
@@ -213,12 +217,11 @@ class RunJob {
   //! The energy-jump rule on the state of the row about to be written (tripped() if it fails).
   void check_energy_jump(const ParticleStore<Kokkos::HostSpace>& host);
   std::string write_checkpoint_of(const ParticleStore<Kokkos::HostSpace>& particles, const PairHistory& history,
-                                  std::int64_t step, bool bar_moving);
+                                  std::int64_t step, bool bar_moving, const BarDrive& drive);
   void write_row(const ParticleStore<Kokkos::HostSpace>& host, const Snapshot& snap);
   void write_snapshot(const Snapshot& snap);
-  //! The bar where it stands now, as snapshots record it (none without a bar): the one place
-  //! that says where that number comes from (today the schedule, Simulation::bar_state; the
-  //! bar_x column stays the schedule whatever this returns).
+  //! The bar where it stands now, as snapshots and the bar_position column record it (none
+  //! without a bar): Simulation::bar(), the schedule's with the rigid drive.
   std::optional<AlignedBox> bar_position() const;
   //! The snapshot of a host copy of the current state, with the domain box and bar_position().
   Snapshot snapshot_of(const ParticleStore<Kokkos::HostSpace>& host) const;
@@ -260,7 +263,9 @@ class RunJob {
     PairHistory history;
     std::int64_t step = -1;
     bool bar_moving = false;
+    BarDrive drive;
   } good_;
+  std::int64_t row_stalled_steps_ = 0;  //!< the drive's stalled-step count at the last row written
   SettleResult settled_;
   std::unique_ptr<OutputFile> out_;
   std::unique_ptr<Progress> progress_;

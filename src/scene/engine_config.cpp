@@ -104,6 +104,7 @@ EngineConfig make_engine_config(const Scene& s, const BedExtent& bed) {
     c.bar.origin = {s.stirrer->start[0], s.stirrer->start[1], s.domain.min[2]};
     c.bar.stroke = s.stirrer->stroke;
     c.bar.period = s.stirrer->period;
+    c.bar_max_force = s.stirrer->max_force;
   }
   std::array<double, 3> lo = s.domain.min, hi = s.domain.max;
   const UpAxis up = up_axis(s.gravity);

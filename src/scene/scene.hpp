@@ -44,6 +44,10 @@ struct StirrerSpec {
   std::array<double, 2> start{0, 0};  //!< lower-left corner (x, y) at t = 0, the leftmost position [m]
   double stroke = 0;                  //!< travel along +x [m]
   double period = 1;                  //!< full back-and-forth period [s]
+  //! The drive's force limit [N] (> 0): the bar stands still in a step where the particles push
+  //! back along its motion with more (include/granmix/bar_drive.hpp). None ("none", or the key
+  //! left out): the rigid drive, along the schedule whatever it costs.
+  std::optional<double> max_force;
 };
 
 struct ParticlesSpec {

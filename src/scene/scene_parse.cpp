@@ -26,7 +26,7 @@ struct TableSchema {
 const std::vector<TableSchema>& schema() {
   static const std::vector<TableSchema> s = {
       {"domain", {"min", "max", "walls"}},
-      {"stirrer", {"size", "start", "stroke", "period"}},
+      {"stirrer", {"size", "start", "stroke", "period", "max_force"}},
       {"particles", {"count", "radius_min", "radius_max", "distribution", "seed", "file"}},
       {"material",
        {"density", "youngs_modulus", "poisson_ratio", "shear_modulus", "damping_normal", "damping_tangential",
@@ -321,6 +321,18 @@ void read_stirrer(const Reader& r, Scene& s) {
   r.check(b.size[0] > 0 && b.size[1] > 0, "stirrer", "size", "both extents must be > 0");
   r.check(b.stroke >= 0, "stirrer", "stroke", "must be >= 0");
   r.check(b.period > 0, "stirrer", "period", "must be > 0");
+  if (r.has("stirrer", "max_force")) {
+    const toml::node* n = r.node("stirrer", "max_force");
+    const char* expected = "expected a number > 0 [N] or \"none\" (the rigid drive)";
+    if (const auto* str = n->as_string()) {
+      if (str->get() != "none") r.fail("stirrer.max_force", n, expected);
+    } else {
+      if (!n->is_number()) r.fail("stirrer.max_force", n, expected);
+      b.max_force = r.number("stirrer", "max_force");
+      r.check(*b.max_force > 0 && std::isfinite(*b.max_force), "stirrer", "max_force",
+              "must be > 0 and finite [N] (or \"none\": the rigid drive)");
+    }
+  }
   const auto& lo = s.domain.min;
   const auto& hi = s.domain.max;
   // A tolerance of a nanometre per metre keeps a bar exactly flush with a wall legal.

@@ -97,7 +97,8 @@ auto surface_tie(const SurfaceMaterial& m) {
 bool same(const std::optional<StirrerSpec>& a, const std::optional<StirrerSpec>& b) {
   if (a.has_value() != b.has_value()) return false;
   if (!a) return true;
-  return std::tie(a->size, a->start, a->stroke, a->period) == std::tie(b->size, b->start, b->stroke, b->period);
+  return std::tie(a->size, a->start, a->stroke, a->period, a->max_force) ==
+         std::tie(b->size, b->start, b->stroke, b->period, b->max_force);
 }
 
 }  // namespace
@@ -115,7 +116,9 @@ std::string to_toml(const Scene& s) {
   os << "]\n";
   if (s.stirrer) {
     os << "\n[stirrer]\nsize = " << list(s.stirrer->size) << "\nstart = " << list(s.stirrer->start)
-       << "\nstroke = " << format_double(s.stirrer->stroke) << "\nperiod = " << format_double(s.stirrer->period) << "\n";
+       << "\nstroke = " << format_double(s.stirrer->stroke) << "\nperiod = " << format_double(s.stirrer->period)
+       << "\nmax_force = " << (s.stirrer->max_force ? format_double(*s.stirrer->max_force) : std::string("\"none\""))
+       << "\n";
   }
   os << "\n[particles]\n";
   if (!s.particles.file.empty()) {

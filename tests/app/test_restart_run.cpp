@@ -15,6 +15,7 @@
 #include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <numeric>
 #include <thread>
 
 namespace granmix::apptest {
@@ -125,6 +126,34 @@ TEST(Restart, ContinuedRunIsBitwiseEqualToTheUninterruptedRun) {
   // The end checkpoint of the restart is at 0.08 s.
   const CheckpointHeader h = read_checkpoint_header(dir + "/run.checkpoint.h5");
   EXPECT_EQ(h.step, 8000);
+}
+
+// The same through stalls of the force-limited drive: with a limit of 0.5 N the 200-particle
+// bed holds the bar back on both sides of the checkpoint, so the drive's own state (where the
+// bar stands, the force it last felt) has to come back from the checkpoint.
+TEST(Restart, ThroughStallsOfTheForceLimitedDriveBitwiseEqual) {
+  const std::string dir = scratch_dir();
+  const std::vector<std::string> limit{"--set", "stirrer.max_force=0.5", "--set", "stirrer.period=0.4"};
+  auto with_limit = [&limit](std::vector<std::string> extra) {
+    extra.insert(extra.end(), limit.begin(), limit.end());
+    return extra;
+  };
+  ASSERT_EQ(run_granmix(small_run("0.08", with_limit({"-o", "ref.h5"})), dir).rc, 0);
+  ASSERT_EQ(run_granmix(small_run("0.04", with_limit({"-o", "run.h5"})), dir).rc, 0);
+  const Checkpoint c = read_checkpoint(dir + "/run.checkpoint.h5");
+  EXPECT_GT(c.bar_drive.stalled_steps, 0) << "the limit acted before the checkpoint";
+  EXPECT_LT(c.bar_drive.shift, 0.0) << "the bar stands behind its schedule";
+  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads",
+                                   "1", "-q"},
+                                  dir);
+  ASSERT_EQ(rest.rc, 0) << rest.err;
+  const std::string ref = dir + "/ref.h5", run = dir + "/run.h5";
+  EXPECT_EQ(expect_snapshots_equal(ref, run), 5u);
+  expect_timeseries_equal(run, ref);
+  const auto stalled = read_timeseries(run, "bar_stalled_steps");
+  EXPECT_GT(std::accumulate(stalled.begin() + 5, stalled.end(), 0.0), 0.0) << "and after it";
+  const auto position = read_timeseries(run, "bar_position"), schedule = read_timeseries(run, "bar_x");
+  EXPECT_LT(position.back(), schedule.back());
 }
 
 TEST(Restart, IntoANewFileStartsAtTheCheckpoint) {

@@ -49,11 +49,12 @@ TEST(RunOutput, ShortRunWritesTheLayout) {
   EXPECT_EQ(a.threads, 1);
   EXPECT_EQ(a.dt, 1e-5);  // the paper's dt, as given
 
-  // /timeseries: the five run columns and the eight analysis columns, equal lengths, a row per
+  // /timeseries: the eight run columns and the eight analysis columns, equal lengths, a row per
   // 0.01 s from t = 0 to 0.05 s.
-  const std::vector<std::string> columns{"t",    "kinetic_energy", "rotational_energy", "max_overlap_ratio", "bar_x",
-                                         "Pi",   "Pi_x",           "Pi_y",              "Pi_z",              "Y_small",
-                                         "Y_large", "Y_all",       "H_PB"};
+  const std::vector<std::string> columns{"t",       "kinetic_energy", "rotational_energy", "max_overlap_ratio",
+                                         "bar_x",   "bar_position",   "bar_force_x",       "bar_stalled_steps",
+                                         "Pi",      "Pi_x",           "Pi_y",              "Pi_z",
+                                         "Y_small", "Y_large",        "Y_all",             "H_PB"};
   EXPECT_EQ(timeseries_columns(file), columns);
   const auto t = read_timeseries(file, "t");
   ASSERT_EQ(t.size(), 6u);
@@ -62,13 +63,21 @@ TEST(RunOutput, ShortRunWritesTheLayout) {
   for (std::size_t i = 1; i < t.size(); ++i) EXPECT_GT(t[i], t[i - 1]);
   for (const auto& c : columns) EXPECT_EQ(read_timeseries(file, c).size(), t.size()) << c;
   const auto ke = read_timeseries(file, "kinetic_energy"), overlap = read_timeseries(file, "max_overlap_ratio");
-  const auto bar_x = read_timeseries(file, "bar_x");
+  const auto bar_x = read_timeseries(file, "bar_x"), bar_position = read_timeseries(file, "bar_position");
+  const auto bar_force = read_timeseries(file, "bar_force_x"), stalled = read_timeseries(file, "bar_stalled_steps");
   for (std::size_t i = 0; i < t.size(); ++i) {
     EXPECT_TRUE(std::isfinite(ke[i]) && ke[i] >= 0);
     EXPECT_TRUE(overlap[i] >= 0 && overlap[i] < 0.2) << overlap[i];
     // The bar's left face leaves 0.03 m at t = 0 at stroke / half period = 0.01 m/s.
     EXPECT_NEAR(bar_x[i], 0.03 + 0.01 * t[i], 1e-12);
+    // A bar that has not stalled stands where the schedule puts it (bitwise: the shift is 0).
+    EXPECT_EQ(stalled[i], 0.0) << "the 200-particle bed does not hold the bar back";
+    EXPECT_EQ(bar_position[i], bar_x[i]);
+    // The bed leans on the bar's +x face: the particles push it back (along -x), by less than
+    // the bed's weight (200 particles of at most 3.3e-3 kg in 10 m/s^2).
+    EXPECT_TRUE(bar_force[i] <= 0 && bar_force[i] > -7) << bar_force[i];
   }
+  EXPECT_LT(bar_force.back(), 0.0) << "the bar touches the bed";
 
   // Snapshots every 0.02 s (2000 steps) from t = 0, and a last one at the end (0.05 s).
   ASSERT_EQ(count_snapshots(file), 4u);

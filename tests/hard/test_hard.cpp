@@ -290,15 +290,15 @@ TEST(Hard, RadiusRatioTenBed) {
   EXPECT_LT(worst, 0.25);
 }
 
-// The paper's bar read literally: stirrer.start = [0, 0], flush with the x- wall, so at the
-// end of each return stroke it closes on the wall and crushes what fell behind it. A small
-// bed (200 particles, settled 0.2 s) and a period of 1 s (the bar moves 20x faster than the
-// paper's, so one return stroke is cheap: it goes out from t = 0 to 0.5 s at 0.2 m/s and back,
-// reaching the wall at t = 1 s). Checks: either the run ends normally, or it stops with the
-// guard's diagnostic (exit 3), and then only after the return stroke has begun (t > 0.5 s:
-// a trip while the bar moves away from the wall, or at t ~ 0, is a failure); every particle
-// of every snapshot (every 0.05 s) written is in the box, and no particle penetrates the bar
-// by more than
+// The paper's bar read literally (apps/scenes/flush_bar.toml): flush with the x- wall, so at
+// the end of each return stroke it closes on the wall and squeezes what fell behind it, and
+// the force-limited drive (the scene's stirrer.max_force) stops it there. A small bed (200
+// particles, settled 0.2 s) and a period of 1 s (the bar moves 20x faster than the paper's,
+// so one return stroke is cheap: it goes out from t = 0 to 0.5 s at 0.2 m/s and back, due at
+// the wall at t = 1 s). Checks: the run ends normally (no guard trip); the drive stood still
+// in the return stroke (the limit acted) and the bar never went past its schedule; every
+// particle of every snapshot (every 0.05 s) is in the box, and no particle penetrates the bar
+// (where it stood: bar_position) by more than
 //   - 0.15 of its radius in the forward stroke (t <= 0.5 s: the bar moves away from the wall
 //     behind it, and ahead of it the gap to the x+ wall stays >= 0.06 m, two largest
 //     diameters): a particle meets the bar at most at its fall speed sqrt(2 g H) = 2.8 m/s
@@ -306,42 +306,46 @@ TEST(Hard, RadiusRatioTenBed) {
 //     reduced mass m) overlaps at most v / (r omega0) = 3 / 53.3 = 0.056 of r (paper material:
 //     r omega0 = sqrt(k_n / (4/3 pi rho)) = 53.3 m/s); 0.15 leaves the same factor 2.7 for
 //     several contacts as the stiff case;
-//   - 1 of its radius in the return stroke, where the bar wedges what lies behind it against
-//     the wall (a driven bar: no force bound, the depth grows as the gap closes, so the only
-//     limit is the guard's for bar contacts, where the centre reaches the face): a deeper
-//     particle is one the guard missed.
+//   - 1 of its radius in the return stroke: the centre never reaches a face, nothing crosses
+//     the bar. (With the rigid drive the depth grows as the gap closes until the guard stops
+//     the run.)
 // The penetration is measured from the sphere to the bar's cross-section (it spans z), not
 // from the centre, so a particle half through a face shows. Never a particle lost silently.
 TEST(Hard, FlushBarReturnStroke) {
   const std::string dir = scratch_dir();
   const int count = reduced() ? 100 : 200;
-  const Result r = run_granmix(with({"run", "-q", "--threads", "1", "-o", "flush.h5"},
-                                    {"particles.count=" + std::to_string(count), "stirrer.start=[0.0,0.0]",
-                                     "stirrer.period=1.0", "time.settle=0.2", "time.duration=1.05",
-                                     "output.snapshot_interval=0.05", "output.timeseries_interval=0.01"}),
+  const Result r = run_granmix(with({"run", std::string(GRANMIX_SCENES_DIR) + "/flush_bar.toml", "-q", "--threads", "1",
+                                     "-o", "flush.h5"},
+                                    {"particles.count=" + std::to_string(count), "stirrer.period=1.0", "time.settle=0.2",
+                                     "time.duration=1.05", "output.snapshot_interval=0.05",
+                                     "output.timeseries_interval=0.01"}),
                                dir);
-  ASSERT_TRUE(r.rc == 0 || r.rc == 3) << r.rc << ": " << r.err;
-  std::printf("  flush bar: exit %d%s\n", r.rc, r.rc ? (": " + r.err.substr(0, 300)).c_str() : "");
+  ASSERT_EQ(r.rc, 0) << r.err;
   const std::string out = dir + "/flush.h5";
-  const auto t = read_timeseries(out, "t"), bar_x = read_timeseries(out, "bar_x");
+  const auto t = read_timeseries(out, "t"), bar_x = read_timeseries(out, "bar_x"),
+             bar_position = read_timeseries(out, "bar_position"), stalled = read_timeseries(out, "bar_stalled_steps");
   ASSERT_FALSE(t.empty());
-  if (r.rc == 0) {
-    EXPECT_GE(t.back(), 1.0) << "the run did not cover the return stroke";
-  } else {
-    EXPECT_NE(r.err.find("stability guard tripped"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("particle id"), std::string::npos) << r.err;
-    const std::size_t at = r.err.find("(t = ");
-    ASSERT_NE(at, std::string::npos) << "the diagnostic names no time: " << r.err;
-    const double t_trip = std::strtod(r.err.c_str() + at + 5, nullptr);
-    EXPECT_GT(t_trip, 0.5) << "the guard tripped before the bar started its return stroke: " << r.err;
-    EXPECT_LE(t.back(), t_trip) << "a row after the trip";
+  EXPECT_GE(t.back(), 1.0) << "the run did not cover the return stroke";
+  double stalled_forward = 0, stalled_return = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    (t[k] <= 0.5 ? stalled_forward : stalled_return) += stalled[k];
+    // Behind the schedule, never ahead of it: in the return stroke the bar stands farther right.
+    if (t[k] <= 0.5) {
+      EXPECT_LE(bar_position[k], bar_x[k]) << "t = " << t[k];
+    } else if (t[k] < 1.0) {
+      EXPECT_GE(bar_position[k], bar_x[k]) << "t = " << t[k];
+    }
+    EXPECT_GE(bar_position[k], 0.0);
   }
+  EXPECT_GT(stalled_return, 100) << "the drive's limit never acted while the bar closed on the wall";
+  std::printf("  flush bar: stood still %g steps in the forward stroke, %g in the return; closest to the wall %g m\n",
+              stalled_forward, stalled_return, *std::min_element(bar_position.begin() + t.size() / 2, bar_position.end()));
   BoxCheck box;
   box.particles = static_cast<std::size_t>(count);
   check_every_snapshot(out, box);
-  // Penetration into the bar (0.04 x 0.05 m, left face at bar_x of the snapshot's row).
+  // Penetration into the bar (0.04 x 0.05 m, left face at bar_position of the snapshot's row).
   std::map<double, double> bar_at;
-  for (std::size_t k = 0; k < t.size(); ++k) bar_at[t[k]] = bar_x[k];
+  for (std::size_t k = 0; k < t.size(); ++k) bar_at[t[k]] = bar_position[k];
   double worst_open = 0, worst_crush = 0;
   for (std::size_t s = 0; s < count_snapshots(out); ++s) {
     const Snapshot snap = read_snapshot(out, s);
@@ -357,7 +361,7 @@ TEST(Hard, FlushBarReturnStroke) {
       const double depth = (dx > 0 || dy > 0) ? rad - std::hypot(dx, dy) : rad + inside;
       const double ratio = depth / rad;
       (open ? worst_open : worst_crush) = std::max(open ? worst_open : worst_crush, ratio);
-      EXPECT_LT(ratio, open ? 0.15 : 1.0) << "snapshot " << s << " (t = " << snap.t << " s, bar_x = " << x0
+      EXPECT_LT(ratio, open ? 0.15 : 1.0) << "snapshot " << s << " (t = " << snap.t << " s, bar at " << x0
                                           << "): particle " << snap.id[i] << " penetrates the bar by " << ratio
                                           << " of its radius";
     }
