@@ -18,7 +18,7 @@ using namespace granmix::test;
 
 namespace {
 
-EngineConfig stirred_box(real rmin, real rmax) {
+EngineConfig stirred_box(real rmin) {
   EngineConfig c = paper_config();
   box_walls(c, {0, 0, 0}, {0.12, 0.4, 0.08});
   c.has_bar = true;
@@ -111,7 +111,7 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
     for (const Case k : {Case{0.008, 2.0, 1e-5, 12000, kSeeds[0]}, Case{0.008, 10.0, 4e-6, 40000, kSeeds[1]}}) {
       for (unsigned seed = 1; seed <= k.seeds; ++seed) {
         const real rmin = k.rmax / k.ratio;
-        EngineConfig c = stirred_box(rmin, k.rmax);
+        EngineConfig c = stirred_box(rmin);
         c.dt = k.dt;
         Simulation<Space> sim(c, make_store(lattice_bed(300, rmin, k.rmax, {0, 0.065, 0}, {0.12, 0.4, 0.08}, seed, 0.3), 700));
         sim.advance(k.collapse_steps);  // the bed falls onto the floor and around the bar
