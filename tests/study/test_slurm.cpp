@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -157,7 +158,11 @@ TEST(Slurm, SbatchRunsSettleArrayAndCollectAndResubmittingRunsOnlyTheFailedRun) 
   EXPECT_FALSE(fs::exists(out + "/runs/broken.done"));
   EXPECT_TRUE(fs::exists(out + "/runs/broken.failed"));
   EXPECT_EQ(csv_state(out + "/summary.csv", "broken"), "failed");
-  EXPECT_NE(read_text(out + "/runs/mu_0.2.done").find("wall_seconds=0."), std::string::npos);  // measured, not whole seconds
+  {
+    // Measured, not whole seconds: a fraction after the point (a loaded machine may take over 1 s).
+    const std::string done = read_text(out + "/runs/mu_0.2.done");
+    EXPECT_TRUE(std::regex_search(done, std::regex(R"(wall_seconds=[0-9]+\.[0-9]*[1-9])"))) << done;
+  }
   const std::string collect_log = read_text(out + "/logs/slurm/collect-1004.log");
   EXPECT_NE(collect_log.find("unfinished broken: failed, exit status 2"), std::string::npos) << collect_log;
   EXPECT_NE(collect_log.find("array tasks 0)"), std::string::npos) << collect_log;
