@@ -55,7 +55,9 @@ class Run:
             self.p_b = float(summary.attrs["P_B"]) if summary is not None and "P_B" in summary.attrs else None
             self.snapshots = sorted((float(g.attrs["t"]), name) for name, g in f.get("snapshots", {}).items())
             ts = f.get("timeseries")
-            self.bar_x = (ts["t"][()], ts["bar_x"][()]) if ts is not None and "bar_x" in ts else None
+            # Where the bar stood (bar_position; older files have only the schedule, bar_x).
+            column = next((c for c in ("bar_position", "bar_x") if ts is not None and c in ts), None)
+            self.bar_x = (ts["t"][()], ts[column][()]) if column else None
 
     @staticmethod
     def _column(f, name):
