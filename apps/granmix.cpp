@@ -7,10 +7,13 @@
 //        last row, the last good state saved as the checkpoint
 //   1    anything else: output or checkpoint file (IoError), other errors
 //   130  run stopped by SIGINT, 143 by SIGTERM (128 + signal): a checkpoint was written
+#include <granmix/engine_error.hpp>
+
 #include <driver/backend.hpp>
 #include <driver/run_analysis.hpp>
 #include <driver/run_job.hpp>
 #include <io/io_error.hpp>
+#include <scene/input_error.hpp>
 #include <scene/scene.hpp>
 #include <study/plot_script.hpp>
 #include <study/study_job.hpp>

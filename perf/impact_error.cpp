@@ -37,7 +37,7 @@ struct ImpactResult {
   long steps = 0;
 };
 
-double overlap_of(const ParticleStore<Kokkos::HostSpace>& s) {
+double overlap_of(const HostParticles& s) {
   const double dx = s.x(0, 0) - s.x(1, 0), dy = s.x(0, 1) - s.x(1, 1), dz = s.x(0, 2) - s.x(1, 2);
   return s.radius(0) + s.radius(1) - std::sqrt(dx * dx + dy * dy + dz * dz);
 }
@@ -55,7 +55,7 @@ ImpactResult impact(NormalLaw law, const Material& m, double r, double v, double
   c.grid_hi = {0.1, 0.1, 0.1};
   c.guard_overlap = 0;  // off: the coarse steps are the point
   const double gap = (5 + phase) * v * dt;
-  ParticleStore<Kokkos::HostSpace> s(2);
+  HostParticles s(2);
   for (int i = 0; i < 2; ++i) {
     const double side = i == 0 ? -1 : 1;
     s.x(i, 0) = side * (r + 0.5 * gap);

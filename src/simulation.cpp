@@ -19,17 +19,8 @@
 
 namespace granmix {
 
-void set_sphere_properties(ParticleStore<Kokkos::HostSpace>& s, real density) {
-  const real pi = 3.14159265358979323846;
-  for (int i = 0; i < s.size(); ++i) {
-    const real r = s.radius(i);
-    s.mass(i) = density * (4.0 / 3.0) * pi * r * r * r;
-    s.inertia(i) = 0.4 * s.mass(i) * r * r;
-  }
-}
-
 template <class ExecSpace>
-Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostStore& initial, StartMode mode) : config_(config) {
+Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostParticles& initial, StartMode mode) : config_(config) {
   if (!(config.dt > 0)) throw std::invalid_argument("granmix::Simulation: dt must be positive");
   if (!(config.skin >= 0)) throw std::invalid_argument("granmix::Simulation: skin must be non-negative");
   const int n = initial.size();
@@ -207,7 +198,7 @@ void Simulation<ExecSpace>::check_errors() {
   Kokkos::deep_copy(speed_id, guard_.speed_offender);
   real speed = 0;
   if (flags & kErrorSpeed) {
-    const HostStore h = host_state();
+    const HostParticles h = host_state();
     for (int i = 0; i < h.size(); ++i)
       if (h.gid(i) == speed_id) speed = std::sqrt(h.v(i, 0) * h.v(i, 0) + h.v(i, 1) * h.v(i, 1) + h.v(i, 2) * h.v(i, 2));
   }
@@ -245,7 +236,7 @@ void Simulation<ExecSpace>::check_errors() {
 }
 
 template <class ExecSpace>
-typename Simulation<ExecSpace>::HostStore Simulation<ExecSpace>::host_state() const {
+HostParticles Simulation<ExecSpace>::host_state() const {
   space_.fence();
   return copy_store<Kokkos::HostSpace>(state_);
 }

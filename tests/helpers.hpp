@@ -8,15 +8,13 @@
 
 namespace granmix::test {
 
-using HostStore = ParticleStore<Kokkos::HostSpace>;
-
 struct Ball {
   Vec3 x, v, w;
   real r;
 };
 
-inline HostStore make_store(const std::vector<Ball>& balls, real density) {
-  HostStore s(static_cast<int>(balls.size()));
+inline HostParticles make_store(const std::vector<Ball>& balls, real density) {
+  HostParticles s(static_cast<int>(balls.size()));
   for (int i = 0; i < s.size(); ++i) {
     const Ball& b = balls[i];
     store(s.x, i, b.x);
@@ -75,7 +73,7 @@ inline std::vector<Ball> lattice_bed(int n, real rmin, real rmax, const Vec3& lo
 }
 
 //! Lets a loose bed collapse under gravity on Serial, so that a test starts full of contacts.
-inline HostStore collapsed(const EngineConfig& c, const HostStore& loose, std::int64_t steps) {
+inline HostParticles collapsed(const EngineConfig& c, const HostParticles& loose, std::int64_t steps) {
   Simulation<Kokkos::Serial> pre(c, loose);
   pre.advance(steps);
   return pre.host_state();
@@ -89,7 +87,7 @@ struct Flat {
   }
 };
 
-inline Flat flatten(const HostStore& s) {
+inline Flat flatten(const HostParticles& s) {
   const int n = s.size();
   std::vector<int> row(n);
   for (int i = 0; i < n; ++i) row[s.gid(i)] = i;

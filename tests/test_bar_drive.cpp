@@ -137,7 +137,7 @@ EngineConfig squeeze(std::optional<real> limit) {
   return c;
 }
 constexpr real kR = 0.005;
-HostStore squeezed_particle() { return make_store({Ball{{0.052 - kR, 0.02, 0.05}, {0, 0, 0}, {0, 0, 0}, kR}}, 700); }
+HostParticles squeezed_particle() { return make_store({Ball{{0.052 - kR, 0.02, 0.05}, {0, 0, 0}, {0, 0, 0}, kR}}, 700); }
 }  // namespace
 
 TEST(BarDrive, SqueezingAParticleAgainstAWallItStandsAtTheLimitAndOnlyThere) {
@@ -163,7 +163,7 @@ TEST(BarDrive, SqueezingAParticleAgainstAWallItStandsAtTheLimitAndOnlyThere) {
       // damping, a purely normal contact), from the state: the force was evaluated at the
       // predictor's positions, which differ from the corrected ones by up to 1e-9 m at the
       // first touch (0.1 % of one step's force increment, k_n r u dt = 0.04 N).
-      const HostStore h = sim.host_state();
+      const HostParticles h = sim.host_state();
       const real bar_face = c.bar.origin.x + c.bar.size.x + after.offset;
       const real overlap = kR - (h.x(0, 0) - bar_face);
       const real hooke = overlap > 0 ? c.wall.kn * kR * overlap : 0.0;
@@ -205,14 +205,14 @@ TEST(BarDrive, ResumedThroughStallsBitwiseEqual) {
   on_backend([](auto space) {
     using Space = decltype(space);
     const EngineConfig c = stirred_limited();
-    const HostStore bed =
+    const HostParticles bed =
         collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, 8, 0.5), 700), 25000);
     Simulation<Space> reference(c, bed);
     reference.set_bar_moving(true);
     reference.advance(1500);
     ASSERT_GT(reference.bar_drive().stalled_steps, 0) << "the limit acts before the checkpoint";
 
-    const HostStore saved = reference.host_state();
+    const HostParticles saved = reference.host_state();
     const PairHistory history = reference.export_history();
     const BarDrive drive = reference.bar_drive();
     Simulation<Space> resumed(c, saved, StartMode::resume);
@@ -246,7 +246,7 @@ TEST(BarDrive, ResumedThroughStallsBitwiseEqual) {
 
 TEST(BarDrive, LimitedDriveBitwiseEqualToSerial) {
   const EngineConfig c = stirred_limited();
-  const HostStore bed =
+  const HostParticles bed =
       collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, 9, 0.5), 700), 25000);
   Simulation<Kokkos::Serial> reference(c, bed);
   reference.set_bar_moving(true);

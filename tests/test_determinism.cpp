@@ -17,7 +17,7 @@ TEST(Determinism, BitwiseEqualToSerialAfter1000Steps) {
   c.bar.stroke = 0.1;
   c.bar.period = 0.2;  // 1 m/s, so the bar moves 1 cm in 1000 steps
   // Let a loose lattice collapse first (Serial), so that the compared run is full of contacts.
-  const HostStore initial =
+  const HostParticles initial =
       collapsed(c, make_store(lattice_bed(500, 0.004, 0.012, {0, 0.055, 0}, {0.2, 0.4, 0.2}, 21, 0.5), 700), 30000);
 
   Simulation<Kokkos::Serial> reference(c, initial);

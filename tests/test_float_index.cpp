@@ -126,7 +126,7 @@ TEST(FloatIndex, BinningCountsEveryParticleWhereverItIs) {
         b.v = b.w = {0, 0, 0};
         balls.push_back(b);
       }
-    const HostStore h = make_store(balls, 700);
+    const HostParticles h = make_store(balls, 700);
     const ParticleStore<mem> s = copy_store<mem>(h);
     const CellGrid grid = CellGrid::covering({0, 0, 0}, {0.2, 0.4, 0.2}, 0.031);
     CellList<mem> cells;

@@ -33,13 +33,13 @@ real oscillator_error(GearVariant variant, int steps_per_period, real* omega_out
   c.dt = period / steps_per_period;
   // Exact initial derivatives (y''' = y^(5) = 0 at the turning point, y'''' = A omega^4): the
   // start-up values would otherwise add an error of their own and hide the method's order.
-  HostStore s = make_store({{{0, y_eq + amp, 0}, {0, 0, 0}, {0, 0, 0}, r}}, density);
+  HostParticles s = make_store({{{0, y_eq + amp, 0}, {0, 0, 0}, {0, 0, 0}, r}}, density);
   s.d4x(0, 1) = amp * omega * omega * omega * omega;
   Simulation<Space> sim(c, s);
   const int periods = 3;
   sim.advance(static_cast<std::int64_t>(periods) * steps_per_period);
   const real t = sim.time();
-  const HostStore end = sim.host_state();
+  const HostParticles end = sim.host_state();
   if (omega_out) *omega_out = omega;
   // Phase-space error: position and velocity (the corrector's velocity coefficient shows up
   // only in the latter).
@@ -75,7 +75,7 @@ TEST(Gear, ConvergenceOrderOnHarmonicOscillator) {
 
 namespace {
 // Total mechanical energy: kinetic, rotational, gravitational and elastic (Hooke) of pairs and walls.
-real total_energy(const HostStore& s, const EngineConfig& c) {
+real total_energy(const HostParticles& s, const EngineConfig& c) {
   real e = 0;
   for (int i = 0; i < s.size(); ++i) {
     e += 0.5 * s.mass(i) * norm2(load(s.v, i)) + 0.5 * s.inertia(i) * norm2(load(s.w, i));
@@ -137,7 +137,7 @@ real spin_down_error(int steps_per_decay) {
   c.planes.active[2] = true;
   c.grid_lo = {-0.5, -0.1, -0.1};
   c.grid_hi = {0.5, 0.1, 0.1};
-  HostStore s = make_store({{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, r}}, density);
+  HostParticles s = make_store({{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, r}}, density);
   const real m = s.mass(0), inertia = s.inertia(0);
   const real h0 = m * g / (c.wall.kn * r);  // resting overlap: no normal motion
   const real l = r - 0.5 * h0;
@@ -160,7 +160,7 @@ real spin_down_error(int steps_per_decay) {
   const real t = sim.time(), decay = std::exp(-lambda * t);
   const real v_exact = (m_star / m) * (s0 * decay - s0);
   const real w_exact = w0 + (l * m_star / inertia) * (s0 * decay - s0);
-  const HostStore e = sim.host_state();
+  const HostParticles e = sim.host_state();
   return std::abs(e.v(0, 0) - v_exact) / std::abs(s0) + std::abs(e.w(0, 2) - w_exact) / std::abs(w0);
 }
 }  // namespace

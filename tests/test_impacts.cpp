@@ -17,16 +17,16 @@ const real kPi = 3.14159265358979323846;
 struct ImpactRecord {
   int first_contact_step = -1, last_contact_step = -1;
   real max_overlap = 0;
-  HostStore after;
+  HostParticles after;
 };
 
 //! Steps until the contact has ended; overlap(state) > 0 means touching.
 template <class Space>
-ImpactRecord run_impact(Simulation<Space>& sim, const std::function<real(const HostStore&)>& overlap, int max_steps) {
+ImpactRecord run_impact(Simulation<Space>& sim, const std::function<real(const HostParticles&)>& overlap, int max_steps) {
   ImpactRecord rec;
   for (int k = 1; k <= max_steps; ++k) {
     sim.advance(1);
-    const HostStore s = sim.host_state();
+    const HostParticles s = sim.host_state();
     const real h = overlap(s);
     if (h > 0) {
       if (rec.first_contact_step < 0) rec.first_contact_step = k;
@@ -41,11 +41,11 @@ ImpactRecord run_impact(Simulation<Space>& sim, const std::function<real(const H
   return rec;
 }
 
-real pair_overlap(const HostStore& s) {
+real pair_overlap(const HostParticles& s) {
   const Vec3 d = load(s.x, 0) - load(s.x, 1);
   return s.radius(0) + s.radius(1) - std::sqrt(norm2(d));
 }
-int row_of(const HostStore& s, GlobalId g) {
+int row_of(const HostParticles& s, GlobalId g) {
   for (int i = 0; i < s.size(); ++i)
     if (s.gid(i) == g) return i;
   return -1;
@@ -115,14 +115,14 @@ TEST(Impact, HertzElasticMaxOverlapAndDuration) {
 
 namespace {
 template <class Space>
-HostStore wall_impact(EngineConfig c, real vt, real vn, real r, ImpactRecord* out = nullptr, int steps_after = 0) {
+HostParticles wall_impact(EngineConfig c, real vt, real vn, real r, ImpactRecord* out = nullptr, int steps_after = 0) {
   c.gravity = {0, 0, 0};
   c.planes.position[2] = 0;  // floor y-
   c.planes.active[2] = true;
   c.grid_lo = {-0.5, -0.1, -0.5};
   c.grid_hi = {0.5, 0.5, 0.5};
   Simulation<Space> sim(c, make_store({{{0, r + 1e-5, 0}, {vt, -vn, 0}, {0, 0, 0}, r}}, 700));
-  ImpactRecord rec = run_impact(sim, [](const HostStore& s) { return s.radius(0) - s.x(0, 1); }, 100000);
+  ImpactRecord rec = run_impact(sim, [](const HostParticles& s) { return s.radius(0) - s.x(0, 1); }, 100000);
   if (steps_after > 0) {
     sim.advance(steps_after);
     rec.after = sim.host_state();
@@ -138,7 +138,7 @@ TEST(Impact, SphereOnWallNormalRestitution) {
     EngineConfig c = paper_config();
     const real r = 0.01, vn = 0.5;
     ImpactRecord rec;
-    const HostStore after = wall_impact<Space>(c, 0.0, vn, r, &rec);
+    const HostParticles after = wall_impact<Space>(c, 0.0, vn, r, &rec);
     const real m = 700 * 4.0 / 3.0 * kPi * r * r * r;
     const real w0 = std::sqrt(c.wall.kn * r / m), zeta = c.wall.gamma_n / (2 * w0);
     const real tc = kPi / (w0 * std::sqrt(1 - zeta * zeta));
@@ -165,7 +165,7 @@ TEST(Impact, SphereOnWallObliqueSlidingMatchesWalton) {
       // about twice that (at 1.5 times: v_t' 2.4% and omega' 11% off Walton), as in
       // Maw-Barber-Fawcett theory with compliance; gross sliding is tested above it.
       const real vt = ratio * 3.5 * c.wall.mu * 2 * vn;
-      const HostStore after = wall_impact<Space>(c, vt, vn, r);
+      const HostParticles after = wall_impact<Space>(c, vt, vn, r);
       const real e = after.v(0, 1) / vn;
       const real vt_walton = vt - c.wall.mu * (1 + e) * vn;
       const real w_walton = -2.5 * c.wall.mu * (1 + e) * vn / r;
@@ -186,7 +186,7 @@ TEST(Impact, SphereOnWallObliqueStickingRollsAway) {
     EngineConfig c = paper_config();
     c.wall.mu = 0.8;
     const real r = 0.01, vn = 0.5, vt = 0.2;
-    const HostStore after = wall_impact<Space>(c, vt, vn, r);
+    const HostParticles after = wall_impact<Space>(c, vt, vn, r);
     const real slip = after.v(0, 0) + after.w(0, 2) * r;  // contact-point velocity
     std::printf("Oblique sticking: v_t' / v_t = %.4f (rigid 5/7 = %.4f), slip / v_t = %.4f\n", after.v(0, 0) / vt, 5.0 / 7.0,
                 slip / vt);
@@ -207,7 +207,7 @@ TEST(Impact, WallHistoryIsErasedWhenTheSphereLeaves) {
     c.wall.mu = 0.8;
     ImpactRecord rec;
     // A few steps on: the first step after the contact predicts from a still-touching state.
-    const HostStore after = wall_impact<Space>(c, 0.2, 0.5, 0.01, &rec, 5);
+    const HostParticles after = wall_impact<Space>(c, 0.2, 0.5, 0.01, &rec, 5);
     ASSERT_GT(after.x(0, 1), after.radius(0));
     ASSERT_GT(rec.last_contact_step, rec.first_contact_step);
     for (int s = 0; s < kWallSlots; ++s)
@@ -229,7 +229,7 @@ TEST(Impact, ObliquePairConservesMomentumAndAngularMomentum) {
     Simulation<Space> sim(c, make_store({{{-0.0111, 0.004, 0.001}, {0.6, -0.1, 0.05}, {3, -7, 11}, r1},
                                          {{0.0061, -0.003, 0.0}, {-0.4, 0.2, 0.0}, {-20, 5, 2}, r2}},
                                         700));
-    auto momenta = [](const HostStore& s, Vec3& p, Vec3& l) {
+    auto momenta = [](const HostParticles& s, Vec3& p, Vec3& l) {
       p = {0, 0, 0};
       l = {0, 0, 0};
       for (int i = 0; i < s.size(); ++i) {

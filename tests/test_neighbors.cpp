@@ -35,7 +35,7 @@ TEST(Neighbors, EqualsBruteForcePairSet) {
     for (const real ratio : {3.0, 10.0}) {
       for (unsigned seed = 1; seed <= 12; ++seed) {
         const real rmax = 0.01, rmin = rmax / ratio, skin = 0.002, box = 0.15;
-        const HostStore h = make_store(random_cloud(600, rmin, rmax, box, seed), 700);
+        const HostParticles h = make_store(random_cloud(600, rmin, rmax, box, seed), 700);
         const ParticleStore<mem> s = copy_store<mem>(h);
         CellList<mem> cells;
         const CellGrid grid = CellGrid::covering({0, 0, 0}, {box, box, box}, 2 * rmax + skin);
@@ -108,7 +108,7 @@ TEST(Neighbors, CellSlicesAreDeterministic) {
   on_backend([](auto space) {
     using Space = decltype(space);
     using mem = typename Space::memory_space;
-    const HostStore h = make_store(random_cloud(2000, 0.002, 0.006, 0.1, 5), 700);
+    const HostParticles h = make_store(random_cloud(2000, 0.002, 0.006, 0.1, 5), 700);
     const ParticleStore<mem> s = copy_store<mem>(h);
     CellList<mem> cells;
     const CellGrid grid = CellGrid::covering({0, 0, 0}, {0.1, 0.1, 0.1}, 0.013);
@@ -134,12 +134,12 @@ EngineConfig bed_config() {
   return c;
 }
 // A collapsed, still moving polydisperse bed: many contacts with history.
-HostStore small_bed(unsigned seed, std::int64_t collapse_steps = 12000) {
+HostParticles small_bed(unsigned seed, std::int64_t collapse_steps = 12000) {
   return collapsed(bed_config(), make_store(lattice_bed(300, 0.004, 0.008, {0, 0, 0}, {0.1, 0.3, 0.1}, seed, 0.5), 700),
                    collapse_steps);
 }
 template <class Space>
-Simulation<Space> moving_bed(const EngineConfig& c, const HostStore& bed) {
+Simulation<Space> moving_bed(const EngineConfig& c, const HostParticles& bed) {
   return Simulation<Space>(c, bed);
 }
 }  // namespace
@@ -166,13 +166,13 @@ TEST(Neighbors, TrajectoryIndependentOfStorageOrder) {
   on_backend([](auto space) {
     using Space = decltype(space);
     EngineConfig c = bed_config();
-    const HostStore shuffled = small_bed(4);
+    const HostParticles shuffled = small_bed(4);
     auto a = moving_bed<Space>(c, shuffled);
     // The same particles stored in a shuffled order, and never re-sorted.
     std::vector<int> order(shuffled.size());
     for (int i = 0; i < static_cast<int>(order.size()); ++i) order[i] = i;
     std::shuffle(order.begin(), order.end(), std::mt19937(11));
-    HostStore permuted(shuffled.size());
+    HostParticles permuted(shuffled.size());
     for (int i = 0; i < shuffled.size(); ++i) {
       const int o = order[i];
       for (int d = 0; d < 3; ++d) {

@@ -19,7 +19,7 @@ EngineConfig stirred_config() {
   c.bar.period = 0.2;  // 0.5 m/s
   return c;
 }
-HostStore stirred_bed(const EngineConfig& c) {
+HostParticles stirred_bed(const EngineConfig& c) {
   return collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, 8, 0.5), 700), 25000);
 }
 }  // namespace
@@ -28,7 +28,7 @@ TEST(Restart, AdvancingInPiecesIsBitwiseEqual) {
   on_backend([](auto space) {
     using Space = decltype(space);
     const EngineConfig c = stirred_config();
-    const HostStore bed = stirred_bed(c);
+    const HostParticles bed = stirred_bed(c);
     Simulation<Space> whole(c, bed), pieces(c, bed);
     whole.set_bar_moving(true);
     pieces.set_bar_moving(true);
@@ -42,14 +42,14 @@ TEST(Restart, ResumeFromStateAndHistoryIsBitwiseEqual) {
   on_backend([](auto space) {
     using Space = decltype(space);
     const EngineConfig c = stirred_config();
-    const HostStore bed = stirred_bed(c);
+    const HostParticles bed = stirred_bed(c);
     Simulation<Space> reference(c, bed);
     reference.set_bar_moving(true);
     reference.advance(800);
 
     // "Checkpoint": the host state (all Gear derivatives, wall history), the pair history,
     // the step count and the bar's motion flag.
-    const HostStore saved = reference.host_state();
+    const HostParticles saved = reference.host_state();
     const PairHistory history = reference.export_history();
     ASSERT_GT(history.owner.size(), 25u);  // contacts with history
     Simulation<Space> resumed(c, saved, StartMode::resume);

@@ -34,7 +34,7 @@ TEST(WallList, TheMovingBarReachesAParticleAtRest) {
     // The particle's surface 10 skins from the bar's +x face: no candidate at the first build,
     // and it never moves by itself, so only the bar's own displacement can trigger a rebuild.
     const real r = 0.005, gap = 0.01;
-    const HostStore one = make_store({Ball{{0.04 + gap + r, 0.02, 0.05}, {0, 0, 0}, {0, 0, 0}, r}}, 700);
+    const HostParticles one = make_store({Ball{{0.04 + gap + r, 0.02, 0.05}, {0, 0, 0}, {0, 0, 0}, r}}, 700);
     Simulation<Space> lazy(c, one);
     c.rebuild_every_step = true;
     Simulation<Space> eager(c, one);
@@ -45,7 +45,7 @@ TEST(WallList, TheMovingBarReachesAParticleAtRest) {
     // The bar covers the gap in 0.1 s (10000 steps) and pushes for 0.02 s more.
     lazy.advance(12000);
     eager.advance(12000);
-    const HostStore after = lazy.host_state();
+    const HostParticles after = lazy.host_state();
     EXPECT_GT(after.v(0, 0), 0.05) << "the bar pushed the particle along +x";
     EXPECT_GT(after.x(0, 0), 0.04 + gap + r) << "the particle moved ahead of the bar";
     EXPECT_GT(lazy.rebuild_count(), 10) << "the bar's displacement rebuilt the list";
@@ -65,7 +65,7 @@ TEST(WallList, StirredBedIndependentOfRebuildSchedule) {
     c.bar.stroke = 0.05;
     c.bar.period = 0.2;  // 0.5 m/s: the bar moves half the skin in 100 steps
     c.skin = 0.001;
-    const HostStore bed = collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, 5, 0.5), 700), 15000);
+    const HostParticles bed = collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, 5, 0.5), 700), 15000);
     Simulation<Space> lazy(c, bed);
     c.rebuild_every_step = true;
     Simulation<Space> eager(c, bed);
@@ -74,7 +74,7 @@ TEST(WallList, StirredBedIndependentOfRebuildSchedule) {
     eager.advance(3000);
     EXPECT_LT(lazy.rebuild_count(), 3000 / 4);
     EXPECT_TRUE(flatten(lazy.host_state()) == flatten(eager.host_state()));
-    const HostStore s = lazy.host_state();
+    const HostParticles s = lazy.host_state();
     int bar_history = 0;
     for (int i = 0; i < s.size(); ++i)
       bar_history += s.wall_history(i, kBarSlot, 0) != 0 || s.wall_history(i, kBarSlot, 1) != 0 || s.wall_history(i, kBarSlot, 2) != 0;

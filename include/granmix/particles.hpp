@@ -95,4 +95,10 @@ ParticleStore<DstSpace> copy_store(const ParticleStore<SrcSpace>& src) {
   return dst;
 }
 
+//! The host copy of the particles: initial states, beds, snapshots and checkpoints.
+using HostParticles = ParticleStore<Kokkos::HostSpace>;
+
+//! Mass and moment of inertia of solid spheres from radius and density (fills mass, inertia).
+void set_sphere_properties(HostParticles& s, real density);
+
 }  // namespace granmix

@@ -7,92 +7,30 @@
 //! The contact law is a compile-time parameter of the step loop; the runtime choice is
 //! dispatched once per advance() call, outside the loop.
 #include <granmix/bar_drive.hpp>
+#include <granmix/cell_list.hpp>
+#include <granmix/engine_config.hpp>
+#include <granmix/engine_error.hpp>
 #include <granmix/force_params.hpp>
 #include <granmix/gear.hpp>
 #include <granmix/neighbor_list.hpp>
+#include <granmix/pair_history.hpp>
 #include <granmix/particles.hpp>
-#include <granmix/walls.hpp>
+#include <granmix/start_mode.hpp>
 #include <granmix/wall_list.hpp>
-#include <granmix/cell_list.hpp>
+#include <granmix/walls.hpp>
 
 #include <cstdint>
-#include <memory>
-#include <optional>
-#include <stdexcept>
-#include <string>
-#include <vector>
 
 namespace granmix {
-
-enum class NormalLaw { hooke, hertz };
-//! Which c0 the translational Gear corrector uses (see gear.hpp).
-enum class GearVariant { velocity_forces, position_forces };
-
-struct EngineConfig {
-  real dt = 1e-5;
-  Vec3 gravity{0, -10, 0};
-  ContactParams particle;
-  ContactParams wall;
-  NormalLaw law = NormalLaw::hooke;
-  GearVariant gear = GearVariant::velocity_forces;
-  PlaneWalls planes;
-  bool has_bar = false;
-  BarMotion bar;
-  //! The drive's force limit [N] (bar_drive.hpp); none: the rigid drive, the bar where the
-  //! schedule puts it whatever the particles push back.
-  std::optional<real> bar_max_force;
-  Vec3 grid_lo{0, 0, 0}, grid_hi{1, 1, 1};  //!< binning region; particles outside share border cells
-  real skin = 1e-3;                          //!< Verlet skin [m]; the list is rebuilt at skin/2 displacement
-  bool rebuild_every_step = false;           //!< for tests: ignore the skin criterion
-  bool sort_on_rebuild = true;               //!< reorder storage by cell at each rebuild
-  //! Stability guard, checked on the device at every step: an overlap above this fraction
-  //! of the reduced radius, or a particle farther than guard_margin outside the binning
-  //! region, or a NaN/Inf, raises an EngineError at the end of the advance() call.
-  //! 2: up to it the contact point stays inside both spheres; the paper's scene with a rigid
-  //! drive wedges particles between the bar and an end wall at 1.3-1.4 of the reduced radius
-  //! (measured, apps/scenes/README.md); an unstable step overshoots any such bound within a few steps.
-  //! Wall and bar contacts trip at min(guard_overlap, 1) of the radius: the centre at the face.
-  real guard_overlap = 2.0;
-  real guard_margin = 0.05;  //!< [m]
-  //! A particle faster than this [m/s] after a corrector pass trips the guard (kErrorSpeed):
-  //! the cheap per-step sign of an energy blow-up. 0 = off (the default here; a scene's
-  //! [guard] max_speed sets it, see make_engine_config).
-  real guard_speed = 0;
-};
-
-//! Host copy of the particle-particle history, one row per contact (owner: the smaller id).
-struct PairHistory {
-  std::vector<GlobalId> owner, partner;
-  std::vector<real> delta;  //!< 3 per row
-};
-
-//! Device error found by check_errors(): the flag bits and the largest offending ids.
-struct EngineError : std::runtime_error {
-  int flags;
-  GlobalId nonfinite_id = -1, outside_id = -1, overlap_id = -1, speed_id = -1;
-  real worst_overlap = 0;  //!< largest overlap / reduced radius seen (overlap trips)
-  real speed = 0;          //!< speed of speed_id at the end of the advance [m/s] (speed trips)
-  std::int64_t step = 0;   //!< the step count when the error was raised
-  real time = 0, dt = 0;   //!< [s]
-  real suggested_dt = 0;
-  EngineError(const std::string& what, int f) : std::runtime_error(what), flags(f) {}
-};
-
-//! How the constructor treats the Gear derivatives of the initial state.
-enum class StartMode {
-  fresh,   //!< accelerations from the forces of the initial state (higher derivatives as given)
-  resume,  //!< every derivative as given: continuing a checkpointed run, bit for bit
-};
 
 template <class ExecSpace>
 class Simulation {
  public:
   using mem = typename ExecSpace::memory_space;
-  using HostStore = ParticleStore<Kokkos::HostSpace>;
 
   //! A resumed run also needs its pair history back (import_history), its clock
   //! (reset_clock(step)) and its bar's motion flag and drive (set_bar_moving, set_bar_drive).
-  Simulation(const EngineConfig& config, const HostStore& initial, StartMode mode = StartMode::fresh);
+  Simulation(const EngineConfig& config, const HostParticles& initial, StartMode mode = StartMode::fresh);
 
   //! Runs n steps. Throws EngineError if a kernel raised a device error flag.
   void advance(std::int64_t n);
@@ -126,7 +64,7 @@ class Simulation {
   void set_dt(real dt);
 
   //! Deep copy of the whole state to the host, in storage order.
-  HostStore host_state() const;
+  HostParticles host_state() const;
   //! Device state (storage order changes at rebuilds).
   const ParticleStore<mem>& device_state() const { return state_; }
 
@@ -184,8 +122,5 @@ class Simulation {
   bool bar_moving_ = false;
   std::int64_t last_advance_ = 0;
 };
-
-//! Mass and moment of inertia of solid spheres from radius and density (fills mass, inertia).
-void set_sphere_properties(ParticleStore<Kokkos::HostSpace>& s, real density);
 
 }  // namespace granmix

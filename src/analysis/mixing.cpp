@@ -28,11 +28,12 @@ void check_state(const std::vector<double>& x, const std::vector<double>& v, dou
   }
 }
 
-//! Particles binned into a regular grid over their bounding box, cells of edge >= rv per axis,
-//! so every j within rv of i lies in the 3 x 3 x 3 block of cells around i's cell.
-class CellGrid {
+//! The analysis's search within rv, on the host: particles binned into a regular grid over
+//! their bounding box, cells of edge >= rv per axis, so every j within rv of i lies in the
+//! 3 x 3 x 3 block of cells around i's cell.
+class RadiusSearchGrid {
  public:
-  CellGrid(const Rows& x, double rv) {
+  RadiusSearchGrid(const Rows& x, double rv) {
     const std::size_t n = static_cast<std::size_t>(x.rows());
     std::array<double, 3> extent{};
     for (int k = 0; k < 3; ++k) {
@@ -106,7 +107,7 @@ std::vector<double> local_mean_velocity(const std::vector<double>& x, const std:
   check_state(x, v, rv, "local_mean_velocity");
   const Eigen::Index n = static_cast<Eigen::Index>(x.size() / 3);
   const Rows pos(x.data(), n, 3), vel(v.data(), n, 3);
-  const CellGrid grid(pos, rv);
+  const RadiusSearchGrid grid(pos, rv);
   const double rv2 = rv * rv;
   std::vector<double> mean(x.size());
   for (Eigen::Index i = 0; i < n; ++i) {

@@ -2,7 +2,7 @@
 #include "driver/backend.hpp"
 
 #include <granmix/runtime.hpp>
-#include <scene/scene.hpp>
+#include <scene/input_error.hpp>
 
 #include <Kokkos_Core.hpp>
 

@@ -325,7 +325,7 @@ Checkpoint read_checkpoint(const std::string& path) {
 
   {
     h5::Handle group = h5::open_group(root, kParticles, path);
-    c.particles = ParticleStore<Kokkos::HostSpace>(static_cast<int>(n));
+    c.particles = HostParticles(static_cast<int>(n));
     c.particles.for_each_field([&](const std::string& name, auto& view) { read_field(group.get(), name, view, path); });
   }
   for (int i = 0; i < c.particles.size(); ++i)

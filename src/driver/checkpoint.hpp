@@ -40,7 +40,9 @@
 //! durable (fsync), then renamed over the old checkpoint, so a process killed at any moment
 //! leaves either the old or the new checkpoint, never a partial one (a killed write may leave
 //! its .tmp-<pid> file behind; it is never read).
-#include <granmix/simulation.hpp>
+#include <granmix/bar_drive.hpp>
+#include <granmix/pair_history.hpp>
+#include <granmix/particles.hpp>
 
 #include <scene/bed.hpp>
 
@@ -67,7 +69,7 @@ struct Checkpoint {
   std::int64_t settle_steps = 0;
   double settle_time = 0, settle_energy = 0, settle_threshold = 0;
   bool settle_at_rest = false;
-  ParticleStore<Kokkos::HostSpace> particles;
+  HostParticles particles;
   PairHistory history;
   std::vector<std::string> row_columns;  //!< the output's /timeseries columns
   std::vector<double> last_row;          //!< their values in the row at this state

@@ -6,6 +6,7 @@
 #include <io/io_error.hpp>
 #include <io/reader.hpp>
 #include <io/snapshot.hpp>
+#include <scene/input_error.hpp>
 
 #include <cmath>
 
@@ -44,7 +45,7 @@ void check_initial_rows(const Snapshot& snap, const Scene& s, const std::string&
 
 }  // namespace
 
-ParticleStore<Kokkos::HostSpace> read_initial_bed(const std::string& path, const Scene& s) {
+HostParticles read_initial_bed(const std::string& path, const Scene& s) {
   Snapshot snap;
   try {
     snap = read_last_snapshot(path);

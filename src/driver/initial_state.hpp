@@ -28,7 +28,8 @@
 //! its checkpoint for 0.5 s, the study's largest changes end at 1.75e-6 J (E = 0.6e7 Pa) and
 //! 1.31e-6 J (density 500 kg/m^3; threshold 6.42e-7 J): quieter than the bed they start from,
 //! though not at rest by the rule either, which 0.5 s of the study's 100 s runs cannot buy.
-#include <granmix/simulation.hpp>
+#include <granmix/pair_history.hpp>
+#include <granmix/particles.hpp>
 
 #include <scene/bed.hpp>
 #include <scene/scene.hpp>
@@ -40,7 +41,7 @@
 namespace granmix {
 
 struct InitialState {
-  ParticleStore<Kokkos::HostSpace> particles;  //!< mass and inertia from the run's density
+  HostParticles particles;  //!< mass and inertia from the run's density
   //! From a checkpoint only: its pair history, its scene and the bed extent it was built from.
   std::optional<PairHistory> history;
   std::optional<Scene> scene;
@@ -58,7 +59,7 @@ InitialState read_initial_checkpoint(const std::string& path, const Scene& scene
 //! (key "--initial") when the file is missing, not HDF5, truncated, has no snapshot (a
 //! checkpoint: the message points to --initial-checkpoint), or holds non-finite values,
 //! r <= 0, repeated ids, or a centre beyond one of the scene's walls or inside the bar at rest.
-ParticleStore<Kokkos::HostSpace> read_initial_bed(const std::string& path, const Scene& scene);
+HostParticles read_initial_bed(const std::string& path, const Scene& scene);
 
 //! The keys whose values differ between the checkpoint's scene `bed` and the run's scene `run`
 //! among those that change the forces on a bed at rest: material.density, physics.gravity,

@@ -8,7 +8,7 @@
 
 namespace granmix {
 
-BedEnergies bed_energies(const ParticleStore<Kokkos::HostSpace>& s) {
+BedEnergies bed_energies(const HostParticles& s) {
   std::vector<int> order(static_cast<std::size_t>(s.size()));
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&s](int a, int b) { return s.gid(a) < s.gid(b); });

@@ -13,6 +13,6 @@ struct BedEnergies {
   double max_speed = 0;   //!< largest |v| [m/s]
 };
 
-BedEnergies bed_energies(const ParticleStore<Kokkos::HostSpace>& s);
+BedEnergies bed_energies(const HostParticles& s);
 
 }  // namespace granmix

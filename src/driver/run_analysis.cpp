@@ -5,6 +5,7 @@
 #include <analysis/stroke_ends.hpp>
 #include <io/h5_util.hpp>
 #include <io/reader.hpp>
+#include <scene/input_error.hpp>
 #include <scene/scene.hpp>
 #include <scene/toml_text.hpp>
 

@@ -9,6 +9,7 @@
 
 #include <granmix/float_index.hpp>
 #include <io/reader.hpp>
+#include <scene/input_error.hpp>
 
 #include <unistd.h>
 
@@ -63,7 +64,7 @@ std::int64_t whole_steps(double interval, double dt, const char* key = "time.dur
 
 //! The engine needs masses and moments of inertia > 0: an absurd density or radius can
 //! underflow them (or overflow to inf). Throws InputError naming material.density.
-void check_bed_masses(const ParticleStore<Kokkos::HostSpace>& p, const Scene& s) {
+void check_bed_masses(const HostParticles& p, const Scene& s) {
   for (int i = 0; i < p.size(); ++i)
     if (!std::isnormal(p.mass(i)) || !std::isnormal(p.inertia(i)) || !(p.mass(i) > 0) || !(p.inertia(i) > 0))
       throw InputError("material.density", "scene error: material.density = " + num(s.material.density) +
@@ -374,7 +375,7 @@ void RunJob<ExecSpace>::advance(std::int64_t n) {
 }
 
 template <class ExecSpace>
-void RunJob<ExecSpace>::keep_good_state(const ParticleStore<Kokkos::HostSpace>& host) {
+void RunJob<ExecSpace>::keep_good_state(const HostParticles& host) {
   // host is a fresh copy made for this row; keeping it costs nothing but its memory. The
   // history export is one copy of the neighbor list per row.
   good_.particles = host;
@@ -452,7 +453,7 @@ void RunJob<ExecSpace>::settle() {
 }
 
 template <class ExecSpace>
-void RunJob<ExecSpace>::write_row(const ParticleStore<Kokkos::HostSpace>& host, const Snapshot& snap) {
+void RunJob<ExecSpace>::write_row(const HostParticles& host, const Snapshot& snap) {
   const double t = sim_->time();
   const BedEnergies e = bed_energies(host);
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -495,7 +496,7 @@ std::optional<AlignedBox> RunJob<ExecSpace>::bar_position() const {
 }
 
 template <class ExecSpace>
-Snapshot RunJob<ExecSpace>::snapshot_of(const ParticleStore<Kokkos::HostSpace>& host) const {
+Snapshot RunJob<ExecSpace>::snapshot_of(const HostParticles& host) const {
   Snapshot snap = make_snapshot(sim_->time(), host);
   snap.box = AlignedBox{scene_.domain.min, scene_.domain.max};
   snap.bar = bar_position();
@@ -518,7 +519,7 @@ std::string RunJob<ExecSpace>::write_checkpoint() {
 //! The state given is the one of the last row written (last_row_, out_'s counts): the current
 //! one, or the last good one after a trip (no row is written between the two).
 template <class ExecSpace>
-std::string RunJob<ExecSpace>::write_checkpoint_of(const ParticleStore<Kokkos::HostSpace>& particles,
+std::string RunJob<ExecSpace>::write_checkpoint_of(const HostParticles& particles,
                                                    const PairHistory& history, std::int64_t step, bool bar_moving,
                                                    const BarDrive& drive) {
   out_->flush();  // the rows and snapshots the checkpoint counts are on disk before it exists
@@ -650,7 +651,7 @@ void RunJob<ExecSpace>::step() {
 }
 
 template <class ExecSpace>
-void RunJob<ExecSpace>::check_energy_jump(const ParticleStore<Kokkos::HostSpace>& host) {
+void RunJob<ExecSpace>::check_energy_jump(const HostParticles& host) {
   const BedEnergies e = bed_energies(host);
   const double now = e.kinetic + e.rotational;
   if (!energy_rule_.tripped(row_energy_, now)) return;

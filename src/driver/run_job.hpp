@@ -54,6 +54,8 @@
 //! off first (truncate_output_for_restart) and written again, so none is duplicated. With -o
 //! naming another file, a new file starts at the checkpoint: its first row and snapshot
 //! 000000 are the checkpoint's state at t = step * dt.
+#include <granmix/simulation.hpp>
+
 #include <analysis/state.hpp>
 #include <driver/initial_state.hpp>
 #include <driver/progress.hpp>
@@ -211,20 +213,20 @@ class RunJob {
   void settle();
   void advance(std::int64_t n);
   //! Saves the engine state of the row just written: what a trip checkpoints.
-  void keep_good_state(const ParticleStore<Kokkos::HostSpace>& host);
+  void keep_good_state(const HostParticles& host);
   //! A trip: flush, checkpoint the last good state (not while settling), rethrow with it named.
   [[noreturn]] void tripped(const EngineError& e);
   //! The energy-jump rule on the state of the row about to be written (tripped() if it fails).
-  void check_energy_jump(const ParticleStore<Kokkos::HostSpace>& host);
-  std::string write_checkpoint_of(const ParticleStore<Kokkos::HostSpace>& particles, const PairHistory& history,
+  void check_energy_jump(const HostParticles& host);
+  std::string write_checkpoint_of(const HostParticles& particles, const PairHistory& history,
                                   std::int64_t step, bool bar_moving, const BarDrive& drive);
-  void write_row(const ParticleStore<Kokkos::HostSpace>& host, const Snapshot& snap);
+  void write_row(const HostParticles& host, const Snapshot& snap);
   void write_snapshot(const Snapshot& snap);
   //! The bar where it stands now, as snapshots and the bar_position column record it (none
   //! without a bar): Simulation::bar(), the schedule's with the rigid drive.
   std::optional<AlignedBox> bar_position() const;
   //! The snapshot of a host copy of the current state, with the domain box and bar_position().
-  Snapshot snapshot_of(const ParticleStore<Kokkos::HostSpace>& host) const;
+  Snapshot snapshot_of(const HostParticles& host) const;
   void start_restart();
   RunSummary summary_so_far();
 
@@ -259,7 +261,7 @@ class RunJob {
   bool settling_ = false;
   //! The engine state at the last row written (a trip's checkpoint).
   struct GoodState {
-    ParticleStore<Kokkos::HostSpace> particles;
+    HostParticles particles;
     PairHistory history;
     std::int64_t step = -1;
     bool bar_moving = false;

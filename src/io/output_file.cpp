@@ -242,7 +242,7 @@ void OutputFile::add_column(const std::string& name) {
   self.flush();
 }
 
-void OutputFile::write_snapshot(double t, const ParticleStore<Kokkos::HostSpace>& store) {
+void OutputFile::write_snapshot(double t, const HostParticles& store) {
   write_snapshot(make_snapshot(t, store));
 }
 

@@ -65,7 +65,7 @@ class OutputFile {
   void add_column(const std::string& name);
 
   //! Writes the buffered rows and the snapshot (rows sorted by id), flushes, rewrites the XDMF.
-  void write_snapshot(double t, const ParticleStore<Kokkos::HostSpace>& store);
+  void write_snapshot(double t, const HostParticles& store);
   //! The same for a prepared snapshot, written in its row order (make_snapshot sorts by id).
   //! std::invalid_argument if its field sizes disagree.
   void write_snapshot(const Snapshot& snapshot);

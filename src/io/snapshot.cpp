@@ -7,10 +7,10 @@
 namespace granmix {
 
 // The file stores ids as int64; the store's gid type must match (named gid_t, later GlobalId).
-static_assert(std::is_same_v<typename decltype(ParticleStore<Kokkos::HostSpace>::gid)::value_type, std::int64_t>,
+static_assert(std::is_same_v<typename decltype(HostParticles::gid)::value_type, std::int64_t>,
               "particle ids are stored as int64");
 
-Snapshot make_snapshot(double t, const ParticleStore<Kokkos::HostSpace>& store) {
+Snapshot make_snapshot(double t, const HostParticles& store) {
   const std::size_t n = static_cast<std::size_t>(store.size());
   // The engine reorders storage at neighbor-list rebuilds; files are ordered by id so that
   // snapshots compare row by row.
@@ -39,9 +39,9 @@ Snapshot make_snapshot(double t, const ParticleStore<Kokkos::HostSpace>& store) 
   return snap;
 }
 
-ParticleStore<Kokkos::HostSpace> make_store(const Snapshot& snap) {
+HostParticles make_store(const Snapshot& snap) {
   const std::size_t n = snap.size();
-  ParticleStore<Kokkos::HostSpace> store(static_cast<int>(n));
+  HostParticles store(static_cast<int>(n));
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t k = 0; k < 3; ++k) {
       store.x(i, k) = snap.x[3 * i + k];

@@ -30,10 +30,10 @@ struct Snapshot {
 };
 
 //! Copies the written fields of a host store (x, v, w, radius, gid), sorted by gid.
-Snapshot make_snapshot(double t, const ParticleStore<Kokkos::HostSpace>& store);
+Snapshot make_snapshot(double t, const HostParticles& store);
 
 //! A host store with x, v, w, radius and gid from the snapshot, every other field zero
 //! (call set_sphere_properties for mass and inertia).
-ParticleStore<Kokkos::HostSpace> make_store(const Snapshot& snapshot);
+HostParticles make_store(const Snapshot& snapshot);
 
 }  // namespace granmix

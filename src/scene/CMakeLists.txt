@@ -15,7 +15,7 @@ add_library(granmix_scene STATIC
   bed_csv.cpp
   engine_config.cpp
 )
-# Users include "scene/scene.hpp", "scene/bed.hpp", "scene/engine_config.hpp".
+# Users include "scene/scene.hpp", "scene/bed.hpp", "scene/engine_config.hpp", "scene/input_error.hpp".
 target_include_directories(granmix_scene PUBLIC ${PROJECT_SOURCE_DIR}/src
                                          PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(granmix_scene PUBLIC granmix_core PkgConfig::TOMLPP PRIVATE granmix_warnings)

@@ -1,5 +1,6 @@
 // Generated beds: seeded radii and random non-overlapping insertion, bottom up.
 #include "bed.hpp"
+#include "input_error.hpp"
 #include "toml_text.hpp"
 
 #include <granmix/float_index.hpp>

@@ -4,14 +4,14 @@
 //! (the store holds host Views).
 #include "scene.hpp"
 
+#include <granmix/particles.hpp>
+
 #include <array>
 #include <cstdint>
 #include <random>
 #include <string>
 
 namespace granmix {
-
-using HostParticles = ParticleStore<Kokkos::HostSpace>;
 
 //! "Up" is opposite to gravity's largest component (ties: the first axis); +y without gravity.
 struct UpAxis {

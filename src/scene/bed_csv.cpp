@@ -1,5 +1,6 @@
 // CSV beds: x,y,z,vx,vy,vz,wx,wy,wz,r per particle, one header line.
 #include "bed.hpp"
+#include "input_error.hpp"
 #include "toml_text.hpp"
 
 #include <algorithm>

@@ -2,6 +2,8 @@
 //! From a scene and its bed to the engine's EngineConfig.
 #include "bed.hpp"
 
+#include <granmix/engine_config.hpp>
+
 #include <string>
 
 namespace granmix {

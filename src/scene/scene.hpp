@@ -3,28 +3,17 @@
 //! Every key, unit, default and range is documented in apps/scenes/README.md; the struct
 //! mirrors the file's tables one to one. A parsed Scene is fully resolved: defaults are
 //! filled in, so to_toml() writes every key and parse_scene(to_toml(s)) == s.
-#include <granmix/simulation.hpp>
+#include <granmix/engine_config.hpp>  // NormalLaw
+#include "input_error.hpp"
 
 #include <array>
 #include <cstdint>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace granmix {
-
-//! A bad scene: the message names the key, the value given and what is allowed, e.g.
-//!   scene error: material.friction = -0.2: must be >= 0 (in paper.toml)
-//! key() is "table.key" (or "table", or "" for a TOML syntax error). The CLI maps it to exit 2.
-struct InputError : std::runtime_error {
-  InputError(std::string key, const std::string& message) : std::runtime_error(message), key_(std::move(key)) {}
-  const std::string& key() const noexcept { return key_; }
-
- private:
-  std::string key_;
-};
 
 enum class Distribution { uniform, uniform_volume };
 //! Time integration scheme; an enum so that "verlet" can be added next to gear6.

@@ -1,6 +1,7 @@
 // The scene parser: TOML text + overrides -> validated, fully resolved Scene.
 // Order of work: syntax, overrides, then every table and key against the schema (so a typo
 // is reported as a typo, not as a missing key), then types, ranges and combinations.
+#include "input_error.hpp"
 #include "scene.hpp"
 #include "toml_text.hpp"
 

@@ -1,7 +1,7 @@
 // Site settings of the Slurm script (see slurm_settings.hpp).
 #include "study/slurm_settings.hpp"
 
-#include <scene/scene.hpp>
+#include <scene/input_error.hpp>
 
 #include <regex>
 

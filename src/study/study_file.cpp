@@ -1,6 +1,7 @@
 // The study file parser (see study_file.hpp and apps/studies/README.md).
 #include "study/study_file.hpp"
 
+#include <scene/input_error.hpp>
 #include <scene/scene.hpp>
 #include <scene/toml_text.hpp>
 

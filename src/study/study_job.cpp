@@ -12,6 +12,7 @@
 #include <io/h5_util.hpp>
 #include <io/io_error.hpp>
 #include <io/reader.hpp>
+#include <scene/input_error.hpp>
 #include <scene/scene.hpp>
 #include <scene/toml_text.hpp>
 

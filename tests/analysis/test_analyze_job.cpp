@@ -4,6 +4,7 @@
 #include <driver/run_analysis.hpp>
 
 #include "analysis/stroke_ends.hpp"
+#include "scene/input_error.hpp"
 #include "scene/scene.hpp"
 
 #include <io/h5_util.hpp>

@@ -1,6 +1,7 @@
 // The stroke ends of the bar's schedule and P_B with the intervals around them left out.
 #include "analysis/stroke_ends.hpp"
 
+#include "scene/input_error.hpp"
 #include "scene/scene.hpp"
 
 #include <gtest/gtest.h>

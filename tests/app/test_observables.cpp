@@ -17,8 +17,8 @@ struct Particle {
   std::array<double, 3> v, w;
 };
 
-ParticleStore<Kokkos::HostSpace> store_of(const std::vector<Particle>& ps) {
-  ParticleStore<Kokkos::HostSpace> s(static_cast<int>(ps.size()));
+HostParticles store_of(const std::vector<Particle>& ps) {
+  HostParticles s(static_cast<int>(ps.size()));
   for (int i = 0; i < s.size(); ++i) {
     const Particle& p = ps[static_cast<std::size_t>(i)];
     s.gid(i) = p.gid;
@@ -51,7 +51,7 @@ TEST(BedEnergies, AtRestIsZeroAndAnEmptyBedToo) {
   EXPECT_EQ(e.rotational, 0.0);
   EXPECT_EQ(e.max_speed, 0.0);
   EXPECT_EQ(e.mass, 4.0);
-  const BedEnergies none = bed_energies(ParticleStore<Kokkos::HostSpace>(0));
+  const BedEnergies none = bed_energies(HostParticles(0));
   EXPECT_EQ(none.kinetic, 0.0);
   EXPECT_EQ(none.mass, 0.0);
 }

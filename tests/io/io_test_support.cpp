@@ -40,12 +40,12 @@ RunAttributes test_attributes() {
   return a;
 }
 
-ParticleStore<Kokkos::HostSpace> synthetic_store(int n, int s) {
+HostParticles synthetic_store(int n, int s) {
   std::vector<int> order(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) order[static_cast<std::size_t>(k)] = k;
   std::mt19937 rng(static_cast<unsigned>(1234 + s));
   std::shuffle(order.begin(), order.end(), rng);
-  ParticleStore<Kokkos::HostSpace> store(n);
+  HostParticles store(n);
   for (int i = 0; i < n; ++i) {
     const int k = order[static_cast<std::size_t>(i)];
     const double kd = k;

@@ -28,7 +28,7 @@ RunAttributes test_attributes();
 
 //! Store of n particles for snapshot s, in a shuffled storage order (seeded by s). Particle k
 //! has id 3k + 11, x = (k + s/8, 2k, -3k), v = (-k, s, k/2), w = (k/4, -s, 1), r = 0.001 (1 + k%3).
-ParticleStore<Kokkos::HostSpace> synthetic_store(int n, int s);
+HostParticles synthetic_store(int n, int s);
 double synthetic_time(int s);  //!< 0.5 s
 //! Timeseries row i: t = i/4, kinetic_energy = i^2, rotational_energy = 1/(i+1),
 //! max_overlap_ratio = i/100, bar_x = -i.

@@ -117,7 +117,7 @@ TEST(OutputFile, LongSceneAttribute) {
 TEST(OutputFile, EmptySnapshot) {
   ScratchDir dir;
   const std::string path = dir.file("a.h5");
-  OutputFile::create(path, test_attributes(), kColumns).write_snapshot(1.0, ParticleStore<Kokkos::HostSpace>(0));
+  OutputFile::create(path, test_attributes(), kColumns).write_snapshot(1.0, HostParticles(0));
   const Snapshot snap = read_last_snapshot(path);
   EXPECT_EQ(snap.t, 1.0);
   EXPECT_EQ(snap.size(), 0u);

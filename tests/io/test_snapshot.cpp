@@ -42,7 +42,7 @@ TEST(Snapshot, MakeStoreRoundTrips) {
 }
 
 TEST(Snapshot, EmptyStore) {
-  const Snapshot snap = make_snapshot(0.0, ParticleStore<Kokkos::HostSpace>(0));
+  const Snapshot snap = make_snapshot(0.0, HostParticles(0));
   EXPECT_EQ(snap.size(), 0u);
   EXPECT_TRUE(snap.x.empty());
 }

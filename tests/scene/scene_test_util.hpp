@@ -1,5 +1,6 @@
 #pragma once
 // Shared bits of the scene tests.
+#include "scene/input_error.hpp"
 #include "scene/scene.hpp"
 
 #include <gtest/gtest.h>
