@@ -1,12 +1,16 @@
-// Binary and wall impacts against analytic answers (spring-dashpot, Hertz, Walton sliding).
+// Binary and wall impacts against analytic answers (spring-dashpot, Hertz, Walton sliding) and,
+// for the oblique sticking impact, against an independent integration of the contact model.
 #include "backend.hpp"
 #include "helpers.hpp"
+#include "impact_reference.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <functional>
+#include <vector>
 
 using namespace granmix;
 using namespace granmix::test;
@@ -114,21 +118,42 @@ TEST(Impact, HertzElasticMaxOverlapAndDuration) {
 }
 
 namespace {
-template <class Space>
-HostStore wall_impact(EngineConfig c, real vt, real vn, real r, ImpactRecord* out = nullptr, int steps_after = 0) {
+//! A floor (the y- plane at 0) and no gravity.
+EngineConfig floor_config(EngineConfig c) {
   c.gravity = {0, 0, 0};
   c.planes.position[2] = 0;  // floor y-
   c.planes.active[2] = true;
   c.grid_lo = {-0.5, -0.1, -0.5};
   c.grid_hi = {0.5, 0.5, 0.5};
-  Simulation<Space> sim(c, make_store({{{0, r + 1e-5, 0}, {vt, -vn, 0}, {0, 0, 0}, r}}, 700));
-  ImpactRecord rec = run_impact(sim, [](const HostStore& s) { return s.radius(0) - s.x(0, 1); }, 100000);
+  return c;
+}
+//! One sphere of radius r, `gap` above the floor, moving at (vt, -vn).
+HostStore sphere_above_floor(real vt, real vn, real r, real gap) {
+  return make_store({{{0, r + gap, 0}, {vt, -vn, 0}, {0, 0, 0}, r}}, 700);
+}
+real floor_overlap(const HostStore& s) { return s.radius(0) - s.x(0, 1); }
+
+template <class Space>
+HostStore wall_impact(EngineConfig c, real vt, real vn, real r, ImpactRecord* out = nullptr, int steps_after = 0) {
+  Simulation<Space> sim(floor_config(c), sphere_above_floor(vt, vn, r, 1e-5));
+  ImpactRecord rec = run_impact(sim, floor_overlap, 100000);
   if (steps_after > 0) {
     sim.advance(steps_after);
     rec.after = sim.host_state();
   }
   if (out) *out = rec;
   return rec.after;
+}
+
+//! The state on the first step without contact, as wall_impact returns it, with the first
+//! `unread_steps` steps (ending inside the contact) in one call: reading the state back costs more
+//! than a step, and advancing in pieces is bitwise the same (test_restart.cpp).
+template <class Space>
+HostStore floor_rebound(const EngineConfig& c, real vt, real vn, real r, real gap, std::int64_t unread_steps) {
+  Simulation<Space> sim(floor_config(c), sphere_above_floor(vt, vn, r, gap));
+  sim.advance(unread_steps);
+  EXPECT_GT(floor_overlap(sim.host_state()), 0) << "not in contact after " << unread_steps << " steps";
+  return run_impact(sim, floor_overlap, 100000).after;
 }
 }  // namespace
 
@@ -178,21 +203,111 @@ TEST(Impact, SphereOnWallObliqueSlidingMatchesWalton) {
   });
 }
 
+namespace {
+//! Engine minus reference rebound, in units of the incoming tangential speed.
+struct ReboundDifference {
+  real vt = 0;      //!< centre's tangential velocity
+  real spin_r = 0;  //!< spin times radius
+  real slip = 0;    //!< contact-point velocity, v_t + omega r
+};
+
+ReboundDifference mean(const std::vector<ReboundDifference>& d) {
+  ReboundDifference m;
+  for (const ReboundDifference& x : d) {
+    m.vt += x.vt / d.size();
+    m.spin_r += x.spin_r / d.size();
+    m.slip += x.slip / d.size();
+  }
+  return m;
+}
+}  // namespace
+
 TEST(Impact, SphereOnWallObliqueStickingRollsAway) {
-  // Below the sliding threshold the contact point comes (nearly) to rest: rigid-body theory
-  // gives v_t' = (5/7) v_t with omega' = -v_t'/r; tangential compliance makes it approximate.
+  // Below the sliding threshold the contact point nearly comes to rest (rigid-body theory:
+  // v_t' = (5/7) v_t, omega' = -v_t' / r), but with the tangential spring's compliance the rebound
+  // depends on the whole contact, so it is compared against an independent integration of the
+  // same model (impact_reference.hpp), which leaves with v_t'/v_t = 0.79738, omega' r/v_t = -0.50485,
+  // slip/v_t = 0.29253. There the contact sticks until about 6 us before release and slides for
+  // about 3 us, less than the engine's step: the engine does not resolve that slide, and the
+  // shrink rule moves the reference by only 1e-4 v_t, so this impact checks the tangential spring,
+  // its dashpot, the lever, the torque and the inertia; the cap is the sliding test's.
   on_backend([](auto space) {
     using Space = decltype(space);
     EngineConfig c = paper_config();
     c.wall.mu = 0.8;
     const real r = 0.01, vn = 0.5, vt = 0.2;
-    const HostStore after = wall_impact<Space>(c, vt, vn, r);
-    const real slip = after.v(0, 0) + after.w(0, 2) * r;  // contact-point velocity
-    std::printf("Oblique sticking: v_t' / v_t = %.4f (rigid 5/7 = %.4f), slip / v_t = %.4f\n", after.v(0, 0) / vt, 5.0 / 7.0,
-                slip / vt);
-    EXPECT_LT(std::abs(slip), 0.35 * vt);
-    EXPECT_GT(after.v(0, 0), 0.0);
-    EXPECT_LT(after.v(0, 0), vt);
+    // The paper's material as paper_config() sets it (walls of the particles' material), restated
+    // so that the reference's coefficients do not come through ContactParams: a wrong k_t or
+    // gamma_t there must show.
+    const auto model = reference::SphereOnWall::solid(r, 700, 1e7, 0.2, 3e6, 100, 100, c.wall.mu);
+    const real dt = c.dt;  // t_c / 59
+
+    // Halving the reference's step from dt/200 moves the rebound by 7e-9 v_t at most (measured):
+    // converged five orders below the engine's differences.
+    const reference::Rebound ref = reference::oblique_rebound(model, vt, vn, dt / 200);
+    const reference::Rebound ref_half = reference::oblique_rebound(model, vt, vn, dt / 400);
+    std::printf("Oblique sticking reference: v_t'/v_t = %.6f, omega' r/v_t = %.6f, slip/v_t = %.6f (rigid 5/7 = %.4f); "
+                "halving its step moves them by %.1e %.1e %.1e\n",
+                ref.vt / vt, ref.spin * r / vt, ref.slip / vt, 5.0 / 7.0, (ref_half.vt - ref.vt) / vt,
+                (ref_half.spin - ref.spin) * r / vt, (ref_half.slip - ref.slip) / vt);
+    EXPECT_NEAR(ref_half.vt, ref.vt, 1e-7 * vt);
+    EXPECT_NEAR(ref_half.spin * r, ref.spin * r, 1e-7 * vt);
+    EXPECT_NEAR(ref_half.slip, ref.slip, 1e-7 * vt);
+    // Its normal part is the damped oscillator's (12 digits measured).
+    const real w0 = std::sqrt(model.kn * r / model.mass), zeta = model.gamma_n / (2 * w0);
+    const real tc = kPi / (w0 * std::sqrt(1 - zeta * zeta));
+    EXPECT_NEAR(ref.duration / tc, 1.0, 1e-9);
+    EXPECT_NEAR(ref.vn / vn, std::exp(-model.gamma_n * tc / 2), 1e-9);
+
+    // The engine's difference depends on where the first touch falls between two steps (the
+    // contact is seen up to a step late, and its dashpots switch on with a jump): over one step of
+    // onsets at the default dt it runs from +2e-4 to -4.0e-3 v_t in v_t', the extreme for a touch
+    // just before a step. So the impact is run from onsets spread evenly over one step, none on a
+    // step, where rounding would pick the side.
+    const int onsets = 6;
+    auto engine_differences = [&](real step) {
+      EngineConfig ce = c;
+      ce.dt = step;
+      std::vector<ReboundDifference> out;
+      for (int j = 0; j < onsets; ++j) {
+        const real gap = vn * step * (2 + (j + 0.5) / onsets);  // first touch between steps 2 and 3
+        // The engine's contact lasts the reference's within a step: 80 % of it in one call.
+        const auto unread = static_cast<std::int64_t>((gap / vn + 0.8 * ref.duration) / step);
+        const HostStore after = floor_rebound<Space>(ce, vt, vn, r, gap, unread);
+        const real slip = after.v(0, 0) + after.w(0, 2) * r;  // contact-point velocity
+        out.push_back({(after.v(0, 0) - ref.vt) / vt, (after.w(0, 2) - ref.spin) * r / vt, (slip - ref.slip) / vt});
+      }
+      return out;
+    };
+    const std::vector<ReboundDifference> at_dt = engine_differences(dt), at_half = engine_differences(dt / 2);
+    const ReboundDifference mean_dt = mean(at_dt), mean_half = mean(at_half);
+    for (int j = 0; j < onsets; ++j)
+      std::printf("  onset %d/%d, engine - reference (v_t units): v_t' %+.2e, omega' r %+.2e, slip %+.2e at dt; "
+                  "%+.2e, %+.2e, %+.2e at dt/2\n",
+                  j, onsets, at_dt[j].vt, at_dt[j].spin_r, at_dt[j].slip, at_half[j].vt, at_half[j].spin_r,
+                  at_half[j].slip);
+    std::printf("  mean over the onsets: %+.3e %+.3e %+.3e at dt, %+.3e %+.3e %+.3e at dt/2\n", mean_dt.vt,
+                mean_dt.spin_r, mean_dt.slip, mean_half.vt, mean_half.spin_r, mean_half.slip);
+
+    // Each rebound at dt within twice the largest difference measured over the onsets (3.95e-3,
+    // 9.88e-3, 1.38e-2). For scale, the mean difference of an engine with k_t doubled is -0.12,
+    // -0.30, -0.41, with gamma_t doubled -0.025, -0.063, -0.088, and with gamma_t 1.25 times
+    // -0.008, -0.020, -0.028.
+    for (int j = 0; j < onsets; ++j) {
+      EXPECT_LT(std::abs(at_dt[j].vt), 8e-3) << "onset " << j;
+      EXPECT_LT(std::abs(at_dt[j].spin_r), 2e-2) << "onset " << j;
+      EXPECT_LT(std::abs(at_dt[j].slip), 3e-2) << "onset " << j;
+    }
+    // The mean over the onsets within twice its measured value (-1.72e-3, -4.24e-3, -5.96e-3)...
+    EXPECT_LT(std::abs(mean_dt.vt), 3.5e-3);
+    EXPECT_LT(std::abs(mean_dt.spin_r), 8.5e-3);
+    EXPECT_LT(std::abs(mean_dt.slip), 1.2e-2);
+    // ...and halving at dt/2 (measured 0.52 for all three): the engine converges to the reference at
+    // first order, where an error in the model leaves an offset (ratios 0.90 to 0.99 for the breaks
+    // above).
+    EXPECT_NEAR(mean_half.vt / mean_dt.vt, 0.5, 0.12);
+    EXPECT_NEAR(mean_half.spin_r / mean_dt.spin_r, 0.5, 0.12);
+    EXPECT_NEAR(mean_half.slip / mean_dt.slip, 0.5, 0.12);
   });
 }
 
