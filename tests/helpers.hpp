@@ -79,6 +79,24 @@ inline HostParticles collapsed(const EngineConfig& c, const HostParticles& loose
   return pre.host_state();
 }
 
+//! A small stirred box: 0.1 x 0.3 x 0.1 m (open top) and a 0.02 x 0.03 m bar on the floor that
+//! moves 0.05 m at 0.5 m/s (half a skin in 100 steps), for tests of a bed the bar keeps moving.
+inline EngineConfig small_stirred_box() {
+  EngineConfig c = paper_config();
+  box_walls(c, {0, 0, 0}, {0.1, 0.3, 0.1});
+  c.has_bar = true;
+  c.bar.size = {0.02, 0.03, 0.1};
+  c.bar.origin = {0.02, 0, 0};
+  c.bar.stroke = 0.05;
+  c.bar.period = 0.2;
+  return c;
+}
+
+//! 300 particles (radii 4-8 mm) of a loose lattice collapsed in small_stirred_box() for `steps`.
+inline HostParticles small_stirred_bed(const EngineConfig& c, unsigned seed, std::int64_t steps) {
+  return collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, seed, 0.5), 700), steps);
+}
+
 //! Host state sorted by gid, as flat vectors, for exact comparisons.
 struct Flat {
   std::vector<real> x, v, w, d2x, d1w, wall;

@@ -189,13 +189,7 @@ TEST(BarDrive, SqueezingAParticleAgainstAWallItStandsAtTheLimitAndOnlyThere) {
 
 namespace {
 EngineConfig stirred_limited() {
-  EngineConfig c = paper_config();
-  box_walls(c, {0, 0, 0}, {0.1, 0.3, 0.1});
-  c.has_bar = true;
-  c.bar.size = {0.02, 0.03, 0.1};
-  c.bar.origin = {0.02, 0, 0};
-  c.bar.stroke = 0.05;
-  c.bar.period = 0.2;  // 0.5 m/s
+  EngineConfig c = small_stirred_box();
   c.bar_max_force = 0.3;
   return c;
 }
@@ -205,8 +199,7 @@ TEST(BarDrive, ResumedThroughStallsBitwiseEqual) {
   on_backend([](auto space) {
     using Space = decltype(space);
     const EngineConfig c = stirred_limited();
-    const HostParticles bed =
-        collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, 8, 0.5), 700), 25000);
+    const HostParticles bed = small_stirred_bed(c, 8, 25000);
     Simulation<Space> reference(c, bed);
     reference.set_bar_moving(true);
     reference.advance(1500);
@@ -246,8 +239,7 @@ TEST(BarDrive, ResumedThroughStallsBitwiseEqual) {
 
 TEST(BarDrive, LimitedDriveBitwiseEqualToSerial) {
   const EngineConfig c = stirred_limited();
-  const HostParticles bed =
-      collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, 9, 0.5), 700), 25000);
+  const HostParticles bed = small_stirred_bed(c, 9, 25000);
   Simulation<Kokkos::Serial> reference(c, bed);
   reference.set_bar_moving(true);
   reference.advance(2000);

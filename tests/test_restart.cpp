@@ -9,19 +9,8 @@ using namespace granmix;
 using namespace granmix::test;
 
 namespace {
-EngineConfig stirred_config() {
-  EngineConfig c = paper_config();
-  box_walls(c, {0, 0, 0}, {0.1, 0.3, 0.1});
-  c.has_bar = true;
-  c.bar.size = {0.02, 0.03, 0.1};
-  c.bar.origin = {0.02, 0, 0};
-  c.bar.stroke = 0.05;
-  c.bar.period = 0.2;  // 0.5 m/s
-  return c;
-}
-HostParticles stirred_bed(const EngineConfig& c) {
-  return collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, 8, 0.5), 700), 25000);
-}
+EngineConfig stirred_config() { return small_stirred_box(); }
+HostParticles stirred_bed(const EngineConfig& c) { return small_stirred_bed(c, 8, 25000); }
 }  // namespace
 
 TEST(Restart, AdvancingInPiecesIsBitwiseEqual) {

@@ -57,15 +57,9 @@ TEST(WallList, TheMovingBarReachesAParticleAtRest) {
 TEST(WallList, StirredBedIndependentOfRebuildSchedule) {
   on_backend([](auto space) {
     using Space = decltype(space);
-    EngineConfig c = paper_config();
-    box_walls(c, {0, 0, 0}, {0.1, 0.3, 0.1});
-    c.has_bar = true;
-    c.bar.size = {0.02, 0.03, 0.1};
-    c.bar.origin = {0.02, 0, 0};
-    c.bar.stroke = 0.05;
-    c.bar.period = 0.2;  // 0.5 m/s: the bar moves half the skin in 100 steps
+    EngineConfig c = small_stirred_box();  // the bar moves half the skin in 100 steps
     c.skin = 0.001;
-    const HostParticles bed = collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, 5, 0.5), 700), 15000);
+    const HostParticles bed = small_stirred_bed(c, 5, 15000);
     Simulation<Space> lazy(c, bed);
     c.rebuild_every_step = true;
     Simulation<Space> eager(c, bed);
