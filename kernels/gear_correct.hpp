@@ -14,12 +14,6 @@ KOKKOS_FORCEINLINE_FUNCTION void gear_correct_column(GearColumnT<R>& c, const re
   for (int k = 0; k < 6; ++k) c.q[k] += gain[k] * delta;
 }
 
-//! x - x is zero for finite x, NaN for NaN and Inf.
-template <class R>
-KOKKOS_FORCEINLINE_FUNCTION auto is_finite(const R& x) {
-  return x - x == 0.0;
-}
-
 //! The force source of a corrector pass whose forces were computed before, in Views.
 template <class Mem>
 struct StoredForces {
@@ -44,32 +38,27 @@ struct GearCorrect {
   Vec3 guard_lo, guard_hi;  //!< a corrected position outside this box trips the guard
   int n;
 
-  template <class R>
-  KOKKOS_FORCEINLINE_FUNCTION static auto inside(const R& c, real lo, real hi) {
-    return c >= lo && c <= hi;
-  }
-
-  //! Corrects (and predicts) component d of the particles i .. i + width(R) - 1 of a chunk
-  //! that starts at `begin`; returns whether one of them tripped the position or finite check.
+  //! Corrects (and predicts) the values j .. j + width(R) - 1 of the chunk that starts at flat
+  //! offset j0 (value j is component j % 3 of particle j / 3); the chunk's arrays (forces,
+  //! masses, guard bounds, squares) are flat in the same order. Returns whether one of the
+  //! values tripped the position or finite check.
   template <bool PredictNext, class R>
-  KOKKOS_FORCEINLINE_FUNCTION bool lanes(const GearFactors& gl, const int begin, const int i, const int d, const real lo,
-                                         const real hi, const real* force_d, const real* torque_d, real* disp2,
-                                         real* speed2) const {
+  KOKKOS_FORCEINLINE_FUNCTION bool lanes(const GearFactors& gl, const int j, const int at, ChunkValues& c) const {
     using Ops = simd::Ops<R>;
-    GearColumnT<R> t = load_column<R>(s, false, i, d), r = load_column<R>(s, true, i, d);
-    gear_correct_column(t, gl.gx, Ops::load(force_d + (i - begin)) / Ops::load(&s.mass(i)) - t.q[2]);
-    gear_correct_column(r, gl.gw, Ops::load(torque_d + (i - begin)) / Ops::load(&s.inertia(i)) - r.q[1]);
-    // A NaN position also fails the inside test; report() tells the two apart.
-    const auto ok = inside(t.q[0], lo, hi) && is_finite(t.q[1]) && is_finite(r.q[0]);
-    Ops::store(speed2 + (i - begin), Ops::load(speed2 + (i - begin)) + t.q[1] * t.q[1]);
+    GearColumnT<R> t = load_column<R>(s, false, j), r = load_column<R>(s, true, j);
+    gear_correct_column(t, gl.gx, Ops::load(c.force + at) / Ops::load(c.mass + at) - t.q[2]);
+    gear_correct_column(r, gl.gw, Ops::load(c.torque + at) / Ops::load(c.inertia + at) - r.q[1]);
+    // A NaN position also fails the inside test; report_tripped tells the two apart.
+    const auto ok = inside(t.q[0], Ops::load(c.lo + at), Ops::load(c.hi + at)) && is_finite(t.q[1]) && is_finite(r.q[0]);
+    Ops::store(c.speed_sq + at, t.q[1] * t.q[1]);
     if (PredictNext) {
       gear_predict_column(t, gl);
       gear_predict_column(r, gl);
-      const R u = t.q[0] - Ops::load(&x_at_build(i, d));
-      Ops::store(disp2 + (i - begin), Ops::load(disp2 + (i - begin)) + u * u);
+      const R u = t.q[0] - Ops::load(x_at_build.data() + j);
+      Ops::store(c.disp_sq + at, u * u);
     }
-    store_column<R>(s, false, i, d, t);
-    store_column<R>(s, true, i, d, r);
+    store_column<R>(s, false, j, t);
+    store_column<R>(s, true, j, r);
     return simd::any(!ok);
   }
 
@@ -78,59 +67,30 @@ struct GearCorrect {
     using Pack = simd::PackFor<ExecSpace>;
     constexpr int W = simd::width<Pack>;
     const GearFactors gl = g;  // local: stores to double arrays could alias a member
-    const int begin = chunk * kGearChunk, end = begin + kGearChunk < n ? begin + kGearChunk : n;
-    real disp2[kGearChunk] = {};
-    real speed2[kGearChunk] = {};  // corrected |v|^2: the speed guard costs one multiply-add per component
-    const real lo[3] = {guard_lo.x, guard_lo.y, guard_lo.z}, hi[3] = {guard_hi.x, guard_hi.y, guard_hi.z};
-    // The chunk's forces and torques, one column per component (read by the packs below).
-    real force[3][kGearChunk], torque[3][kGearChunk];
-    for (int i = begin; i < end; ++i) {
-      Vec3 f, t;
-      forces(i, f, t);
-      force[0][i - begin] = f.x, force[1][i - begin] = f.y, force[2][i - begin] = f.z;
-      torque[0][i - begin] = t.x, torque[1][i - begin] = t.y, torque[2][i - begin] = t.z;
-    }
+    const int begin = chunk * kStepChunk, end = begin + kStepChunk < n ? begin + kStepChunk : n;
+    const int m = end - begin, j0 = 3 * begin, j1 = 3 * end;
+    // The chunk's forces, torques, masses and guard bounds, flat like the state (mass and
+    // inertia repeated per component), read by the packs below.
+    ChunkValues c;
+    c.fill(s, forces, guard_lo, guard_hi, begin, end);
     bool tripped = false;
-    for (int d = 0; d < 3; ++d) {
-      // Packs over the chunk (the same operations per particle as one at a time), then the
-      // particles of a partial last chunk one by one.
-      int i = begin;
-      for (; i + W <= end; i += W)
-        tripped |= lanes<PredictNext, Pack>(gl, begin, i, d, lo[d], hi[d], force[d], torque[d], disp2, speed2);
-      for (; i < end; ++i) tripped |= lanes<PredictNext, real>(gl, begin, i, d, lo[d], hi[d], force[d], torque[d], disp2, speed2);
-    }
+    // Packs over the chunk's values, then the values of a partial last pack one by one.
+    int j = j0;
+    for (; j + W <= j1; j += W) tripped |= lanes<PredictNext, Pack>(gl, j, j - j0, c);
+    for (; j < j1; ++j) tripped |= lanes<PredictNext, real>(gl, j, j - j0, c);
+    // The corrected |v|^2 (the speed guard) and, after the prediction, |x - x_at_build|^2.
+    real speed2[kStepChunk], disp2[kStepChunk];
+    sum_components(c.speed_sq, m, speed2);
     const real max_speed_sq = guard.max_speed_sq;
-    for (int l = 0; l < kGearChunk; ++l) tripped |= speed2[l] > max_speed_sq;
-    if (tripped) report(begin, end, speed2);
+    for (int l = 0; l < m; ++l) tripped |= speed2[l] > max_speed_sq;
+    if (tripped) report_tripped(s, guard, guard_lo, guard_hi, begin, end, speed2);
     real worst = 0;
-    for (int l = 0; l < kGearChunk; ++l)
-      if (disp2[l] > worst) worst = disp2[l];
-    return worst;
-  }
-
-  //! The rare path: find which particles of the chunk tripped, after the fact. speed2 holds
-  //! the corrected |v|^2 the trip test saw (the store may already hold the next prediction).
-  KOKKOS_INLINE_FUNCTION void report(const int begin, const int end, const real* speed2) const {
-    for (int i = begin; i < end; ++i) {
-      bool finite = true, in = true;
-      for (int d = 0; d < 3; ++d) {
-        const real lo = d == 0 ? guard_lo.x : (d == 1 ? guard_lo.y : guard_lo.z);
-        const real hi = d == 0 ? guard_hi.x : (d == 1 ? guard_hi.y : guard_hi.z);
-        finite = finite && is_finite(s.x(i, d)) && is_finite(s.v(i, d)) && is_finite(s.w(i, d));
-        in = in && inside(s.x(i, d), lo, hi);
-      }
-      if (!finite) {
-        Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorNonFinite));
-        Kokkos::atomic_fetch_max(&guard.offender(0), s.gid(i));
-      } else if (!in) {
-        Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorOutside));
-        Kokkos::atomic_fetch_max(&guard.offender(1), s.gid(i));
-      }
-      if (finite && speed2[i - begin] > guard.max_speed_sq) {
-        Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorSpeed));
-        Kokkos::atomic_fetch_max(&guard.speed_offender(), s.gid(i));
-      }
+    if (PredictNext) {
+      sum_components(c.disp_sq, m, disp2);
+      for (int l = 0; l < m; ++l)
+        if (disp2[l] > worst) worst = disp2[l];
     }
+    return worst;
   }
 
   //! Correct only.
@@ -147,7 +107,7 @@ template <class ExecSpace, class ForceSource>
 void gear_correct(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s, const ForceSource& forces,
                   const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g, const Vec3& guard_lo,
                   const Vec3& guard_hi) {
-  Kokkos::parallel_for("granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
+  Kokkos::parallel_for("granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
                        GearCorrect<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, g,
                                                            guard_lo, guard_hi, s.size()});
 }
@@ -160,7 +120,7 @@ real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename E
                           const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g,
                           const Vec3& guard_lo, const Vec3& guard_hi) {
   real max_disp2 = 0;
-  Kokkos::parallel_reduce("granmix::GearCorrectPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
+  Kokkos::parallel_reduce("granmix::GearCorrectPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
                           GearCorrect<ExecSpace, ForceSource>{s, forces, x_at_build, guard, g, guard_lo, guard_hi, s.size()},
                           Kokkos::Max<real>(max_disp2));
   return max_disp2;

@@ -6,6 +6,8 @@
 #include <granmix/particles.hpp>
 #include <granmix/simd.hpp>
 
+#include "integrator_chunk.hpp"
+
 namespace granmix {
 
 //! The six stored values of one component: the quantity and its first five derivatives, for
@@ -36,44 +38,23 @@ KOKKOS_FORCEINLINE_FUNCTION void gear_fields(const ParticleStore<Mem>& s, bool r
   }
 }
 
-//! Component d of particles i .. i + width(R) - 1 (contiguous in a LayoutLeft column).
+//! The six values of the vector fields at flat offsets j .. j + width(R) - 1: a VecView is a
+//! row of three components per particle (LayoutRight), so offset 3 i + d is component d of
+//! particle i, and a run of consecutive particles is one contiguous stream per field.
 template <class R, class Mem>
-KOKKOS_FORCEINLINE_FUNCTION GearColumnT<R> load_column(const ParticleStore<Mem>& s, bool rotation, int i, int d) {
+KOKKOS_FORCEINLINE_FUNCTION GearColumnT<R> load_column(const ParticleStore<Mem>& s, bool rotation, int j) {
   const VecView<Mem>* f[6];
   gear_fields(s, rotation, f);
   GearColumnT<R> c;
-  for (int k = 0; k < 6; ++k) c.q[k] = simd::Ops<R>::load(&(*f[k])(i, d));
+  for (int k = 0; k < 6; ++k) c.q[k] = simd::Ops<R>::load(f[k]->data() + j);
   return c;
 }
 template <class R, class Mem>
-KOKKOS_FORCEINLINE_FUNCTION void store_column(const ParticleStore<Mem>& s, bool rotation, int i, int d, const GearColumnT<R>& c) {
+KOKKOS_FORCEINLINE_FUNCTION void store_column(const ParticleStore<Mem>& s, bool rotation, int j, const GearColumnT<R>& c) {
   const VecView<Mem>* f[6];
   gear_fields(s, rotation, f);
-  for (int k = 0; k < 6; ++k) simd::Ops<R>::store(&(*f[k])(i, d), c.q[k]);
+  for (int k = 0; k < 6; ++k) simd::Ops<R>::store(f[k]->data() + j, c.q[k]);
 }
-
-template <class Mem>
-KOKKOS_INLINE_FUNCTION GearColumn load_translation(const ParticleStore<Mem>& s, int i, int d) {
-  return load_column<real>(s, false, i, d);
-}
-template <class Mem>
-KOKKOS_INLINE_FUNCTION GearColumn load_rotation(const ParticleStore<Mem>& s, int i, int d) {
-  return load_column<real>(s, true, i, d);
-}
-template <class Mem>
-KOKKOS_INLINE_FUNCTION void store_translation(const ParticleStore<Mem>& s, int i, int d, const GearColumn& c) {
-  store_column<real>(s, false, i, d, c);
-}
-template <class Mem>
-KOKKOS_INLINE_FUNCTION void store_rotation(const ParticleStore<Mem>& s, int i, int d, const GearColumn& c) {
-  store_column<real>(s, true, i, d, c);
-}
-
-//! The Gear kernels work on chunks of consecutive particles: within a chunk the arithmetic is
-//! the same for every particle and the fields are contiguous (structure of arrays), so the
-//! inner loop vectorizes on CPUs. Per particle the operations are unchanged.
-constexpr int kGearChunk = 8;
-KOKKOS_INLINE_FUNCTION int gear_chunks(int n) { return (n + kGearChunk - 1) / kGearChunk; }
 
 template <class ExecSpace>
 struct GearPredict {
@@ -83,23 +64,33 @@ struct GearPredict {
   GearFactors g;
   int n;
 
+  template <class R>
+  KOKKOS_FORCEINLINE_FUNCTION void values(const GearFactors& gl, const int j, const real* x_built, real* u2) const {
+    // u2: where value j's squared displacement goes (one entry per lane).
+    using Ops = simd::Ops<R>;
+    GearColumnT<R> t = load_column<R>(s, false, j), r = load_column<R>(s, true, j);
+    gear_predict_column(t, gl);
+    gear_predict_column(r, gl);
+    store_column<R>(s, false, j, t);
+    store_column<R>(s, true, j, r);
+    const R u = t.q[0] - Ops::load(x_built + j);
+    Ops::store(u2, u * u);
+  }
+
   KOKKOS_INLINE_FUNCTION void operator()(const int chunk, real& max_disp2) const {
+    using Pack = simd::PackFor<ExecSpace>;
+    constexpr int W = simd::width<Pack>;
     const GearFactors gl = g;  // local: stores to double arrays could alias a member
-    const int begin = chunk * kGearChunk, end = begin + kGearChunk < n ? begin + kGearChunk : n;
-    real disp2[kGearChunk] = {};
-    for (int d = 0; d < 3; ++d) {
-#pragma GCC ivdep
-      for (int i = begin; i < end; ++i) {
-        GearColumn t = load_translation(s, i, d), r = load_rotation(s, i, d);
-        gear_predict_column(t, gl);
-        gear_predict_column(r, gl);
-        store_translation(s, i, d, t);
-        store_rotation(s, i, d, r);
-        const real u = t.q[0] - x_at_build(i, d);
-        disp2[i - begin] += u * u;
-      }
-    }
-    for (int l = 0; l < kGearChunk; ++l)
+    const int begin = chunk * kStepChunk, end = begin + kStepChunk < n ? begin + kStepChunk : n;
+    const int j0 = 3 * begin, j1 = 3 * end;
+    real u2[3 * kStepChunk];  // the squared displacement of each value of the chunk
+    const real* x_built = x_at_build.data();
+    int j = j0;
+    for (; j + W <= j1; j += W) values<Pack>(gl, j, x_built, u2 + (j - j0));
+    for (; j < j1; ++j) values<real>(gl, j, x_built, u2 + (j - j0));
+    real disp2[kStepChunk];
+    sum_components(u2, end - begin, disp2);
+    for (int l = 0; l < end - begin; ++l)
       if (disp2[l] > max_disp2) max_disp2 = disp2[l];
   }
 };
@@ -109,7 +100,7 @@ template <class ExecSpace>
 real gear_predict(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                   const VecView<typename ExecSpace::memory_space>& x_at_build, const GearFactors& g) {
   real max_disp2 = 0;
-  Kokkos::parallel_reduce("granmix::GearPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, gear_chunks(s.size())),
+  Kokkos::parallel_reduce("granmix::GearPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
                           GearPredict<ExecSpace>{s, x_at_build, g, s.size()}, Kokkos::Max<real>(max_disp2));
   return max_disp2;
 }

@@ -193,8 +193,9 @@ void BM_PermuteParticles(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
   // Permuting a copy: the fixture's own state keeps its order.
   auto s = copy_store<typename Exec::memory_space>(f.state);
+  Kokkos::View<char*, typename Exec::memory_space> scratch;
   for (auto _ : st) {
-    permute_particles(f.space, s, f.perm);
+    permute_particles(f.space, s, f.perm, scratch);
     f.space.fence();
   }
   finish(st, f);
@@ -316,11 +317,12 @@ void BM_Rebuild(benchmark::State& st) {
   WallList<mem> walls;
   Kokkos::View<int*, mem> old_row("old_row", f.n);
   VecView<mem> xb("x_at_build", f.n);
+  Kokkos::View<char*, mem> scratch;
   for (auto _ : st) {
     keep_history(f.space, a, carry, f.n);
     bin_particles(f.space, cells, f.grid, s.x, f.n);
     Kokkos::deep_copy(f.space, old_row, Kokkos::subview(cells.particles, std::make_pair(0, f.n)));
-    permute_particles(f.space, s, old_row);
+    permute_particles(f.space, s, old_row, scratch);
     bin_particles(f.space, cells, f.grid, s.x, f.n);
     build_neighbors(f.space, a, cells, s.x, s.radius, s.mass, s.gid, f.n);
     remap_history(f.space, carry, a, old_row, f.n);

@@ -33,6 +33,7 @@ using namespace granmix::perf;
 
 struct Options {
   std::string law = "hooke";
+  std::string scheme = "gear6";
   int replicas = 1;
   std::string backend = "openmp";
   int threads = 1;
@@ -100,7 +101,9 @@ int run(const Options& o) {
   const std::int64_t bytes_before = live_view_bytes();
   const auto labels_before = live_view_bytes_by_label();
   const std::int64_t rss_before = rss_bytes();
-  Simulation<Exec> sim(w.config, w.bed);
+  EngineConfig config = w.config;
+  config.scheme = o.scheme == "verlet" ? TimeScheme::verlet : TimeScheme::gear6;
+  Simulation<Exec> sim(config, w.bed);
   // A second rebuild allocates the old rows' carry too (a rebuild keeps the old list's ids
   // and histories), so the memory below is the steady state even if the warm-up has no rebuild.
   sim.rebuild_now();
@@ -143,7 +146,7 @@ int run(const Options& o) {
   const int threads = std::is_same_v<Exec, Kokkos::Serial> ? 1 : Exec().concurrency();
 
   if (o.format == "json") {
-    std::cout << std::setprecision(8) << "{\"code\": \"granmix\", \"law\": \"" << o.law << "\", \"backend\": \"" << o.backend
+    std::cout << std::setprecision(8) << "{\"code\": \"granmix\", \"law\": \"" << o.law << "\", \"scheme\": \"" << o.scheme << "\", \"backend\": \"" << o.backend
               << "\", \"threads\": " << threads << ", \"replicas\": " << o.replicas << ", \"particles\": " << n
               << ", \"dt\": " << w.config.dt << ", \"steps\": " << o.steps << ", \"warmup\": " << o.warmup
               << ", \"repeat\": " << o.repeat << ", \"bar\": \"" << o.bar << "\", \"wall_s\": " << json_list(wall)
@@ -177,7 +180,7 @@ int run(const Options& o) {
     }
     std::cout << "}\n";
   } else {
-    std::cout << "granmix_bench_scene: " << o.law << ", " << o.backend << " x " << threads << ", " << n << " particles ("
+    std::cout << "granmix_bench_scene: " << o.law << ", " << o.scheme << ", " << o.backend << " x " << threads << ", " << n << " particles ("
               << o.replicas << " replica(s)), dt " << w.config.dt << ", bar " << o.bar << "\n"
               << "  load average at start: " << load_start << ", at end: " << load_average() << "\n";
     for (int r = 0; r < o.repeat; ++r)
@@ -213,6 +216,8 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App app{"granmix whole-scene benchmark: the settled, stirred paper bed"};
   app.add_option("--law", o.law, "normal contact law")->check(CLI::IsMember({"hooke", "hertz"}));
+  app.add_option("--scheme", o.scheme, "time integrator (the settled bed is Gear's either way)")
+      ->check(CLI::IsMember({"gear6", "verlet"}));
   app.add_option("--n-replicas", o.replicas, "copies of the paper bed side by side along z (N = 1600 K)")
       ->check(CLI::Range(1, 10000));
   app.add_option("--backend", o.backend, "Kokkos backend")->check(CLI::IsMember({"serial", "openmp"}));

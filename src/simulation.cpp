@@ -11,6 +11,7 @@
 #include "../kernels/max_overlap.hpp"
 #include "../kernels/permute_particles.hpp"
 #include "../kernels/remap_history.hpp"
+#include "../kernels/verlet_step.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -74,6 +75,7 @@ void Simulation<ExecSpace>::set_dt(real dt) {
   const GearSecondOrder6 second =
       config_.gear == GearVariant::velocity_forces ? GearSecondOrder6::velocity_forces() : GearSecondOrder6::position_forces();
   gear_ = GearFactors::make(dt, second, GearFirstOrder6::standard());
+  verlet_ = VerletFactors::make(dt);
 }
 
 template <class ExecSpace>
@@ -124,7 +126,7 @@ void Simulation<ExecSpace>::rebuild(const BarState& bar) {
   if (config_.sort_on_rebuild) {
     // Storage in cell order; cells_.particles is the permutation (new <- old).
     Kokkos::deep_copy(space_, old_row_, Kokkos::subview(cells_.particles, std::make_pair(0, n)));
-    permute_particles(space_, state_, old_row_);
+    permute_particles(space_, state_, old_row_, permute_scratch_);
     bin_particles(space_, cells_, grid, state_.x, n);
   } else {
     const auto row = old_row_;
@@ -155,8 +157,10 @@ template <class Normal>
 void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
   if (n <= 0) return;
   const real trigger = 0.25 * config_.skin * config_.skin;  // (skin / 2)^2
-  // Between calls the state is corrected; inside, each corrector pass also predicts the next step.
-  real max_disp2 = gear_predict(space_, state_, x_at_build_, gear_);
+  // Between calls the state is at a whole step (Gear: corrected; Verlet: kicked); inside, the
+  // last pass of each step also starts the next one (Gear: predicts; Verlet: kicks and drifts).
+  const bool verlet = config_.scheme == TimeScheme::verlet;
+  real max_disp2 = verlet ? verlet_start(space_, state_, x_at_build_, verlet_) : gear_predict(space_, state_, x_at_build_, gear_);
   const bool limited = bar_force_limited();
   for (std::int64_t k = 0; k < n; ++k) {
     const real t_next = static_cast<real>(step_ + 1) * config_.dt;
@@ -165,12 +169,15 @@ void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
     const ForceParams params = force_params(t_next, config_.dt);
     if (config_.rebuild_every_step || max_disp2 > trigger || bar_left_list(params.bar)) rebuild(params.bar);
     all_contacts<ExecSpace, Normal>(space_, state_, list_, walls_, guard_, params);
-    // Two launches per step: the corrector gathers each particle's force itself.
+    // Two launches per step: the integrator's pass gathers each particle's force itself.
     const auto forces = force_gather<ExecSpace>(state_, list_, walls_, force_, torque_, params);
-    if (k + 1 < n) {
-      max_disp2 = gear_correct_predict(space_, state_, forces, x_at_build_, guard_, gear_, guard_lo_, guard_hi_);
+    const bool last = k + 1 == n;
+    if (verlet) {
+      if (!last) max_disp2 = verlet_finish_start(space_, state_, forces, x_at_build_, guard_, verlet_, guard_lo_, guard_hi_);
+      else verlet_finish(space_, state_, forces, guard_, verlet_, guard_lo_, guard_hi_);
     } else {
-      gear_correct(space_, state_, forces, guard_, gear_, guard_lo_, guard_hi_);
+      if (!last) max_disp2 = gear_correct_predict(space_, state_, forces, x_at_build_, guard_, gear_, guard_lo_, guard_hi_);
+      else gear_correct(space_, state_, forces, guard_, gear_, guard_lo_, guard_hi_);
     }
     if (limited) drive_.force_x = bar_force_x();
     ++step_;

@@ -11,6 +11,7 @@ add_executable(granmix_kernel_tests
   test_impacts.cpp
   test_neighbors.cpp
   test_gear.cpp
+  test_verlet.cpp
   test_determinism.cpp
   test_restart.cpp
   test_bar_drive.cpp

@@ -2,6 +2,7 @@
 // Small builders shared by the kernel tests.
 #include <granmix/simulation.hpp>
 
+#include <cmath>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -104,6 +105,26 @@ struct Flat {
     return x == o.x && v == o.v && w == o.w && d2x == o.d2x && d1w == o.d1w && wall == o.wall;
   }
 };
+
+//! Total mechanical energy of a frictionless Hooke bed: kinetic, rotational, gravitational and
+//! the elastic energy of pairs and walls (brute force over all pairs).
+inline real mechanical_energy(const HostParticles& s, const EngineConfig& c) {
+  real e = 0;
+  for (int i = 0; i < s.size(); ++i) {
+    e += 0.5 * s.mass(i) * norm2(load(s.v, i)) + 0.5 * s.inertia(i) * norm2(load(s.w, i));
+    e -= s.mass(i) * dot(c.gravity, load(s.x, i));
+    for (int k = 0; k < kPlaneSlots; ++k) {
+      if (!c.planes.active[k]) continue;
+      const real h = s.radius(i) - c.planes.distance(k, load(s.x, i));
+      if (h > 0) e += 0.5 * c.wall.kn * s.radius(i) * h * h;
+    }
+    for (int j = i + 1; j < s.size(); ++j) {
+      const real h = s.radius(i) + s.radius(j) - std::sqrt(norm2(load(s.x, i) - load(s.x, j)));
+      if (h > 0) e += 0.5 * c.particle.kn * reduced(s.radius(i), s.radius(j)) * h * h;
+    }
+  }
+  return e;
+}
 
 inline Flat flatten(const HostParticles& s) {
   const int n = s.size();

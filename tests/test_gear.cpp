@@ -1,5 +1,5 @@
-// Gear-6 integrator: measured convergence order on a harmonic oscillator, energy of an
-// undamped frictionless bed.
+// The time integrators, Gear-6 and velocity Verlet: measured convergence order on a harmonic
+// oscillator and on a viscous spin-down, energy of an undamped frictionless bed.
 #include "backend.hpp"
 #include "helpers.hpp"
 
@@ -10,16 +10,19 @@
 using namespace granmix;
 using namespace granmix::test;
 
+
 namespace {
 const real kPi = 3.14159265358979323846;
 
 // A sphere resting on the floor under gravity: while it stays in contact, the Hooke law
 // makes its height an undamped harmonic oscillator, y = y_eq + A cos(omega t).
 template <class Space>
-real oscillator_error(GearVariant variant, int steps_per_period, real* omega_out = nullptr) {
+real oscillator_error(GearVariant variant, int steps_per_period, real* omega_out = nullptr,
+                      TimeScheme scheme = TimeScheme::gear6) {
   const real r = 0.01, density = 700;
   EngineConfig c = paper_config();
   c.gear = variant;
+  c.scheme = scheme;
   c.wall.gamma_n = c.wall.gamma_t = 0;
   c.planes.active[2] = true;
   c.grid_lo = {-0.1, -0.1, -0.1};
@@ -33,8 +36,9 @@ real oscillator_error(GearVariant variant, int steps_per_period, real* omega_out
   c.dt = period / steps_per_period;
   // Exact initial derivatives (y''' = y^(5) = 0 at the turning point, y'''' = A omega^4): the
   // start-up values would otherwise add an error of their own and hide the method's order.
+  // (Verlet needs only the acceleration, which the fresh start computes from the force.)
   HostParticles s = make_store({{{0, y_eq + amp, 0}, {0, 0, 0}, {0, 0, 0}, r}}, density);
-  s.d4x(0, 1) = amp * omega * omega * omega * omega;
+  if (scheme == TimeScheme::gear6) s.d4x(0, 1) = amp * omega * omega * omega * omega;
   Simulation<Space> sim(c, s);
   const int periods = 3;
   sim.advance(static_cast<std::int64_t>(periods) * steps_per_period);
@@ -74,23 +78,25 @@ TEST(Gear, ConvergenceOrderOnHarmonicOscillator) {
 }
 
 namespace {
-// Total mechanical energy: kinetic, rotational, gravitational and elastic (Hooke) of pairs and walls.
-real total_energy(const HostParticles& s, const EngineConfig& c) {
-  real e = 0;
-  for (int i = 0; i < s.size(); ++i) {
-    e += 0.5 * s.mass(i) * norm2(load(s.v, i)) + 0.5 * s.inertia(i) * norm2(load(s.w, i));
-    e -= s.mass(i) * dot(c.gravity, load(s.x, i));
-    for (int k = 0; k < kPlaneSlots; ++k) {
-      if (!c.planes.active[k]) continue;
-      const real h = s.radius(i) - c.planes.distance(k, load(s.x, i));
-      if (h > 0) e += 0.5 * c.wall.kn * s.radius(i) * h * h;
-    }
-    for (int j = i + 1; j < s.size(); ++j) {
-      const real h = s.radius(i) + s.radius(j) - std::sqrt(norm2(load(s.x, i) - load(s.x, j)));
-      if (h > 0) e += 0.5 * c.particle.kn * reduced(s.radius(i), s.radius(j)) * h * h;
-    }
+//! The largest |E / E0 - 1| of 200 undamped frictionless particles in a closed box over 1e5
+//! steps of the paper's dt (checked every 1000 steps).
+template <class Space>
+real undamped_bed_energy_error(TimeScheme scheme) {
+  EngineConfig c = paper_config();
+  c.scheme = scheme;
+  for (ContactParams* p : {&c.particle, &c.wall}) {
+    p->gamma_n = p->gamma_t = 0;
+    p->mu = 0;
   }
-  return e;
+  box_walls(c, {0, 0, 0}, {0.1, 0.3, 0.1}, false);
+  Simulation<Space> sim(c, make_store(lattice_bed(200, 0.005, 0.01, {0, 0, 0}, {0.1, 0.3, 0.1}, 9, 0.5), 700));
+  const real e0 = mechanical_energy(sim.host_state(), c);
+  real worst = 0;
+  for (int chunk = 0; chunk < 100; ++chunk) {
+    sim.advance(1000);
+    worst = std::max(worst, std::abs(mechanical_energy(sim.host_state(), c) / e0 - 1));
+  }
+  return worst;
 }
 }  // namespace
 
@@ -102,19 +108,7 @@ TEST(Gear, UndampedFrictionlessBedConservesEnergy) {
   // predictor-corrector its high order (Danby, Shrimpton & Palmer 2013).
   on_backend([](auto space) {
     using Space = decltype(space);
-    EngineConfig c = paper_config();
-    for (ContactParams* p : {&c.particle, &c.wall}) {
-      p->gamma_n = p->gamma_t = 0;
-      p->mu = 0;
-    }
-    box_walls(c, {0, 0, 0}, {0.1, 0.3, 0.1}, false);
-    Simulation<Space> sim(c, make_store(lattice_bed(200, 0.005, 0.01, {0, 0, 0}, {0.1, 0.3, 0.1}, 9, 0.5), 700));
-    const real e0 = total_energy(sim.host_state(), c);
-    real worst = 0;
-    for (int chunk = 0; chunk < 100; ++chunk) {
-      sim.advance(1000);
-      worst = std::max(worst, std::abs(total_energy(sim.host_state(), c) / e0 - 1));
-    }
+    const real worst = undamped_bed_energy_error<Space>(TimeScheme::gear6);
     std::printf("Undamped bed: max |E/E0 - 1| over 1e5 steps = %.3e\n", worst);
     EXPECT_LT(worst, 1e-3);
   });
@@ -127,9 +121,10 @@ namespace {
 // (second-order) and rotational (first-order) Gear sets both integrate a smooth, exactly
 // solvable, velocity-dependent problem.
 template <class Space>
-real spin_down_error(int steps_per_decay) {
+real spin_down_error(int steps_per_decay, TimeScheme scheme = TimeScheme::gear6) {
   const real r = 0.01, density = 700, g = 10;
   EngineConfig c = paper_config();
+  c.scheme = scheme;
   c.wall.kt = 0;
   c.wall.gamma_n = 0;
   c.wall.mu = 1e9;
@@ -155,7 +150,8 @@ real spin_down_error(int steps_per_decay) {
     (k == 1 ? s.d1w : k == 2 ? s.d2w : k == 3 ? s.d3w : k == 4 ? s.d4w : s.d5w)(0, 2) = wk;
     pow_l *= -lambda;
   }
-  Simulation<Space> sim(c, s, StartMode::resume);
+  // Gear starts from the exact derivatives; Verlet from the acceleration of the force (a fresh start).
+  Simulation<Space> sim(c, s, scheme == TimeScheme::gear6 ? StartMode::resume : StartMode::fresh);
   sim.advance(3 * steps_per_decay);
   const real t = sim.time(), decay = std::exp(-lambda * t);
   const real v_exact = (m_star / m) * (s0 * decay - s0);
@@ -174,5 +170,51 @@ TEST(Gear, RotationalConvergenceOrderOnViscousSpinDown) {
     std::printf("Spin-down: errors %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3, std::log2(e1 / e2), std::log2(e2 / e3));
     EXPECT_GT(std::log2(e2 / e3), 4.7);
     EXPECT_LT(std::log2(e2 / e3), 5.6);
+  });
+}
+
+// Velocity Verlet (kernels/verlet_step.hpp). Its global error is second order where the force
+// depends on position only; where it depends on velocity (damping, friction) the force of a
+// step sees the half-step velocity, which makes that part first order (measured below).
+
+TEST(Verlet, SecondOrderOnHarmonicOscillator) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    const GearVariant unused = GearVariant::velocity_forces;
+    const real e1 = oscillator_error<Space>(unused, 100, nullptr, TimeScheme::verlet);
+    const real e2 = oscillator_error<Space>(unused, 200, nullptr, TimeScheme::verlet);
+    const real e3 = oscillator_error<Space>(unused, 400, nullptr, TimeScheme::verlet);
+    const real p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
+    std::printf("Verlet oscillator: errors %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3, p1, p2);
+    // Measured 2.00 and 1.94e-4 at 400 steps per period (deterministic: no FMA, the same on
+    // every backend). A drift with the velocity before the half kick is second order too but
+    // gives 3.2e-4: the bound on the error constant is what catches it.
+    EXPECT_GT(p2, 1.9);
+    EXPECT_LT(p2, 2.1);
+    EXPECT_LT(e3, 2.5e-4);
+  });
+}
+
+TEST(Verlet, FirstOrderOnViscousSpinDown) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    const real e1 = spin_down_error<Space>(25, TimeScheme::verlet), e2 = spin_down_error<Space>(50, TimeScheme::verlet),
+               e3 = spin_down_error<Space>(100, TimeScheme::verlet);
+    std::printf("Verlet spin-down: errors %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3, std::log2(e1 / e2),
+                std::log2(e2 / e3));
+    // Measured 1.00 and 7.4e-4 at 100 steps per decay time: the viscous force of a step is
+    // that of the half-step velocity, an O(dt) error per step in the acceleration.
+    EXPECT_GT(std::log2(e2 / e3), 0.9);
+    EXPECT_LT(std::log2(e2 / e3), 1.2);
+    EXPECT_LT(e3, 1.5e-3);
+  });
+}
+
+TEST(Verlet, UndampedFrictionlessBedEnergyStaysBounded) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    const real worst = undamped_bed_energy_error<Space>(TimeScheme::verlet);
+    std::printf("Verlet undamped bed: max |E/E0 - 1| over 1e5 steps = %.3e\n", worst);
+    EXPECT_LT(worst, 1e-3);  // measured 2.6e-4 (Gear-6: 1.2e-4), the bound of the Gear test
   });
 }

@@ -57,10 +57,12 @@ int row_of(const HostParticles& s, GlobalId g) {
 }  // namespace
 
 TEST(Impact, HookeHeadOnRestitutionAndDuration) {
-  on_backend([](auto space) {
+  // Both integrators, within the same bounds at the paper's dt.
+  for (const TimeScheme scheme : {TimeScheme::gear6, TimeScheme::verlet}) on_backend([scheme](auto space) {
     using Space = decltype(space);
     const real r = 0.01, v0 = 0.5, density = 700;
     EngineConfig c = paper_config();
+    c.scheme = scheme;
     c.gravity = {0, 0, 0};
     c.grid_lo = {-0.1, -0.1, -0.1};
     c.grid_hi = {0.1, 0.1, 0.1};
@@ -78,8 +80,9 @@ TEST(Impact, HookeHeadOnRestitutionAndDuration) {
     const real e = (rec.after.v(b, 0) - rec.after.v(a, 0)) / (2 * v0);
     const real duration = (rec.last_contact_step - rec.first_contact_step + 1) * c.dt;
     RecordProperty("restitution_rel_error", std::to_string(std::abs(e / e_analytic - 1)));
-    std::printf("Hooke head-on: e = %.6f analytic %.6f (rel err %.2e); t_c = %.4e s analytic %.4e s (dt %.0e)\n", e,
-                e_analytic, std::abs(e / e_analytic - 1), duration, tc, c.dt);
+    std::printf("Hooke head-on (%s): e = %.6f analytic %.6f (rel err %.2e); t_c = %.4e s analytic %.4e s (dt %.0e)\n",
+                scheme == TimeScheme::verlet ? "verlet" : "gear6", e, e_analytic, std::abs(e / e_analytic - 1), duration, tc,
+                c.dt);
     // The scheme delivers 1.1e-3 at this dt (t_c / 59: the contact starts and ends within a
     // step, a first-order error); 0.5 % would be 17 % of the energy loss (1 - e = 0.029).
     EXPECT_NEAR(e / e_analytic, 1.0, 1.5e-3);
@@ -158,9 +161,10 @@ HostParticles floor_rebound(const EngineConfig& c, real vt, real vn, real r, rea
 }  // namespace
 
 TEST(Impact, SphereOnWallNormalRestitution) {
-  on_backend([](auto space) {
+  for (const TimeScheme scheme : {TimeScheme::gear6, TimeScheme::verlet}) on_backend([scheme](auto space) {
     using Space = decltype(space);
     EngineConfig c = paper_config();
+    c.scheme = scheme;
     const real r = 0.01, vn = 0.5;
     ImpactRecord rec;
     const HostParticles after = wall_impact<Space>(c, 0.0, vn, r, &rec);
@@ -169,7 +173,8 @@ TEST(Impact, SphereOnWallNormalRestitution) {
     const real tc = kPi / (w0 * std::sqrt(1 - zeta * zeta));
     const real e_analytic = std::exp(-c.wall.gamma_n * tc / 2);
     const real e = after.v(0, 1) / vn;
-    std::printf("Sphere-wall normal: e = %.6f analytic %.6f (rel err %.2e)\n", e, e_analytic, std::abs(e / e_analytic - 1));
+    std::printf("Sphere-wall normal (%s): e = %.6f analytic %.6f (rel err %.2e)\n", scheme == TimeScheme::verlet ? "verlet" : "gear6",
+                e, e_analytic, std::abs(e / e_analytic - 1));
     EXPECT_NEAR(e / e_analytic, 1.0, 1.5e-3);  // measured 1.1e-3, as the pair's
     EXPECT_NEAR((rec.last_contact_step - rec.first_contact_step + 1) * c.dt, tc, c.dt);
     EXPECT_EQ(after.v(0, 0), 0.0);

@@ -1,7 +1,7 @@
 #pragma once
 //! The engine's inputs: time step, gravity, contact materials and law, walls, bar, binning
-//! region, Verlet skin and the stability guard's limits (EngineConfig), with the law and Gear
-//! variant choices it names.
+//! region, Verlet skin and the stability guard's limits (EngineConfig), with the law, time
+//! integrator and Gear variant choices it names.
 #include <granmix/contact_law.hpp>
 #include <granmix/types.hpp>
 #include <granmix/walls.hpp>
@@ -13,6 +13,9 @@ namespace granmix {
 enum class NormalLaw { hooke, hertz };
 //! Which c0 the translational Gear corrector uses (see gear.hpp).
 enum class GearVariant { velocity_forces, position_forces };
+//! The time integrator: Gear's six-value predictor-corrector (the paper's), or velocity
+//! Verlet (kernels/verlet_step.hpp), which keeps five of its twelve state fields.
+enum class TimeScheme { gear6, verlet };
 
 struct EngineConfig {
   real dt = 1e-5;
@@ -20,7 +23,8 @@ struct EngineConfig {
   ContactParams particle;
   ContactParams wall;
   NormalLaw law = NormalLaw::hooke;
-  GearVariant gear = GearVariant::velocity_forces;
+  TimeScheme scheme = TimeScheme::gear6;
+  GearVariant gear = GearVariant::velocity_forces;  //!< the Gear variant (scheme gear6 only)
   PlaneWalls planes;
   bool has_bar = false;
   BarMotion bar;

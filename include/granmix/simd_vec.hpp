@@ -13,14 +13,15 @@ KOKKOS_FORCEINLINE_FUNCTION Vec3T<R> select(const Mask<R>& m, const Vec3T<R>& a,
   return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
 }
 
-//! The vectors of the particles index[0..width(R)) of a per-particle vector field (VecView,
-//! LayoutLeft: a column per component; one load per lane and component).
+//! The vectors of the particles index[0..width(R)) of a per-particle vector field (VecView:
+//! a particle's components side by side; one load per lane and component).
 template <class R, class V>
 KOKKOS_FORCEINLINE_FUNCTION Vec3T<R> gather(const V& view, const int* index) {
+  static_assert(std::is_same_v<typename V::array_layout, Kokkos::LayoutRight>, "a particle's components are adjacent");
   const real* base = view.data();
-  const std::size_t stride = view.stride(1);
-  return {Ops<R>::make([&](const int l) { return base[index[l]]; }), Ops<R>::make([&](const int l) { return base[stride + index[l]]; }),
-          Ops<R>::make([&](const int l) { return base[2 * stride + index[l]]; })};
+  return {Ops<R>::make([&](const int l) { return base[3 * index[l]]; }),
+          Ops<R>::make([&](const int l) { return base[3 * index[l] + 1]; }),
+          Ops<R>::make([&](const int l) { return base[3 * index[l] + 2]; })};
 }
 
 }  // namespace granmix::simd

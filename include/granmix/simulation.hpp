@@ -1,7 +1,8 @@
 #pragma once
 //! The host-side engine driver: owns the device state and runs the step loop
 //!   [bin -> sort -> neighbor list -> remap history -> wall candidates] -> contacts (particle
-//!   pairs and walls, one launch) -> gather + correct + predict (+ skin check, one launch).
+//!   pairs and walls, one launch) -> gather + correct + predict (+ skin check, one launch);
+//!   with velocity Verlet the last launch is gather + kick (+ the next kick and drift).
 //! A force-limited bar (EngineConfig::bar_max_force) adds, per step, the bar drive's decision
 //! before the forces (bar_drive.hpp) and the bar's force after them (kernels/bar_force.hpp).
 //! The contact law is a compile-time parameter of the step loop; the runtime choice is
@@ -16,6 +17,7 @@
 #include <granmix/pair_history.hpp>
 #include <granmix/particles.hpp>
 #include <granmix/start_mode.hpp>
+#include <granmix/verlet.hpp>
 #include <granmix/wall_list.hpp>
 #include <granmix/walls.hpp>
 
@@ -109,6 +111,7 @@ class Simulation {
   CellList<mem> cells_;
   VecView<mem> force_, torque_, x_at_build_;
   Kokkos::View<int*, mem> old_row_;
+  Kokkos::View<char*, mem> permute_scratch_;  //!< the sort's buffer, kept between rebuilds
   WallList<mem> walls_;
   mutable BarOrder<mem> bar_order_;        //!< the bar's candidates by gid, made on demand
   mutable std::int64_t bar_order_of_ = -1;  //!< the list build (rebuild count) bar_order_ was made for
@@ -116,6 +119,7 @@ class Simulation {
   GuardViews<mem> guard_;
   Vec3 guard_lo_{0, 0, 0}, guard_hi_{0, 0, 0};
   GearFactors gear_;
+  VerletFactors verlet_;
   real rmax_ = 0;
   std::int64_t step_ = 0;
   std::int64_t rebuilds_ = 0;

@@ -53,9 +53,13 @@ KOKKOS_FORCEINLINE_FUNCTION R norm2(const Vec3T<R>& a) {
   return dot(a, a);
 }
 
-//! Per-particle vector field: one column per component (structure of arrays).
+//! Per-particle vector field: one field per quantity (structure of arrays), the three
+//! components of a particle side by side. A contact reads a partner's x, v and w: with the
+//! components together that is one or two cache lines per field instead of three, and the
+//! Gear pass reads each field of a run of particles as one stream (12 for the Gear-6 state,
+//! not 36).
 template <class MemSpace>
-using VecView = Kokkos::View<real* [3], Kokkos::LayoutLeft, MemSpace>;
+using VecView = Kokkos::View<real* [3], Kokkos::LayoutRight, MemSpace>;
 template <class MemSpace>
 using ScalarView = Kokkos::View<real*, MemSpace>;
 template <class MemSpace>

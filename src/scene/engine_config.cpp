@@ -112,6 +112,7 @@ EngineConfig make_engine_config(const Scene& s, const BedExtent& bed) {
   else lo[up.axis] = std::min(lo[up.axis], hi[up.axis] - bed.height);
   c.grid_lo = {lo[0], lo[1], lo[2]};
   c.grid_hi = {hi[0], hi[1], hi[2]};
+  c.scheme = s.integrator.scheme == IntegratorScheme::verlet ? TimeScheme::verlet : TimeScheme::gear6;
   c.skin = s.integrator.skin;
   c.guard_overlap = s.guard.max_overlap;
   c.guard_speed = guard_speed_limit(s, bed);

@@ -16,8 +16,8 @@
 namespace granmix {
 
 enum class Distribution { uniform, uniform_volume };
-//! Time integration scheme; an enum so that "verlet" can be added next to gear6.
-enum class IntegratorScheme { gear6 };
+//! Time integration scheme: Gear's six-value predictor-corrector (the paper's) or velocity Verlet.
+enum class IntegratorScheme { gear6, verlet };
 
 //! Wall names in PlaneWalls slot order: slot k = 2*axis + (0 for "-", 1 for "+").
 constexpr std::array<const char*, 6> kWallNames = {"x-", "x+", "y-", "y+", "z-", "z+"};

@@ -282,7 +282,7 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
 
 const std::vector<const char*> kLawNames = {"hooke", "hertz"};
 const std::vector<const char*> kDistributionNames = {"uniform", "uniform_volume"};
-const std::vector<const char*> kSchemeNames = {"gear6"};
+const std::vector<const char*> kSchemeNames = {"gear6", "verlet"};
 const std::vector<const char*> kDtCheckNames = {"refuse", "warn", "off"};
 
 void read_domain(const Reader& r, Scene& s) {

@@ -68,7 +68,7 @@ using scene_detail::quote;
 
 const char* to_string(NormalLaw law) { return law == NormalLaw::hooke ? "hooke" : "hertz"; }
 const char* to_string(Distribution d) { return d == Distribution::uniform ? "uniform" : "uniform_volume"; }
-const char* to_string(IntegratorScheme) { return "gear6"; }
+const char* to_string(IntegratorScheme s) { return s == IntegratorScheme::verlet ? "verlet" : "gear6"; }
 const char* to_string(DtCheck c) { return c == DtCheck::refuse ? "refuse" : c == DtCheck::warn ? "warn" : "off"; }
 
 namespace {

@@ -325,7 +325,7 @@ const std::map<std::string, std::vector<std::string>>& out_of_range() {
       {"wall_material.damping_tangential", non_negative},
       {"wall_material.friction", non_negative},
       {"contact.normal", {"\"hook\"", "\"\"", "\"linear\"", "\"Hooke\""}},
-      {"integrator.scheme", {"\"verlet\"", "\"\"", "\"gear5\""}},
+      {"integrator.scheme", {"\"Verlet\"", "\"\"", "\"gear5\"", "\"leapfrog\""}},
       {"integrator.skin", {"-1", "0.2", "1e308", "nan", "inf", "-1e-300"}},
       // 1e-4 s and 6e-5 s: above the time-step check's hard limit 0.2 t_R = 5.3e-5 s.
       {"time.dt", {"0", "-0.0", "-1", "nan", "inf", "\"fast\"", "\"AUTO\"", "1e308", "0.002", "1e-4", "6e-5"}},

@@ -1,0 +1,94 @@
+#pragma once
+//! What the integrators' per-step passes share: they work on chunks of consecutive particles,
+//! each field of a chunk one contiguous run of 3 kStepChunk values (VecView rows, component d
+//! of particle i at flat offset 3 i + d), in SIMD packs over the run with the same operations
+//! per value as one value at a time. Here: the chunk size, the chunk's gathered inputs (forces,
+//! masses, guard bounds) flat like the state, the per-particle sums of squared components, and
+//! the stability guard's checks and their rare report path.
+#include <granmix/particles.hpp>
+#include <granmix/simd.hpp>
+#include <granmix/types.hpp>
+
+namespace granmix {
+
+constexpr int kStepChunk = 8;
+KOKKOS_INLINE_FUNCTION int step_chunks(int n) { return (n + kStepChunk - 1) / kStepChunk; }
+
+//! x - x is zero for finite x, NaN for NaN and Inf.
+template <class R>
+KOKKOS_FORCEINLINE_FUNCTION auto is_finite(const R& x) {
+  return x - x == 0.0;
+}
+
+template <class R, class B>
+KOKKOS_FORCEINLINE_FUNCTION auto inside(const R& c, const B& lo, const B& hi) {
+  return c >= lo && c <= hi;
+}
+
+//! |a|^2 of each particle of a chunk from the squares of its components (flat, 3 per particle),
+//! summed as (0 + a_x^2) + a_y^2 + a_z^2: the order of a sum over the components.
+KOKKOS_FORCEINLINE_FUNCTION void sum_components(const real* sq, const int particles, real* out) {
+  for (int l = 0; l < particles; ++l) {
+    real s = 0;
+    for (int d = 0; d < 3; ++d) s += sq[3 * l + d];
+    out[l] = s;
+  }
+}
+
+//! A chunk's per-value inputs and outputs, flat (3 per particle, like the state): the forces
+//! and torques of the step with the masses and inertias repeated per component, the guard's
+//! bounds per component, and the squares the guard and the skin criterion sum per particle.
+struct ChunkValues {
+  real force[3 * kStepChunk], torque[3 * kStepChunk], mass[3 * kStepChunk], inertia[3 * kStepChunk];
+  real lo[3 * kStepChunk], hi[3 * kStepChunk];
+  real speed_sq[3 * kStepChunk], disp_sq[3 * kStepChunk];
+
+  //! Gathers particles begin .. end - 1 from a ForceSource (forces(i, f, t)) and the store.
+  template <class Mem, class ForceSource>
+  KOKKOS_FORCEINLINE_FUNCTION void fill(const ParticleStore<Mem>& s, const ForceSource& forces, const Vec3& guard_lo,
+                                        const Vec3& guard_hi, const int begin, const int end) {
+    const real lo3[3] = {guard_lo.x, guard_lo.y, guard_lo.z}, hi3[3] = {guard_hi.x, guard_hi.y, guard_hi.z};
+    for (int l = 0; l < end - begin; ++l) {
+      const int i = begin + l;
+      Vec3 f, t;
+      forces(i, f, t);
+      const real fv[3] = {f.x, f.y, f.z}, tv[3] = {t.x, t.y, t.z};
+      const real mi = s.mass(i), ii = s.inertia(i);
+      for (int d = 0; d < 3; ++d) {
+        force[3 * l + d] = fv[d], torque[3 * l + d] = tv[d];
+        mass[3 * l + d] = mi, inertia[3 * l + d] = ii;
+        lo[3 * l + d] = lo3[d], hi[3 * l + d] = hi3[d];
+      }
+    }
+  }
+};
+
+//! The rare path of an integrator pass: find which particles of the chunk tripped the guard,
+//! after the fact. speed2 holds the |v|^2 the trip test saw (the store may already hold the
+//! next step's values).
+template <class Mem>
+KOKKOS_INLINE_FUNCTION void report_tripped(const ParticleStore<Mem>& s, const GuardViews<Mem>& guard, const Vec3& guard_lo,
+                                           const Vec3& guard_hi, const int begin, const int end, const real* speed2) {
+  for (int i = begin; i < end; ++i) {
+    bool finite = true, in = true;
+    for (int d = 0; d < 3; ++d) {
+      const real lo = d == 0 ? guard_lo.x : (d == 1 ? guard_lo.y : guard_lo.z);
+      const real hi = d == 0 ? guard_hi.x : (d == 1 ? guard_hi.y : guard_hi.z);
+      finite = finite && is_finite(s.x(i, d)) && is_finite(s.v(i, d)) && is_finite(s.w(i, d));
+      in = in && inside(s.x(i, d), lo, hi);
+    }
+    if (!finite) {
+      Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorNonFinite));
+      Kokkos::atomic_fetch_max(&guard.offender(0), s.gid(i));
+    } else if (!in) {
+      Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorOutside));
+      Kokkos::atomic_fetch_max(&guard.offender(1), s.gid(i));
+    }
+    if (finite && speed2[i - begin] > guard.max_speed_sq) {
+      Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorSpeed));
+      Kokkos::atomic_fetch_max(&guard.speed_offender(), s.gid(i));
+    }
+  }
+}
+
+}  // namespace granmix

@@ -1,0 +1,176 @@
+#pragma once
+//! Velocity Verlet for translation and rotation (kick-drift-kick, the scheme of LAMMPS's
+//! fix nve/sphere; Allen & Tildesley, "Computer Simulation of Liquids", 1987, sec. 3.2.1):
+//!
+//!   v(t + dt/2) = v(t) + dt/2 a(t),   w(t + dt/2) = w(t) + dt/2 dw/dt(t)
+//!   x(t + dt)   = x(t) + dt v(t + dt/2)
+//!   forces at x(t + dt), with the half-step velocities (the damping and friction see them)
+//!   a(t + dt) = F / m,   dw/dt(t + dt) = T / I
+//!   v(t + dt)   = v(t + dt/2) + dt/2 a(t + dt),   the same for w.
+//!
+//! Its state is x, v, w and the two accelerations (stored in d2x and d1w, as Gear's): five of
+//! Gear-6's twelve fields, which is what its passes read and write. The end of one step and the
+//! start of the next are one pass (kick, then kick and drift: the same operations in the same
+//! order as two passes), so a step is two launches, as with Gear; between advance() calls the
+//! state is at a whole step (velocities kicked), which is what rows, checkpoints and restarts see.
+#include <granmix/particles.hpp>
+#include <granmix/simd.hpp>
+#include <granmix/verlet.hpp>
+
+#include "integrator_chunk.hpp"
+
+namespace granmix {
+
+//! The start of a step (half kick and drift) for the values j .. j + width(R) - 1; returns the
+//! squared displacements since x_at_build per value (in u2).
+template <class R, class Mem>
+KOKKOS_FORCEINLINE_FUNCTION void verlet_kick_drift(const ParticleStore<Mem>& s, const VerletFactors& f, const real* x_built,
+                                                   const int j, real* u2) {
+  using Ops = simd::Ops<R>;
+  const R v = Ops::load(s.v.data() + j) + f.half_dt * Ops::load(s.d2x.data() + j);
+  const R x = Ops::load(s.x.data() + j) + f.dt * v;
+  const R w = Ops::load(s.w.data() + j) + f.half_dt * Ops::load(s.d1w.data() + j);
+  Ops::store(s.v.data() + j, v);
+  Ops::store(s.x.data() + j, x);
+  Ops::store(s.w.data() + j, w);
+  const R u = x - Ops::load(x_built + j);
+  Ops::store(u2, u * u);
+}
+
+//! The first half kick and drift of an advance() call: the state is at a whole step.
+template <class ExecSpace>
+struct VerletStart {
+  using mem = typename ExecSpace::memory_space;
+  ParticleStore<mem> s;
+  VecView<mem> x_at_build;
+  VerletFactors f;
+  int n;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int chunk, real& max_disp2) const {
+    using Pack = simd::PackFor<ExecSpace>;
+    constexpr int W = simd::width<Pack>;
+    const VerletFactors fl = f;
+    const int begin = chunk * kStepChunk, end = begin + kStepChunk < n ? begin + kStepChunk : n;
+    const int j0 = 3 * begin, j1 = 3 * end;
+    real u2[3 * kStepChunk];
+    const real* x_built = x_at_build.data();
+    int j = j0;
+    for (; j + W <= j1; j += W) verlet_kick_drift<Pack>(s, fl, x_built, j, u2 + (j - j0));
+    for (; j < j1; ++j) verlet_kick_drift<real>(s, fl, x_built, j, u2 + (j - j0));
+    real disp2[kStepChunk];
+    sum_components(u2, end - begin, disp2);
+    for (int l = 0; l < end - begin; ++l)
+      if (disp2[l] > max_disp2) max_disp2 = disp2[l];
+  }
+};
+
+//! The end of a step (accelerations from the forces, the second half kick, the guard's checks),
+//! and with StartNext the next step's half kick and drift.
+template <class ExecSpace, class ForceSource>
+struct VerletFinish {
+  using mem = typename ExecSpace::memory_space;
+  ParticleStore<mem> s;
+  ForceSource forces;
+  VecView<mem> x_at_build;
+  GuardViews<mem> guard;
+  VerletFactors f;
+  Vec3 guard_lo, guard_hi;
+  int n;
+
+  template <bool StartNext, class R>
+  KOKKOS_FORCEINLINE_FUNCTION bool lanes(const VerletFactors& fl, const int j, const int at, ChunkValues& c) const {
+    using Ops = simd::Ops<R>;
+    const R a = Ops::load(c.force + at) / Ops::load(c.mass + at);
+    const R alpha = Ops::load(c.torque + at) / Ops::load(c.inertia + at);
+    R v = Ops::load(s.v.data() + j) + fl.half_dt * a;
+    R w = Ops::load(s.w.data() + j) + fl.half_dt * alpha;
+    R x = Ops::load(s.x.data() + j);
+    const auto ok = inside(x, Ops::load(c.lo + at), Ops::load(c.hi + at)) && is_finite(v) && is_finite(w);
+    Ops::store(c.speed_sq + at, v * v);
+    if (StartNext) {
+      v = v + fl.half_dt * a;
+      w = w + fl.half_dt * alpha;
+      x = x + fl.dt * v;
+      const R u = x - Ops::load(x_at_build.data() + j);
+      Ops::store(c.disp_sq + at, u * u);
+      Ops::store(s.x.data() + j, x);
+    }
+    Ops::store(s.d2x.data() + j, a);
+    Ops::store(s.d1w.data() + j, alpha);
+    Ops::store(s.v.data() + j, v);
+    Ops::store(s.w.data() + j, w);
+    return simd::any(!ok);
+  }
+
+  template <bool StartNext>
+  KOKKOS_INLINE_FUNCTION real step(const int chunk) const {
+    using Pack = simd::PackFor<ExecSpace>;
+    constexpr int W = simd::width<Pack>;
+    const VerletFactors fl = f;  // local: stores to double arrays could alias a member
+    const int begin = chunk * kStepChunk, end = begin + kStepChunk < n ? begin + kStepChunk : n;
+    const int m = end - begin, j0 = 3 * begin, j1 = 3 * end;
+    ChunkValues c;
+    c.fill(s, forces, guard_lo, guard_hi, begin, end);
+    bool tripped = false;
+    int j = j0;
+    for (; j + W <= j1; j += W) tripped |= lanes<StartNext, Pack>(fl, j, j - j0, c);
+    for (; j < j1; ++j) tripped |= lanes<StartNext, real>(fl, j, j - j0, c);
+    real speed2[kStepChunk], disp2[kStepChunk];
+    sum_components(c.speed_sq, m, speed2);
+    const real max_speed_sq = guard.max_speed_sq;
+    for (int l = 0; l < m; ++l) tripped |= speed2[l] > max_speed_sq;
+    // The store may already hold the next step's velocities: the report reads speed2.
+    if (tripped) report_tripped(s, guard, guard_lo, guard_hi, begin, end, speed2);
+    real worst = 0;
+    if (StartNext) {
+      sum_components(c.disp_sq, m, disp2);
+      for (int l = 0; l < m; ++l)
+        if (disp2[l] > worst) worst = disp2[l];
+    }
+    return worst;
+  }
+
+  //! Finish the step only.
+  KOKKOS_INLINE_FUNCTION void operator()(const int chunk) const { step<false>(chunk); }
+  //! Finish this step, then start the next one.
+  KOKKOS_INLINE_FUNCTION void operator()(const int chunk, real& max_disp2) const {
+    const real disp2 = step<true>(chunk);
+    if (disp2 > max_disp2) max_disp2 = disp2;
+  }
+};
+
+//! Starts a step for all particles; returns the largest squared displacement since x_at_build.
+template <class ExecSpace>
+real verlet_start(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
+                  const VecView<typename ExecSpace::memory_space>& x_at_build, const VerletFactors& f) {
+  real max_disp2 = 0;
+  Kokkos::parallel_reduce("granmix::VerletStart", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
+                          VerletStart<ExecSpace>{s, x_at_build, f, s.size()}, Kokkos::Max<real>(max_disp2));
+  return max_disp2;
+}
+
+//! Finishes the current step with the forces of `forces` (a ForceSource, gear_correct.hpp).
+template <class ExecSpace, class ForceSource>
+void verlet_finish(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s, const ForceSource& forces,
+                   const GuardViews<typename ExecSpace::memory_space>& guard, const VerletFactors& f, const Vec3& guard_lo,
+                   const Vec3& guard_hi) {
+  Kokkos::parallel_for("granmix::VerletFinish", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
+                       VerletFinish<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, f,
+                                                            guard_lo, guard_hi, s.size()});
+}
+
+//! Finishes the current step and starts the next; returns the largest squared displacement
+//! since x_at_build after the drift.
+template <class ExecSpace, class ForceSource>
+real verlet_finish_start(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
+                         const ForceSource& forces, const VecView<typename ExecSpace::memory_space>& x_at_build,
+                         const GuardViews<typename ExecSpace::memory_space>& guard, const VerletFactors& f,
+                         const Vec3& guard_lo, const Vec3& guard_hi) {
+  real max_disp2 = 0;
+  Kokkos::parallel_reduce("granmix::VerletFinishStart", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
+                          VerletFinish<ExecSpace, ForceSource>{s, forces, x_at_build, guard, f, guard_lo, guard_hi, s.size()},
+                          Kokkos::Max<real>(max_disp2));
+  return max_disp2;
+}
+
+}  // namespace granmix
