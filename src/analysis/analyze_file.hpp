@@ -8,7 +8,8 @@
 //!                      integrated), window_snapshots [s] (the one requested, 2 values),
 //!                      samples_snapshots, rv_snapshots [m]: beside the run's own P_B, P_B_x, ...
 //!                      (from its /timeseries rows, run_analysis.hpp), which stay as they are
-//! Do not call write_analysis while a run is still writing the file (HDF5 allows one writer).
+//! The groups' format is src/io's (analysis_series.hpp, summary.hpp). Do not call
+//! write_analysis while a run is still writing the file (HDF5 allows one writer).
 #include "analysis/mixing.hpp"
 #include "analysis/state.hpp"
 

@@ -1,10 +1,9 @@
 # granmix_driver: what `granmix run`, `granmix analyze` and `granmix info` do (backend and Kokkos
-# session, the run sequence settle -> main loop -> output, progress, checkpoints and restart,
+# session, the run sequence settle -> main loop -> output, progress, restart,
 # SIGINT/SIGTERM, the run's analysis columns and /summary), kept out of apps/granmix.cpp so that
 # tests can drive a run step by step. Headers are included as "driver/...".
 add_library(granmix_driver STATIC
   backend.cpp
-  checkpoint.cpp
   initial_state.cpp
   observables.cpp
   progress.cpp

@@ -1,7 +1,7 @@
 // What `granmix run --initial FILE` starts from (see initial_state.hpp).
 #include "driver/initial_state.hpp"
 
-#include "driver/checkpoint.hpp"
+#include <io/checkpoint.hpp>
 
 #include <io/io_error.hpp>
 #include <io/reader.hpp>

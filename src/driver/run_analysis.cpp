@@ -3,8 +3,9 @@
 
 #include <analysis/mixing.hpp>
 #include <analysis/stroke_ends.hpp>
-#include <io/h5_util.hpp>
+#include <io/io_error.hpp>
 #include <io/reader.hpp>
+#include <io/summary.hpp>
 #include <scene/input_error.hpp>
 #include <scene/scene.hpp>
 #include <scene/toml_text.hpp>
@@ -16,67 +17,18 @@
 
 namespace granmix {
 
-namespace {
-
-constexpr const char* kSummary = "summary";
-
-//! A 1-D float64 attribute, replacing one of the same name.
-void write_double_array_attribute(hid_t loc, const std::string& name, const double* values, hsize_t count,
-                                  const std::string& path) {
-  const std::string action = "cannot write attribute " + name + " to";
-  if (h5::attribute_exists(loc, name)) h5::check_status(H5Adelete(loc, name.c_str()), path, action);
-  h5::Handle space(h5::check(H5Screate_simple(1, &count, nullptr), path, action), H5Sclose);
-  h5::Handle attr(h5::check(H5Acreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), path,
-                            action),
-                  H5Aclose);
-  h5::check_status(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, values), path, action);
-}
-
-h5::Handle open_or_create_summary(hid_t file, const std::string& path) {
-  if (h5::link_exists(file, kSummary)) return h5::open_group(file, kSummary, path);
-  return h5::Handle(h5::check(H5Gcreate2(file, kSummary, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path,
-                              "cannot create /summary in"),
-                    H5Gclose);
-}
-
-void write_summary(const std::string& path, const analysis::TimeAverage& p, const std::array<double, 2>& window,
-                   const char* source) {
-  h5::QuietErrors quiet;
-  h5::Handle file = h5::open_file(path, H5F_ACC_RDWR);
-  h5::Handle group = open_or_create_summary(file.get(), path);
-  const std::pair<const char*, double> scalars[] = {{"P_B", p.P_B},     {"P_B_x", p.P_B_x}, {"P_B_y", p.P_B_y},
-                                                    {"P_B_z", p.P_B_z}, {"t1", p.t1},       {"t2", p.t2}};
-  for (const auto& [name, value] : scalars) h5::write_double_attribute(group.get(), name, value, path);
-  write_double_array_attribute(group.get(), "window", window.data(), 2, path);
-  h5::write_int_attribute(group.get(), "samples", static_cast<long long>(p.samples), path);
-  h5::write_string_attribute(group.get(), "source", source, path);
-  group.reset();
-  h5::check_status(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), path, "cannot flush");
-  if (file.reset() < 0) h5::fail(path, "cannot close");
-}
-
-}  // namespace
-
 void write_stroke_end_summary(const std::string& path, const analysis::StrokeEndAverage& a) {
-  h5::QuietErrors quiet;
-  h5::Handle file = h5::open_file(path, H5F_ACC_RDWR);
-  h5::Handle group = open_or_create_summary(file.get(), path);
   const std::string x = kWithoutStrokeEnds;
-  const std::pair<std::string, double> scalars[] = {{"P_B" + x, a.without.P_B},
-                                                    {"P_B_x" + x, a.without.P_B_x},
-                                                    {"P_B_y" + x, a.without.P_B_y},
-                                                    {"P_B_z" + x, a.without.P_B_z},
-                                                    {"P_B_with_stroke_ends", a.full.P_B},
-                                                    {"exclude_stroke_ends", a.half_width},
-                                                    {"kept_time" + x, a.kept_time}};
-  for (const auto& [name, value] : scalars) h5::write_double_attribute(group.get(), name, value, path);
-  const double window[2] = {a.full.t1, a.full.t2};
-  write_double_array_attribute(group.get(), "window" + x, window, 2, path);
-  h5::write_int_attribute(group.get(), "samples" + x, static_cast<long long>(a.without.samples), path);
-  h5::write_int_attribute(group.get(), "stroke_ends", static_cast<long long>(a.stroke_ends), path);
-  group.reset();
-  h5::check_status(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), path, "cannot flush");
-  if (file.reset() < 0) h5::fail(path, "cannot close");
+  write_summary(path, {{"P_B" + x, a.without.P_B},
+                       {"P_B_x" + x, a.without.P_B_x},
+                       {"P_B_y" + x, a.without.P_B_y},
+                       {"P_B_z" + x, a.without.P_B_z},
+                       {"P_B_with_stroke_ends", a.full.P_B},
+                       {"exclude_stroke_ends", a.half_width},
+                       {"kept_time" + x, a.kept_time},
+                       {"window" + x, std::vector<double>{a.full.t1, a.full.t2}},
+                       {"samples" + x, static_cast<long long>(a.without.samples)},
+                       {"stroke_ends", static_cast<long long>(a.stroke_ends)}});
 }
 
 std::optional<analysis::StrokeEndAverage> stroke_end_average(const std::string& path, const Scene& scene,
@@ -125,7 +77,15 @@ std::optional<analysis::TimeAverage> write_timeseries_summary(const std::string&
   } catch (const std::invalid_argument& e) {
     return skip(e.what());
   }
-  write_summary(path, p, window, "timeseries");
+  write_summary(path, {{"P_B", p.P_B},
+                       {"P_B_x", p.P_B_x},
+                       {"P_B_y", p.P_B_y},
+                       {"P_B_z", p.P_B_z},
+                       {"t1", p.t1},
+                       {"t2", p.t2},
+                       {"window", std::vector<double>(window.begin(), window.end())},
+                       {"samples", static_cast<long long>(p.samples)},
+                       {"source", std::string("timeseries")}});
   if (scene.analysis.exclude_stroke_ends > 0) {
     std::string why;
     if (const auto a = stroke_end_average(path, scene, window, scene.analysis.exclude_stroke_ends, &why))
@@ -223,24 +183,16 @@ int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
 }
 
 std::optional<analysis::TimeAverage> read_run_summary(const std::string& path) {
-  try {
-    h5::QuietErrors quiet;
-    h5::Handle file = h5::open_file(path, H5F_ACC_RDONLY);
-    if (!h5::link_exists(file.get(), kSummary)) return std::nullopt;
-    h5::Handle g = h5::open_group(file.get(), kSummary, path);
-    if (!h5::attribute_exists(g.get(), "P_B")) return std::nullopt;
-    analysis::TimeAverage p;
-    const std::string where = std::string("/") + kSummary;
-    p.P_B = h5::read_double_attribute(g.get(), "P_B", path, where);
-    p.P_B_x = h5::read_double_attribute(g.get(), "P_B_x", path, where);
-    p.P_B_y = h5::read_double_attribute(g.get(), "P_B_y", path, where);
-    p.P_B_z = h5::read_double_attribute(g.get(), "P_B_z", path, where);
-    p.t1 = h5::read_double_attribute(g.get(), "t1", path, where);
-    p.t2 = h5::read_double_attribute(g.get(), "t2", path, where);
-    return p;
-  } catch (const IoError&) {
-    return std::nullopt;
-  }
+  const auto v = read_summary(path, {"P_B", "P_B_x", "P_B_y", "P_B_z", "t1", "t2"});
+  if (!v) return std::nullopt;
+  analysis::TimeAverage p;
+  p.P_B = (*v)[0];
+  p.P_B_x = (*v)[1];
+  p.P_B_y = (*v)[2];
+  p.P_B_z = (*v)[3];
+  p.t1 = (*v)[4];
+  p.t2 = (*v)[5];
+  return p;
 }
 
 }  // namespace granmix

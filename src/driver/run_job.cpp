@@ -2,7 +2,8 @@
 #include "driver/run_job.hpp"
 
 #include "driver/backend.hpp"
-#include "driver/checkpoint.hpp"
+#include <io/checkpoint.hpp>
+#include <io/output_truncation.hpp>
 #include "driver/observables.hpp"
 #include "driver/run_analysis.hpp"
 #include "driver/stop_signal.hpp"

@@ -16,7 +16,7 @@
 //!  5. The main loop: time.duration in chunks of one timeseries interval; a /timeseries row
 //!     after each chunk, a snapshot every snapshot interval, both at t = 0 too (the settled bed
 //!     is snapshot 000000), and a last snapshot at the end if the duration is not a whole
-//!     number of snapshot intervals. A checkpoint (checkpoint.hpp) every checkpoint interval
+//!     number of snapshot intervals. A checkpoint (io/checkpoint.hpp) every checkpoint interval
 //!     and at the end.
 //!  6. At the end, /summary: P_B over analysis.window from the /timeseries rows (see
 //!     write_timeseries_summary in run_analysis.hpp).

@@ -6,7 +6,7 @@
 //! engine are ready, so a signal during bed insertion still ends the process at once. They
 //! reset themselves on delivery (SA_RESETHAND): a second Ctrl-C while the checkpoint is
 //! written ends the process at once (the previous checkpoint is then still intact, see
-//! checkpoint.hpp). A signal while settling stops without a checkpoint (nothing to resume).
+//! io/checkpoint.hpp). A signal while settling stops without a checkpoint (nothing to resume).
 namespace granmix {
 
 //! Installs the handlers for SIGINT and SIGTERM and clears any recorded signal.

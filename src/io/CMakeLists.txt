@@ -1,15 +1,21 @@
-# granmix_io: HDF5 output (timeseries, particle snapshots, XDMF sidecar) and input.
+# granmix_io: every file format granmix writes and reads: the output (timeseries, particle
+# snapshots, XDMF sidecar, /summary, /analysis), its truncation for a restart, and checkpoints.
 add_library(granmix_io STATIC
+  analysis_series.cpp
+  checkpoint.cpp
   h5_util.cpp
   output_file.cpp
+  output_truncation.cpp
   reader.cpp
   snapshot.cpp
   snapshot_h5.cpp
+  summary.cpp
   xdmf.cpp
 )
 # Headers are included as <io/...>.
 target_include_directories(granmix_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(granmix_io PUBLIC granmix_core PRIVATE granmix_warnings)
+# granmix_scene: the bed extent a checkpoint records.
+target_link_libraries(granmix_io PUBLIC granmix_core granmix_scene PRIVATE granmix_warnings)
 if(TARGET HDF5::HDF5)
   target_link_libraries(granmix_io PUBLIC HDF5::HDF5)
 else()

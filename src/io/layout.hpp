@@ -3,6 +3,8 @@
 //!   /                       attributes scene, granmix_version, backend, threads, dt, layout_version
 //!   /timeseries/<column>    1-D float64, chunked, unlimited, all of equal length
 //!   /snapshots/NNNNNN/      x, v, w (N x 3 float64), r (N float64), id (N int64), attribute t
+//!   /summary                attributes only (summary.hpp)
+//!   /analysis/<name>        1-D float64 per snapshot, attribute units (analysis_series.hpp)
 #include <cstdio>
 #include <string>
 
@@ -10,6 +12,8 @@ namespace granmix::layout {
 
 constexpr const char* kTimeseries = "timeseries";
 constexpr const char* kSnapshots = "snapshots";
+constexpr const char* kSummary = "summary";
+constexpr const char* kAnalysis = "analysis";
 constexpr const char* kVersionAttribute = "granmix_version";  //!< its presence marks a granmix file
 constexpr const char* kLayoutVersionAttribute = "layout_version";
 constexpr long long kLayoutVersion = 1;

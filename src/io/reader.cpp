@@ -27,6 +27,14 @@ std::size_t count_snapshots(const std::string& path) {
   return h5::snapshot_indices(s.group.get(), path).size();
 }
 
+std::vector<std::size_t> snapshot_indices(const std::string& path) {
+  h5::QuietErrors quiet;
+  h5::Handle file = h5::open_file(path, H5F_ACC_RDONLY);
+  if (!h5::link_exists(file.get(), layout::kSnapshots)) throw IoError(path, "no /snapshots group in '" + path + "'");
+  h5::Handle group = h5::open_group(file.get(), layout::kSnapshots, path);
+  return h5::snapshot_indices(group.get(), path);
+}
+
 Snapshot read_snapshot(const std::string& path, std::size_t index) {
   h5::QuietErrors quiet;
   OpenSnapshots s = open_snapshots(path);

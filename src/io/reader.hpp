@@ -14,6 +14,10 @@ namespace granmix {
 
 //! Number of /snapshots/NNNNNN groups.
 std::size_t count_snapshots(const std::string& path);
+//! The indices of the /snapshots/NNNNNN groups, increasing (a group deleted by hand leaves a
+//! gap, which is why they are listed rather than counted); IoError "no /snapshots group" when
+//! the file has none.
+std::vector<std::size_t> snapshot_indices(const std::string& path);
 //! Snapshot NNNNNN = index.
 Snapshot read_snapshot(const std::string& path, std::size_t index);
 //! The snapshot with the highest index; IoError if the file has none.

@@ -6,12 +6,12 @@
 #include "study/run_claim.hpp"
 #include "study/slurm_script.hpp"
 
-#include <driver/checkpoint.hpp>
+#include <io/checkpoint.hpp>
 #include <driver/run_job.hpp>
 #include <driver/stop_signal.hpp>
-#include <io/h5_util.hpp>
 #include <io/io_error.hpp>
 #include <io/reader.hpp>
+#include <io/summary.hpp>
 #include <scene/input_error.hpp>
 #include <scene/scene.hpp>
 #include <scene/toml_text.hpp>
@@ -149,28 +149,21 @@ struct RunResult {
 };
 
 //! /summary of a finished run; nothing when the file is missing, truncated or has no P_B.
-std::optional<RunResult> read_summary(const std::string& path) {
+std::optional<RunResult> read_run_result(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return std::nullopt;
-  try {
-    h5::QuietErrors quiet;
-    h5::Handle file = h5::open_file(path, H5F_ACC_RDONLY);
-    if (!h5::link_exists(file.get(), "summary")) return std::nullopt;
-    h5::Handle g = h5::open_group(file.get(), "summary", path);
-    if (!h5::attribute_exists(g.get(), "P_B")) return std::nullopt;
-    RunResult r;
-    r.p_b = h5::read_double_attribute(g.get(), "P_B", path, "/summary");
-    r.p_b_x = h5::read_double_attribute(g.get(), "P_B_x", path, "/summary");
-    r.p_b_y = h5::read_double_attribute(g.get(), "P_B_y", path, "/summary");
-    r.p_b_z = h5::read_double_attribute(g.get(), "P_B_z", path, "/summary");
-    r.t1 = h5::read_double_attribute(g.get(), "t1", path, "/summary");
-    r.t2 = h5::read_double_attribute(g.get(), "t2", path, "/summary");
-    if (h5::attribute_exists(g.get(), "P_B_without_stroke_ends"))
-      r.p_b_without_stroke_ends = h5::read_double_attribute(g.get(), "P_B_without_stroke_ends", path, "/summary");
-    return r;
-  } catch (const IoError&) {
-    return std::nullopt;
-  }
+  const auto v =
+      granmix::read_summary(path, {"P_B", "P_B_x", "P_B_y", "P_B_z", "t1", "t2"}, {"P_B_without_stroke_ends"});
+  if (!v) return std::nullopt;
+  RunResult r;
+  r.p_b = (*v)[0];
+  r.p_b_x = (*v)[1];
+  r.p_b_y = (*v)[2];
+  r.p_b_z = (*v)[3];
+  r.t1 = (*v)[4];
+  r.t2 = (*v)[5];
+  r.p_b_without_stroke_ends = (*v)[6];
+  return r;
 }
 
 //! Time mean of v over [t1, t2] (trapezoid rule over the rows inside), as P_B's window.
@@ -185,7 +178,7 @@ double window_mean(const std::vector<double>& t, const std::vector<double>& v, d
 }
 
 std::optional<RunResult> read_result(const std::string& path) {
-  std::optional<RunResult> r = read_summary(path);
+  std::optional<RunResult> r = read_run_result(path);
   if (!r) return r;
   try {
     const std::vector<double> t = read_timeseries(path, "t");
@@ -322,7 +315,7 @@ class StudyFolder {
   //! The marker of a run finished with this plan's scene and a usable output; nothing else.
   std::optional<Marker> finished(const PlannedRun& r) const {
     const auto m = read_marker(done_marker(r));
-    if (m && m->fingerprint == r.fingerprint && m->exit_status == 0 && read_summary(output(r))) return m;
+    if (m && m->fingerprint == r.fingerprint && m->exit_status == 0 && read_run_result(output(r))) return m;
     return std::nullopt;
   }
 
@@ -487,7 +480,7 @@ void run_runs(const StudyPlan& plan, const StudyOptions& options, const StudyFol
         const std::string attempt = folder.attempt_dir(r.name);
         Marker m{r.fingerprint, o.wall_seconds, o.exit_status};
         // The same check as a later skip: exit 0 is not enough, the file must have P_B.
-        const bool ok = o.exit_status == 0 && read_summary(attempt + "/" + r.name + ".h5").has_value();
+        const bool ok = o.exit_status == 0 && read_run_result(attempt + "/" + r.name + ".h5").has_value();
         if (ok) {
           fs::remove(folder.failed_marker(r));
           move_into_place(attempt, r.name, plan.out_dir + "/runs");

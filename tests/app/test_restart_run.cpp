@@ -4,7 +4,7 @@
 // SIGKILL leaves a readable output and a checkpoint that restarts to completion.
 #include "app_test_support.hpp"
 
-#include <driver/checkpoint.hpp>
+#include <io/checkpoint.hpp>
 #include <driver/run_job.hpp>
 #include <driver/stop_signal.hpp>
 #include <io/reader.hpp>

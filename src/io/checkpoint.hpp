@@ -23,6 +23,9 @@
 //!                          how the run settled (reported again in the restarted run's summary)
 //!     particles            N
 //!     last_row_columns     the output's /timeseries column names, joined by ','
+//!   The attributes that hold a member of Checkpoint are listed once, in this order, by
+//!   Checkpoint::for_each_attribute, which the writer and the reader both walk; granmix_checkpoint,
+//!   t, particles and last_row_columns are derived from the state and written apart.
 //!   /last_row              (float64, one per column) the /timeseries row written at this
 //!                          state: how a restart recognises its own output
 //!   /particles/<field>     every field of the ParticleStore, named as in for_each_field, in
@@ -44,6 +47,7 @@
 #include <granmix/pair_history.hpp>
 #include <granmix/particles.hpp>
 
+#include <io/layout.hpp>
 #include <scene/bed.hpp>
 
 #include <cstdint>
@@ -75,6 +79,49 @@ struct Checkpoint {
   std::vector<double> last_row;          //!< their values in the row at this state
 
   double time() const { return static_cast<double>(step) * dt; }
+
+  //! f(name, member) for every root attribute that holds a member, in file order; a member is
+  //! a std::string, a bool (stored 0/1), an int, a std::int64_t or a double.
+  template <class F>
+  void for_each_attribute(F&& f) {
+    attributes_of(*this, f);
+  }
+  template <class F>
+  void for_each_attribute(F&& f) const {
+    attributes_of(*this, f);
+  }
+
+ private:
+  template <class Self, class F>
+  static void attributes_of(Self& c, F& f) {
+    f(layout::kVersionAttribute, c.version);
+    f("backend", c.backend);
+    f("threads", c.threads);
+    f("scene", c.scene);
+    f("output", c.output);
+    f("step", c.step);
+    f("dt", c.dt);
+    f("bar_moving", c.bar_moving);
+    f("bar_offset", c.bar_drive.offset);
+    f("bar_velocity", c.bar_drive.velocity);
+    f("bar_shift", c.bar_drive.shift);
+    f("bar_force_x", c.bar_drive.force_x);
+    f("bar_stalled_steps", c.bar_drive.stalled_steps);
+    f("next_row", c.next_row);
+    f("next_snapshot", c.next_snapshot);
+    f("last_snapshot_step", c.last_snapshot_step);
+    f("steps_per_row", c.steps_per_row);
+    f("steps_per_snapshot", c.steps_per_snapshot);
+    f("extent_rmin", c.extent.rmin);
+    f("extent_rmax", c.extent.rmax);
+    f("extent_height", c.extent.height);
+    f("extent_vmax", c.extent.vmax);
+    f("settle_steps", c.settle_steps);
+    f("settle_time", c.settle_time);
+    f("settle_energy", c.settle_energy);
+    f("settle_threshold", c.settle_threshold);
+    f("settle_at_rest", c.settle_at_rest);
+  }
 };
 
 //! `<output stem>.checkpoint.h5` in the output's folder ("run/out.h5" -> "run/out.checkpoint.h5",
@@ -99,17 +146,5 @@ struct CheckpointHeader {
   double dt = 0;
 };
 CheckpointHeader read_checkpoint_header(const std::string& path);
-
-//! Prepares the output a checkpoint belongs to for OutputFile::append: checks that it holds at
-//! least `rows` time-series rows, that row rows-1 holds `last_row` (bitwise, per column name:
-//! the output is the checkpoint's own run, not another with the same schedule) and that
-//! snapshots 0 .. snapshots-1 exist; then cuts /timeseries back to `rows` rows and deletes the snapshots
-//! with index >= `snapshots` (what an interrupted run wrote after its checkpoint; the restart
-//! writes those rows and snapshots again, so nothing is duplicated), and replaces the root
-//! `scene` attribute with `scene` (the restart's scene: its time.duration may differ).
-//! Throws IoError with the reason.
-void truncate_output_for_restart(const std::string& path, std::int64_t rows, std::int64_t snapshots,
-                                 const std::vector<std::string>& columns, const std::vector<double>& last_row,
-                                 const std::string& scene);
 
 }  // namespace granmix

@@ -1,5 +1,5 @@
 // Restart checkpoints (see checkpoint.hpp).
-#include "driver/checkpoint.hpp"
+#include <io/checkpoint.hpp>
 
 #include <io/h5_util.hpp>
 #include <io/layout.hpp>
@@ -129,34 +129,18 @@ void sync_path(const std::string& path, bool folder) {
 
 void write_contents(hid_t root, const Checkpoint& c, const std::string& path) {
   h5::write_int_attribute(root, kCheckpointAttribute, kCheckpointLayoutVersion, path);
-  h5::write_string_attribute(root, layout::kVersionAttribute, c.version, path);
-  h5::write_string_attribute(root, "backend", c.backend, path);
-  h5::write_int_attribute(root, "threads", c.threads, path);
-  h5::write_string_attribute(root, "scene", c.scene, path);
-  h5::write_string_attribute(root, "output", c.output, path);
-  h5::write_int_attribute(root, "step", c.step, path);
-  h5::write_double_attribute(root, "dt", c.dt, path);
+  c.for_each_attribute([&](const char* name, const auto& member) {
+    using T = std::decay_t<decltype(member)>;
+    if constexpr (std::is_same_v<T, std::string>)
+      h5::write_string_attribute(root, name, member, path);
+    else if constexpr (std::is_same_v<T, double>)
+      h5::write_double_attribute(root, name, member, path);
+    else if constexpr (std::is_same_v<T, bool>)
+      h5::write_int_attribute(root, name, member ? 1 : 0, path);
+    else
+      h5::write_int_attribute(root, name, member, path);
+  });
   h5::write_double_attribute(root, "t", c.time(), path);
-  h5::write_int_attribute(root, "bar_moving", c.bar_moving ? 1 : 0, path);
-  h5::write_double_attribute(root, "bar_offset", c.bar_drive.offset, path);
-  h5::write_double_attribute(root, "bar_velocity", c.bar_drive.velocity, path);
-  h5::write_double_attribute(root, "bar_shift", c.bar_drive.shift, path);
-  h5::write_double_attribute(root, "bar_force_x", c.bar_drive.force_x, path);
-  h5::write_int_attribute(root, "bar_stalled_steps", c.bar_drive.stalled_steps, path);
-  h5::write_int_attribute(root, "next_row", c.next_row, path);
-  h5::write_int_attribute(root, "next_snapshot", c.next_snapshot, path);
-  h5::write_int_attribute(root, "last_snapshot_step", c.last_snapshot_step, path);
-  h5::write_int_attribute(root, "steps_per_row", c.steps_per_row, path);
-  h5::write_int_attribute(root, "steps_per_snapshot", c.steps_per_snapshot, path);
-  h5::write_double_attribute(root, "extent_rmin", c.extent.rmin, path);
-  h5::write_double_attribute(root, "extent_rmax", c.extent.rmax, path);
-  h5::write_double_attribute(root, "extent_height", c.extent.height, path);
-  h5::write_double_attribute(root, "extent_vmax", c.extent.vmax, path);
-  h5::write_int_attribute(root, "settle_steps", c.settle_steps, path);
-  h5::write_double_attribute(root, "settle_time", c.settle_time, path);
-  h5::write_double_attribute(root, "settle_energy", c.settle_energy, path);
-  h5::write_double_attribute(root, "settle_threshold", c.settle_threshold, path);
-  h5::write_int_attribute(root, "settle_at_rest", c.settle_at_rest ? 1 : 0, path);
   h5::write_int_attribute(root, "particles", c.particles.size(), path);
   if (c.row_columns.size() != c.last_row.size()) h5::fail_with(path, "cannot write", "last row and columns differ in size");
   std::string names;
@@ -257,35 +241,18 @@ Checkpoint read_checkpoint(const std::string& path) {
   Checkpoint c;
   auto text = [&](const char* name) { return h5::read_string_attribute(root, name, path, "/"); };
   auto integer = [&](const char* name) { return static_cast<std::int64_t>(h5::read_int_attribute(root, name, path, "/")); };
-  auto number = [&](const char* name) { return h5::read_double_attribute(root, name, path, "/"); };
   auto bad = [&path](const std::string& why) { h5::fail_with(path, "bad checkpoint", why); };
-  c.scene = text("scene");
-  c.output = text("output");
-  c.version = text(layout::kVersionAttribute);
-  c.backend = text("backend");
-  c.threads = static_cast<int>(integer("threads"));
-  c.step = integer("step");
-  c.dt = number("dt");
-  c.bar_moving = integer("bar_moving") != 0;
-  c.bar_drive.offset = number("bar_offset");
-  c.bar_drive.velocity = number("bar_velocity");
-  c.bar_drive.shift = number("bar_shift");
-  c.bar_drive.force_x = number("bar_force_x");
-  c.bar_drive.stalled_steps = integer("bar_stalled_steps");
-  c.next_row = integer("next_row");
-  c.next_snapshot = integer("next_snapshot");
-  c.last_snapshot_step = integer("last_snapshot_step");
-  c.steps_per_row = integer("steps_per_row");
-  c.steps_per_snapshot = integer("steps_per_snapshot");
-  c.extent.rmin = number("extent_rmin");
-  c.extent.rmax = number("extent_rmax");
-  c.extent.height = number("extent_height");
-  c.extent.vmax = number("extent_vmax");
-  c.settle_steps = integer("settle_steps");
-  c.settle_time = number("settle_time");
-  c.settle_energy = number("settle_energy");
-  c.settle_threshold = number("settle_threshold");
-  c.settle_at_rest = integer("settle_at_rest") != 0;
+  c.for_each_attribute([&](const char* name, auto& member) {
+    using T = std::decay_t<decltype(member)>;
+    if constexpr (std::is_same_v<T, std::string>)
+      member = text(name);
+    else if constexpr (std::is_same_v<T, double>)
+      member = h5::read_double_attribute(root, name, path, "/");
+    else if constexpr (std::is_same_v<T, bool>)
+      member = integer(name) != 0;
+    else
+      member = static_cast<T>(integer(name));
+  });
   const std::int64_t n = integer("particles");
   {
     const std::string names = text("last_row_columns");
@@ -342,77 +309,6 @@ Checkpoint read_checkpoint(const std::string& path) {
       if (!std::isfinite(d)) bad("/pair_history/delta: non-finite values");
   }
   return c;
-}
-
-void truncate_output_for_restart(const std::string& path, std::int64_t rows, std::int64_t snapshots,
-                                 const std::vector<std::string>& names, const std::vector<double>& last_row,
-                                 const std::string& scene) {
-  h5::QuietErrors quiet;
-  if (rows < 1 || names.size() != last_row.size()) h5::fail_with(path, "cannot continue", "bad checkpoint row");
-  h5::Handle file = h5::open_file(path, H5F_ACC_RDWR);
-  const hid_t root = file.get();
-  const std::string action = "cannot continue";
-  if (!h5::attribute_exists(root, layout::kVersionAttribute))
-    h5::fail_with(path, action, "not a granmix output file (no granmix_version attribute)");
-  // Everything is checked before anything changes: a refused file stays as it was.
-  h5::Handle timeseries = h5::open_group(root, layout::kTimeseries, path);
-  const hsize_t keep = static_cast<hsize_t>(rows);
-  std::vector<h5::Handle> columns;
-  const std::vector<std::string> present = h5::link_names(timeseries.get(), path);
-  for (const std::string& name : names)
-    if (std::find(present.begin(), present.end(), name) == present.end())
-      h5::fail_with(path, action, "it has no /timeseries/" + name + " column");
-  for (const std::string& name : present) {
-    h5::Handle dset = h5::open_dataset(timeseries.get(), name, path);
-    const std::vector<hsize_t> dims = h5::dataset_dims(dset.get(), path, "/timeseries/" + name);
-    if (dims.size() != 1) h5::fail_with(path, action, "/timeseries/" + name + " is not 1-D");
-    if (dims[0] < keep)
-      h5::fail_with(path, action,
-                    "/timeseries/" + name + " has " + std::to_string(dims[0]) + " rows, the checkpoint follows row " +
-                        std::to_string(rows) + " (not the output this checkpoint belongs to?)");
-    const auto at_name = std::find(names.begin(), names.end(), name);
-    if (at_name != names.end()) {
-      // The checkpoint's row must be in the file: the file is the run's own.
-      const double expected = last_row[static_cast<std::size_t>(at_name - names.begin())];
-      h5::Handle space(h5::check(H5Dget_space(dset.get()), path, action), H5Sclose);
-      const hsize_t at = keep - 1, one = 1;
-      h5::check_status(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, &at, nullptr, &one, nullptr), path, action);
-      h5::Handle memory(h5::check(H5Screate_simple(1, &one, nullptr), path, action), H5Sclose);
-      double value = 0;
-      h5::check_status(H5Dread(dset.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), H5P_DEFAULT, &value), path,
-                       action);
-      if (std::memcmp(&value, &expected, sizeof value) != 0)
-        h5::fail_with(path, action,
-                      "/timeseries/" + name + " row " + std::to_string(rows - 1) + " is " + std::to_string(value) +
-                          ", the checkpoint's row has " + std::to_string(expected) +
-                          " (not the output this checkpoint belongs to?)");
-    }
-    columns.push_back(std::move(dset));
-  }
-  if (columns.empty()) h5::fail_with(path, action, "/timeseries has no columns");
-  h5::Handle snapshot_group = h5::open_group(root, layout::kSnapshots, path);
-  std::int64_t kept = 0;
-  std::vector<std::string> extra;
-  for (const std::size_t index : h5::snapshot_indices(snapshot_group.get(), path)) {
-    if (static_cast<std::int64_t>(index) < snapshots) ++kept;
-    else extra.push_back(layout::snapshot_name(index));
-  }
-  if (kept != snapshots)
-    h5::fail_with(path, action,
-                  "it holds " + std::to_string(kept) + " of the " + std::to_string(snapshots) +
-                      " snapshots written before the checkpoint");
-
-  for (const h5::Handle& dset : columns)
-    h5::check_status(H5Dset_extent(dset.get(), &keep), path, "cannot truncate /timeseries in");
-  for (const std::string& name : extra)
-    h5::check_status(H5Ldelete(snapshot_group.get(), name.c_str(), H5P_DEFAULT), path,
-                     "cannot delete snapshot " + name + " in");
-  h5::write_string_attribute(root, "scene", scene, path);
-  columns.clear();
-  timeseries.reset();
-  snapshot_group.reset();
-  h5::check_status(H5Fflush(root, H5F_SCOPE_GLOBAL), path, "cannot flush");
-  if (file.reset() < 0) h5::fail(path, "cannot close");
 }
 
 }  // namespace granmix
