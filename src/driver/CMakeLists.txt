@@ -4,12 +4,17 @@
 # tests can drive a run step by step. Headers are included as "driver/...".
 add_library(granmix_driver STATIC
   backend.cpp
-  initial_state.cpp
+  energy_jump.cpp
   observables.cpp
   progress.cpp
+  restart.cpp
   run_analysis.cpp
   run_job.cpp
+  run_options.cpp
+  run_summary.cpp
+  schedule.cpp
   stop_signal.cpp
+  timeseries_row.cpp
 )
 target_include_directories(granmix_driver PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granmix_driver PUBLIC granmix_scene granmix_io granmix_analysis PRIVATE granmix_warnings)

@@ -14,8 +14,8 @@ add_library(granmix_io STATIC
 )
 # Headers are included as <io/...>.
 target_include_directories(granmix_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
-# granmix_scene: the bed extent a checkpoint records.
-target_link_libraries(granmix_io PUBLIC granmix_core granmix_scene PRIVATE granmix_warnings)
+# A checkpoint records the bed extent (scene/bed_extent.hpp, a plain struct: no link to granmix_scene).
+target_link_libraries(granmix_io PUBLIC granmix_core PRIVATE granmix_warnings)
 if(TARGET HDF5::HDF5)
   target_link_libraries(granmix_io PUBLIC HDF5::HDF5)
 else()

@@ -48,7 +48,7 @@
 #include <granmix/particles.hpp>
 
 #include <io/layout.hpp>
-#include <scene/bed.hpp>
+#include <scene/bed_extent.hpp>
 
 #include <cstdint>
 #include <string>

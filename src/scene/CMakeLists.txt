@@ -14,8 +14,12 @@ add_library(granmix_scene STATIC
   bed.cpp
   bed_csv.cpp
   engine_config.cpp
+  bed_check.cpp
+  initial_state.cpp
 )
-# Users include "scene/scene.hpp", "scene/bed.hpp", "scene/engine_config.hpp", "scene/input_error.hpp".
+# Users include "scene/scene.hpp", "scene/bed.hpp", "scene/engine_config.hpp", "scene/input_error.hpp",
+# "scene/initial_state.hpp".
 target_include_directories(granmix_scene PUBLIC ${PROJECT_SOURCE_DIR}/src
                                          PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(granmix_scene PUBLIC granmix_core PkgConfig::TOMLPP PRIVATE granmix_warnings)
+# granmix_io: the beds read from an output file or a checkpoint (initial_state.hpp).
+target_link_libraries(granmix_scene PUBLIC granmix_core granmix_io PkgConfig::TOMLPP PRIVATE granmix_warnings)

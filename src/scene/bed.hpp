@@ -2,11 +2,13 @@
 //! Bed preparation: the initial particle state of a scene, generated (seeded random
 //! non-overlapping insertion) or read from a CSV file. Kokkos must be initialized
 //! (the store holds host Views).
+#include "bed_extent.hpp"
 #include "scene.hpp"
 
 #include <granmix/particles.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -19,15 +21,8 @@ struct UpAxis {
   int sign = 1;  //!< +1: up is +axis, -1: up is -axis
 };
 UpAxis up_axis(const std::array<double, 3>& gravity);
-
-//! What the engine configuration needs to know about the bed actually used.
-struct BedExtent {
-  double rmin = 0, rmax = 0;  //!< smallest and largest radius [m]
-  //! Reach of the bed along "up", measured from the domain's bottom face (the face gravity
-  //! points to): the largest (height + radius) of a particle, and at least the domain's height.
-  double height = 0;
-  double vmax = 0;  //!< largest particle speed [m/s]
-};
+//! |g| [m/s^2].
+inline double gravity_norm(const std::array<double, 3>& g) { return std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]); }
 
 struct PreparedBed {
   HostParticles particles;  //!< gid = 0..N-1 in row order, mass and inertia set, history zero

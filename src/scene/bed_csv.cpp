@@ -1,5 +1,6 @@
 // CSV beds: x,y,z,vx,vy,vz,wx,wy,wz,r per particle, one header line.
 #include "bed.hpp"
+#include "bed_check.hpp"
 #include "input_error.hpp"
 #include "toml_text.hpp"
 
@@ -97,17 +98,14 @@ HostParticles read_bed_csv(const std::string& path, const Scene& s) {
     }
     const double radius = row[9];
     if (!(radius > 0)) fail(line_no, "radius r = " + scene_detail::format_double(radius) + " must be > 0");
-    for (int a = 0; a < 3; ++a)
-      if (row[a] < s.domain.min[a] || row[a] > s.domain.max[a])
-        fail(line_no, std::string("centre ") + kColumns[a] + " = " + scene_detail::format_double(row[a]) +
-                          " is outside the domain [" + scene_detail::format_double(s.domain.min[a]) + ", " +
-                          scene_detail::format_double(s.domain.max[a]) + "]");
-    if (s.stirrer) {
-      const StirrerSpec& b = *s.stirrer;
-      if (row[0] > b.start[0] && row[0] < b.start[0] + b.size[0] && row[1] > b.start[1] &&
-          row[1] < b.start[1] + b.size[1])
-        fail(line_no, "the centre lies inside the stirrer bar at its start position");
+    const CentreProblem where = check_centre(s, row.data(), true);
+    if (where.kind == CentreProblem::outside_box) {
+      const int a = where.where;
+      fail(line_no, std::string("centre ") + kColumns[a] + " = " + scene_detail::format_double(row[a]) +
+                        " is outside the domain [" + scene_detail::format_double(s.domain.min[a]) + ", " +
+                        scene_detail::format_double(s.domain.max[a]) + "]");
     }
+    if (where.kind == CentreProblem::inside_bar) fail(line_no, "the centre lies inside the stirrer bar at its start position");
     rows.push_back(row);
     if (rows.size() > 10'000'000) fail(line_no, "more than 10000000 particles");
   }

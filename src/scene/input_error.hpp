@@ -1,6 +1,7 @@
 #pragma once
 //! The error every CLI layer raises for bad input (scene, study file, command line, --initial
 //! and --restart files); the CLI maps it to exit 2.
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -17,5 +18,12 @@ struct InputError : std::runtime_error {
  private:
   std::string key_;
 };
+
+//! A number for messages: %g, 6 significant digits ("1e+308", not 309 digits).
+inline std::string message_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
 
 }  // namespace granmix

@@ -6,7 +6,7 @@
 //!   bed.h5, bed.done          the settled bed (`granmix run --settle-only`) and its marker
 //!   bed.checkpoint.h5         the settled bed's full state with its contact history, at t = 0:
 //!                             every run starts from it (`granmix run --initial-checkpoint`, which re-settles
-//!                             a run whose forces at rest differ: driver/initial_state.hpp)
+//!                             a run whose forces at rest differ: scene/initial_state.hpp)
 //!   runs/NAME.h5, NAME.done   one output per distinct run, and its completion marker
 //!   runs/NAME.failed          the last attempt failed (exit status, wall time); gone on success
 //!   logs/NAME.log             stdout + stderr of each child (bed.log for the settle)

@@ -215,7 +215,7 @@ TEST(Restart, CheckpointHoldsTheWholeStateAndFollowsItsInterval) {
   job.start();
   EXPECT_FALSE(fs::exists(job.checkpoint_file()));
   while (!job.done()) {
-    job.step();
+    job.advance_row();
     const std::int64_t step = job.simulation().step_count();
     if (step < 2000) {
       EXPECT_FALSE(fs::exists(job.checkpoint_file()));
@@ -265,8 +265,8 @@ TEST(Restart, StopRequestWritesACheckpointAndStopsBetweenRows) {
   o.output_file = dir + "/run.h5";
   RunJob<Kokkos::Serial> job(resolve_scene(o), o);
   job.start();
-  job.step();
-  job.step();
+  job.advance_row();
+  job.advance_row();
   request_stop(SIGTERM);
   const RunSummary s = job.run_remaining();
   request_stop(0);

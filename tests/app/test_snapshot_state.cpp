@@ -44,7 +44,7 @@ TEST(SnapshotState, SnapshotsEqualTheStateInMemory) {
   std::optional<BedEnergies> second_energies;
   std::size_t row_of_second = 0, rows = 1;
   while (!job.done()) {
-    job.step();
+    job.advance_row();
     ++rows;
     if (job.snapshots_written() == 2 && !second) {
       second = make_snapshot(job.simulation().time(), job.simulation().host_state());

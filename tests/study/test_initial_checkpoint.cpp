@@ -5,7 +5,7 @@
 // bed folder keeps the checkpoint and its runs start from it.
 #include "app_test_support.hpp"
 
-#include <driver/initial_state.hpp>
+#include <scene/initial_state.hpp>
 #include <io/h5_util.hpp>
 #include <io/reader.hpp>
 #include <scene/scene.hpp>

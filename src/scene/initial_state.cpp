@@ -1,12 +1,13 @@
 // What `granmix run --initial FILE` starts from (see initial_state.hpp).
-#include "driver/initial_state.hpp"
+#include "scene/initial_state.hpp"
+
+#include "scene/bed_check.hpp"
+#include "scene/input_error.hpp"
 
 #include <io/checkpoint.hpp>
-
 #include <io/io_error.hpp>
 #include <io/reader.hpp>
 #include <io/snapshot.hpp>
-#include <scene/input_error.hpp>
 
 #include <cmath>
 
@@ -28,18 +29,10 @@ void check_initial_rows(const Snapshot& snap, const Scene& s, const std::string&
         throw bad(i, "non-finite position or velocity");
     if (!(snap.r[i] > 0) || !std::isfinite(snap.r[i])) throw bad(i, "radius must be > 0");
     if (i > 0 && snap.id[i] <= snap.id[i - 1]) throw bad(i, "ids are not unique and increasing");
-    for (int w = 0; w < 6; ++w) {
-      const int axis = w / 2;
-      const double c = snap.x[3 * i + axis];
-      if (s.domain.walls[w] && (w % 2 == 0 ? c < s.domain.min[axis] : c > s.domain.max[axis]))
-        throw bad(i, std::string("centre beyond the wall ") + kWallNames[w]);
-    }
-    if (s.stirrer) {
-      const double* p = &snap.x[3 * i];
-      const StirrerSpec& b = *s.stirrer;
-      if (p[0] > b.start[0] && p[0] < b.start[0] + b.size[0] && p[1] > b.start[1] && p[1] < b.start[1] + b.size[1])
-        throw bad(i, "centre inside the stirrer bar at rest");
-    }
+    const CentreProblem where = check_centre(s, &snap.x[3 * i], false);
+    if (where.kind == CentreProblem::beyond_wall)
+      throw bad(i, std::string("centre beyond the wall ") + kWallNames[static_cast<std::size_t>(where.where)]);
+    if (where.kind == CentreProblem::inside_bar) throw bad(i, "centre inside the stirrer bar at rest");
   }
 }
 

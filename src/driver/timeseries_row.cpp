@@ -1,0 +1,59 @@
+// One /timeseries row (see timeseries_row.hpp).
+#include "driver/timeseries_row.hpp"
+
+#include <scene/input_error.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace granmix {
+
+const std::vector<std::string>& timeseries_column_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n{"t",           "kinetic_energy", "rotational_energy", "max_overlap_ratio",
+                               "bar_x",       "bar_position",   "bar_force_x",       "bar_stalled_steps"};
+    for (const std::string& c : analysis::state_columns()) n.push_back(c);
+    return n;
+  }();
+  return names;
+}
+
+std::vector<double> timeseries_row(const EngineRowState& e, const BedEnergies& b, std::int64_t stalled_at_previous_row,
+                                   const Snapshot& snap, const std::optional<analysis::AnalysisParams>& analysis) {
+  std::vector<double> row{e.t,     b.kinetic,      b.rotational,  e.max_overlap_ratio,
+                          e.bar_x, e.bar_position, e.bar_force_x, static_cast<double>(e.stalled_steps - stalled_at_previous_row)};
+  if (analysis) {
+    const std::vector<double> a = analysis::to_row(analysis::analyze_state(snap.x, snap.v, snap.r, *analysis));
+    row.insert(row.end(), a.begin(), a.end());
+  } else {
+    row.resize(timeseries_column_names().size(), std::numeric_limits<double>::quiet_NaN());
+  }
+  return row;
+}
+
+double row_energy(const std::vector<double>& row) {
+  // Columns 1 and 2 are kinetic_energy and rotational_energy (timeseries_column_names()).
+  return row.size() > 2 ? row[1] + row[2] : 0;
+}
+
+std::optional<analysis::AnalysisParams> row_analysis_params(const Scene& scene, const HostParticles& host,
+                                                            std::ostream* log) {
+  std::vector<double> radii(static_cast<std::size_t>(host.size()));
+  for (int i = 0; i < host.size(); ++i) radii[static_cast<std::size_t>(i)] = host.radius(i);
+  try {
+    analysis::AnalysisParams a = analysis::analysis_params(scene, radii);
+    // H_PB's columns cover the domain's footprint; a footprint of millions of particle
+    // diameters (an absurd domain) would need gigabytes per row.
+    double columns = 1;
+    for (int k = 0; k < 2; ++k) columns *= std::max(1.0, std::floor((a.bed.hi[k] - a.bed.lo[k]) / a.bed.column));
+    if (!(columns <= 1e7))
+      throw std::invalid_argument("the domain's footprint is " + message_number(columns) +
+                                  " H_PB columns of one largest diameter (at most 1e7)");
+    return a;
+  } catch (const std::invalid_argument& e) {
+    if (log) *log << "note: no analysis columns for this scene (they hold NaN): " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
+}  // namespace granmix
