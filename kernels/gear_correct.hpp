@@ -51,6 +51,7 @@ struct GearCorrect {
     // A NaN position also fails the inside test; report_tripped tells the two apart.
     const auto ok = inside(t.q[0], Ops::load(c.lo + at), Ops::load(c.hi + at)) && is_finite(t.q[1]) && is_finite(r.q[0]);
     Ops::store(c.speed_sq + at, t.q[1] * t.q[1]);
+    c.keep_checked(at, t.q[0], t.q[1], r.q[0]);
     if (PredictNext) {
       gear_predict_column(t, gl);
       gear_predict_column(r, gl);
@@ -83,7 +84,7 @@ struct GearCorrect {
     sum_components(c.speed_sq, m, speed2);
     const real max_speed_sq = guard.max_speed_sq;
     for (int l = 0; l < m; ++l) tripped |= speed2[l] > max_speed_sq;
-    if (tripped) report_tripped(s, guard, guard_lo, guard_hi, begin, end, speed2);
+    if (tripped) report_tripped(s, guard, c, begin, end, speed2);
     real worst = 0;
     if (PredictNext) {
       sum_components(c.disp_sq, m, disp2);

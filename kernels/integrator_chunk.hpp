@@ -37,11 +37,22 @@ KOKKOS_FORCEINLINE_FUNCTION void sum_components(const real* sq, const int partic
 
 //! A chunk's per-value inputs and outputs, flat (3 per particle, like the state): the forces
 //! and torques of the step with the masses and inertias repeated per component, the guard's
-//! bounds per component, and the squares the guard and the skin criterion sum per particle.
+//! bounds per component, the squares the guard and the skin criterion sum per particle, and
+//! the position, velocity and spin the guard checked (the store may hold the next step's by
+//! the time a trip is reported).
 struct ChunkValues {
   real force[3 * kStepChunk], torque[3 * kStepChunk], mass[3 * kStepChunk], inertia[3 * kStepChunk];
   real lo[3 * kStepChunk], hi[3 * kStepChunk];
   real speed_sq[3 * kStepChunk], disp_sq[3 * kStepChunk];
+  real checked_x[3 * kStepChunk], checked_v[3 * kStepChunk], checked_w[3 * kStepChunk];
+
+  //! Keeps the values the guard checks for the report (values at .. at + width(R) - 1).
+  template <class R>
+  KOKKOS_FORCEINLINE_FUNCTION void keep_checked(const int at, const R& x, const R& v, const R& w) {
+    simd::Ops<R>::store(checked_x + at, x);
+    simd::Ops<R>::store(checked_v + at, v);
+    simd::Ops<R>::store(checked_w + at, w);
+  }
 
   //! Gathers particles begin .. end - 1 from a ForceSource (forces(i, f, t)) and the store.
   template <class Mem, class ForceSource>
@@ -64,18 +75,17 @@ struct ChunkValues {
 };
 
 //! The rare path of an integrator pass: find which particles of the chunk tripped the guard,
-//! after the fact. speed2 holds the |v|^2 the trip test saw (the store may already hold the
-//! next step's values).
+//! after the fact, from the values the trip test saw (c.checked_*, speed2: the store may
+//! already hold the next step's).
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void report_tripped(const ParticleStore<Mem>& s, const GuardViews<Mem>& guard, const Vec3& guard_lo,
-                                           const Vec3& guard_hi, const int begin, const int end, const real* speed2) {
+KOKKOS_INLINE_FUNCTION void report_tripped(const ParticleStore<Mem>& s, const GuardViews<Mem>& guard, const ChunkValues& c,
+                                           const int begin, const int end, const real* speed2) {
   for (int i = begin; i < end; ++i) {
     bool finite = true, in = true;
     for (int d = 0; d < 3; ++d) {
-      const real lo = d == 0 ? guard_lo.x : (d == 1 ? guard_lo.y : guard_lo.z);
-      const real hi = d == 0 ? guard_hi.x : (d == 1 ? guard_hi.y : guard_hi.z);
-      finite = finite && is_finite(s.x(i, d)) && is_finite(s.v(i, d)) && is_finite(s.w(i, d));
-      in = in && inside(s.x(i, d), lo, hi);
+      const int at = 3 * (i - begin) + d;
+      finite = finite && is_finite(c.checked_x[at]) && is_finite(c.checked_v[at]) && is_finite(c.checked_w[at]);
+      in = in && inside(c.checked_x[at], c.lo[at], c.hi[at]);
     }
     if (!finite) {
       Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorNonFinite));

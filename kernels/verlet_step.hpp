@@ -87,6 +87,7 @@ struct VerletFinish {
     R x = Ops::load(s.x.data() + j);
     const auto ok = inside(x, Ops::load(c.lo + at), Ops::load(c.hi + at)) && is_finite(v) && is_finite(w);
     Ops::store(c.speed_sq + at, v * v);
+    c.keep_checked(at, x, v, w);
     if (StartNext) {
       v = v + fl.half_dt * a;
       w = w + fl.half_dt * alpha;
@@ -119,8 +120,7 @@ struct VerletFinish {
     sum_components(c.speed_sq, m, speed2);
     const real max_speed_sq = guard.max_speed_sq;
     for (int l = 0; l < m; ++l) tripped |= speed2[l] > max_speed_sq;
-    // The store may already hold the next step's velocities: the report reads speed2.
-    if (tripped) report_tripped(s, guard, guard_lo, guard_hi, begin, end, speed2);
+    if (tripped) report_tripped(s, guard, c, begin, end, speed2);
     real worst = 0;
     if (StartNext) {
       sum_components(c.disp_sq, m, disp2);

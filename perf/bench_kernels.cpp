@@ -193,7 +193,7 @@ void BM_PermuteParticles(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
   // Permuting a copy: the fixture's own state keeps its order.
   auto s = copy_store<typename Exec::memory_space>(f.state);
-  Kokkos::View<char*, typename Exec::memory_space> scratch;
+  Kokkos::View<real*, typename Exec::memory_space> scratch;
   for (auto _ : st) {
     permute_particles(f.space, s, f.perm, scratch);
     f.space.fence();
@@ -317,7 +317,7 @@ void BM_Rebuild(benchmark::State& st) {
   WallList<mem> walls;
   Kokkos::View<int*, mem> old_row("old_row", f.n);
   VecView<mem> xb("x_at_build", f.n);
-  Kokkos::View<char*, mem> scratch;
+  Kokkos::View<real*, mem> scratch;
   for (auto _ : st) {
     keep_history(f.space, a, carry, f.n);
     bin_particles(f.space, cells, f.grid, s.x, f.n);

@@ -111,7 +111,7 @@ class Simulation {
   CellList<mem> cells_;
   VecView<mem> force_, torque_, x_at_build_;
   Kokkos::View<int*, mem> old_row_;
-  Kokkos::View<char*, mem> permute_scratch_;  //!< the sort's buffer, kept between rebuilds
+  Kokkos::View<real*, mem> permute_scratch_;  //!< the sort's buffer, kept between rebuilds
   WallList<mem> walls_;
   mutable BarOrder<mem> bar_order_;        //!< the bar's candidates by gid, made on demand
   mutable std::int64_t bar_order_of_ = -1;  //!< the list build (rebuild count) bar_order_ was made for

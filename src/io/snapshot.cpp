@@ -28,7 +28,7 @@ Snapshot make_snapshot(double t, const HostParticles& store) {
   snap.id.resize(n);
   for (std::size_t row = 0; row < n; ++row) {
     const std::size_t i = order[row];
-    for (std::size_t k = 0; k < 3; ++k) {  // LayoutLeft views: (i, k) is not contiguous in k
+    for (std::size_t k = 0; k < 3; ++k) {  // the store's layout is the engine's; the snapshot is row-major
       snap.x[3 * row + k] = store.x(i, k);
       snap.v[3 * row + k] = store.v(i, k);
       snap.w[3 * row + k] = store.w(i, k);

@@ -1,4 +1,4 @@
-//! make_snapshot / make_store: sorting by id and LayoutLeft -> row-major conversion.
+//! make_snapshot / make_store: sorting by id and the conversion to row-major arrays.
 #include "io_test_support.hpp"
 
 #include <io/snapshot.hpp>
