@@ -4,9 +4,14 @@
 # `granmix analyze`, checkpoint/restart (bitwise continuation, SIGINT/SIGTERM, kill -9), the
 # binary's whole output files across threads, backends and rebuild schedules (same_file.py).
 # All names start with "app.".
+# The GoogleTest main (no per-target macros) and the helpers are compiled once for the three
+# app executables (main.cpp also for the hard tests) instead of once per executable: 5 objects
+# fewer per build (measured: main.cpp 1.9 s of CPU, app_test_support.cpp 2.0-2.2 s in Release,
+# 1.9 s and 3.5-4.3 s with ASan+UBSan).
+add_library(granmix_app_test_main OBJECT main.cpp)
+add_library(granmix_app_test_support OBJECT app_test_support.cpp)
+target_link_libraries(granmix_app_test_main PRIVATE granmix_driver granmix_analysis GTest::gtest granmix_warnings)
 add_executable(granmix_app_tests
-  main.cpp
-  app_test_support.cpp
   test_cli.cpp
   test_run_output.cpp
   test_snapshot_state.cpp
@@ -16,12 +21,16 @@ add_executable(granmix_app_tests
 )
 # Settling the 400-particle paper box takes ~10 s; its checks share one settled bed, so they
 # run in one process (one CTest test, app.settle) instead of one process per check.
-add_executable(granmix_app_settle_tests main.cpp app_test_support.cpp test_settle.cpp)
+add_executable(granmix_app_settle_tests test_settle.cpp)
 # The whole-file determinism checks run the binary on 2 threads: one CTest test
 # (app.cli_determinism) that asks for 2 processors, so that under ctest -j 2 it runs alone
 # (beside another test, its 2-thread runs wait at every barrier on a descheduled thread).
-add_executable(granmix_app_determinism_tests main.cpp app_test_support.cpp test_cli_determinism.cpp)
+add_executable(granmix_app_determinism_tests test_cli_determinism.cpp)
 foreach(exe granmix_app_tests granmix_app_settle_tests granmix_app_determinism_tests)
+  target_link_libraries(${exe} PRIVATE granmix_app_test_main granmix_app_test_support)
+endforeach()
+# (The helpers' object library gets the same macros as the executables.)
+foreach(exe granmix_app_test_support granmix_app_tests granmix_app_settle_tests granmix_app_determinism_tests)
   target_link_libraries(${exe} PRIVATE granmix_driver granmix_analysis GTest::gtest granmix_warnings)
   add_dependencies(${exe} granmix)
   target_compile_definitions(${exe} PRIVATE
