@@ -1,16 +1,23 @@
-// Error of one binary collision against the time step: restitution coefficient and contact
-// duration of a head-on impact of the scene's smallest spheres, for dt = t_c / k, against a
-// reference run at a much finer step (t_c / k_ref). The speed-against-error table of
+// Error of one binary collision against the time step: normal restitution, contact duration
+// and largest overlap of an impact of two of the scene's smallest spheres, and for an oblique
+// impact the tangential restitution and the rebound spin, for dt = t_c / k, against a reference
+// run at a much finer step (t_c / k_ref) of the same scheme. The speed-against-error table of
 // perf/RESULTS.md ("Speed against error") is made from this and perf/speed_vs_error.py.
 //
-//   granmix_impact_error [--law hooke|hertz] [--speed V] [--k 10,20,...] [--k-ref 4000]
+//   granmix_impact_error [--law hooke|hertz] [--scheme gear6|verlet] [--tangential-start step|touch] [--speed V]
+//                        [--tangential-ratio T] [--k 10,20,...] [--k-ref 4000]
 //
-// t_c is the engine's own shortest contact time (the one dt = "auto" uses): Hooke's damped
-// half period, or the Hertz time at the approach speed V. Contact begin and end are located
-// between steps by linear interpolation of the overlap, so the duration is not quantised to dt.
-// The error depends on where between two steps the contact begins: each k is run at
-// kPhases onset phases, and the table gives the largest relative error over them (and the
-// mean restitution).
+// The spheres approach along x at relative speed V; with T > 0 they also pass each other along y
+// at relative speed T V (no initial spin), so friction and the tangential spring act: the
+// tangential restitution is e_t = -u_t(after) / u_t(before), u_t the contact point's relative
+// tangential velocity, and the rebound spin is sphere 0's w_z after the contact, in units of
+// T V / r; e_t's error is absolute (e_t is near 0 for a sticking contact), the others relative.
+// t_c is the engine's own shortest contact time (the one dt = "auto" uses): Hooke's
+// damped half period, or the Hertz time at the approach speed V. Contact begin and end are
+// located between steps by linear interpolation of the overlap, so the duration is not
+// quantised to dt. The error depends on where between two steps the contact begins: each k is
+// run at kPhases onset phases, and the table gives the largest relative error over them (and
+// the mean of each quantity).
 #include <granmix/runtime.hpp>
 #include <granmix/simulation.hpp>
 #include <scene/contact_time.hpp>
@@ -34,7 +41,15 @@ struct Material {
 
 struct ImpactResult {
   double restitution = NAN, duration = NAN, max_overlap = 0;
+  double tangential_restitution = NAN, spin = NAN;  //!< oblique impacts only
   long steps = 0;
+};
+
+struct Impact {
+  NormalLaw law = NormalLaw::hooke;
+  TimeScheme scheme = TimeScheme::gear6;
+  double radius = 0.005, speed = 1.0, tangential_ratio = 0;
+  bool from_touch = false;  //!< contact.tangential_start = "touch"
 };
 
 double overlap_of(const HostParticles& s) {
@@ -42,13 +57,17 @@ double overlap_of(const HostParticles& s) {
   return s.radius(0) + s.radius(1) - std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-//! Two spheres of radius r approaching head-on at relative speed v; the gap closes after
-//! 5 + phase steps (phase in [0, 1): where between two steps the contact begins).
-ImpactResult impact(NormalLaw law, const Material& m, double r, double v, double dt, double phase) {
+//! Two spheres of radius r approaching at relative speed v along x (and passing at
+//! tangential_ratio v along y); the gap closes after 5 + phase steps (phase in [0, 1): where
+//! between two steps the contact begins).
+ImpactResult impact(const Impact& setup, const Material& m, double dt, double phase) {
+  const double r = setup.radius, v = setup.speed, vt = setup.tangential_ratio * v;
   EngineConfig c;
   c.particle = ContactParams::from_material(m.youngs, m.poisson, m.shear, m.gamma_n, m.gamma_t, m.mu);
+  c.particle.tangential_from_touch = setup.from_touch;
   c.wall = c.particle;
-  c.law = law;
+  c.law = setup.law;
+  c.scheme = setup.scheme;
   c.dt = dt;
   c.gravity = {0, 0, 0};
   c.grid_lo = {-0.1, -0.1, -0.1};
@@ -60,6 +79,7 @@ ImpactResult impact(NormalLaw law, const Material& m, double r, double v, double
     const double side = i == 0 ? -1 : 1;
     s.x(i, 0) = side * (r + 0.5 * gap);
     s.v(i, 0) = -side * 0.5 * v;
+    s.v(i, 1) = -side * 0.5 * vt;
     s.radius(i) = r;
     s.gid(i) = i;
   }
@@ -80,6 +100,12 @@ ImpactResult impact(NormalLaw law, const Material& m, double r, double v, double
       // Both spheres' velocities are exact at the step; the contact force is zero again.
       const int a = now.gid(0) == 0 ? 0 : 1, b = 1 - a;
       out.restitution = (now.v(b, 0) - now.v(a, 0)) / v;
+      if (vt > 0) {
+        // Contact point of a on the +x side (offset +r x), of b on the -x side: u_t = (v_a - v_b)_y + r (w_a + w_b)_z.
+        const double ut = now.v(a, 1) - now.v(b, 1) + r * (now.w(a, 2) + now.w(b, 2));
+        out.tangential_restitution = -ut / vt;
+        out.spin = now.w(a, 2) * r / vt;
+      }
       out.steps = k;
       return out;
     }
@@ -101,11 +127,16 @@ std::vector<int> parse_list(const std::string& text) {
 
 int main(int argc, char** argv) {
   CLI::App app{"granmix: error of a binary collision against the time step"};
-  std::string law_name = "hooke", k_list = "10,15,20,30,50,100,200";
-  double speed = 1.0, radius = 0.005;
+  std::string law_name = "hooke", scheme_name = "gear6", start_name = "step", k_list = "10,15,20,30,50,100,200";
+  double speed = 1.0, radius = 0.005, tangential_ratio = 0;
   int k_ref = 4000;
   app.add_option("--law", law_name, "normal contact law")->check(CLI::IsMember({"hooke", "hertz"}));
+  app.add_option("--scheme", scheme_name, "time integration scheme")->check(CLI::IsMember({"gear6", "verlet"}));
+  app.add_option("--tangential-start", start_name, "a new contact's first tangential increment (contact.tangential_start)")
+      ->check(CLI::IsMember({"step", "touch"}));
   app.add_option("--speed", speed, "approach speed [m/s]")->check(CLI::PositiveNumber);
+  app.add_option("--tangential-ratio", tangential_ratio, "relative tangential speed / approach speed (0: head-on)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--radius", radius, "sphere radius [m] (the paper's smallest: 0.005)")->check(CLI::PositiveNumber);
   app.add_option("--k", k_list, "dt = t_c / k for each k (comma-separated)");
   app.add_option("--k-ref", k_ref, "reference run at dt = t_c / k_ref")->check(CLI::PositiveNumber);
@@ -116,29 +147,50 @@ int main(int argc, char** argv) {
   int rc = 0;
   {
     const Material m;
-    const NormalLaw law = law_name == "hooke" ? NormalLaw::hooke : NormalLaw::hertz;
+    Impact setup;
+    setup.law = law_name == "hooke" ? NormalLaw::hooke : NormalLaw::hertz;
+    setup.scheme = scheme_name == "gear6" ? TimeScheme::gear6 : TimeScheme::verlet;
+    setup.from_touch = start_name == "touch";
+    setup.radius = radius;
+    setup.speed = speed;
+    setup.tangential_ratio = tangential_ratio;
     const ContactParams p = ContactParams::from_material(m.youngs, m.poisson, m.shear, m.gamma_n, m.gamma_t, m.mu);
     const double mass = contact_time::sphere_mass(m.density, radius), r_eff = 0.5 * radius, m_eff = 0.5 * mass;
-    const double tc = law == NormalLaw::hooke ? contact_time::hooke(p.kn, r_eff, m_eff, p.gamma_n)
-                                              : contact_time::hertz(p.kn, r_eff, m_eff, speed);
-    const ImpactResult ref = impact(law, m, radius, speed, tc / k_ref, 0.5);
-    std::printf("# %s head-on impact, r = %g m, v = %g m/s, t_c = %.6e s (engine formula)\n", law_name.c_str(), radius,
-                speed, tc);
-    std::printf("# reference dt = t_c/%d: e = %.8f, duration = %.8e s\n", k_ref, ref.restitution, ref.duration);
-    std::printf("# %d onset phases per k: mean restitution, largest relative errors\n", kPhases);
-    std::printf("k,dt,restitution,restitution_rel_error,duration,duration_rel_error,max_overlap_over_r_eff\n");
+    const double tc = setup.law == NormalLaw::hooke ? contact_time::hooke(p.kn, r_eff, m_eff, p.gamma_n)
+                                                    : contact_time::hertz(p.kn, r_eff, m_eff, speed);
+    const ImpactResult ref = impact(setup, m, tc / k_ref, 0.5);
+    std::printf("# %s %s impact (%s, tangential_start %s), r = %g m, v = %g m/s, tangential %g v, t_c = %.6e s (engine formula)\n",
+                law_name.c_str(), tangential_ratio > 0 ? "oblique" : "head-on", scheme_name.c_str(), start_name.c_str(), radius, speed,
+                tangential_ratio, tc);
+    std::printf("# reference dt = t_c/%d: e = %.8f, duration = %.8e s, max overlap / r_eff = %.8f, e_t = %.8f, spin = %.8f\n",
+                k_ref, ref.restitution, ref.duration, ref.max_overlap / r_eff, ref.tangential_restitution, ref.spin);
+    std::printf("# %d onset phases per k: mean of each quantity, largest relative errors (e_t: absolute, in units of the incoming tangential speed)\n", kPhases);
+    std::printf("k,dt,restitution,restitution_rel_error,duration,duration_rel_error,max_overlap_over_r_eff,"
+                "max_overlap_rel_error,tangential_restitution,tangential_restitution_error,spin,spin_rel_error\n");
+    const auto rel = [](double a, double b) { return std::fabs(a / b - 1); };
     for (const int k : parse_list(k_list)) {
-      double e_sum = 0, e_err = 0, t_sum = 0, t_err = 0, h_max = 0;
+      double e_sum = 0, e_err = 0, t_sum = 0, t_err = 0, h_sum = 0, h_err = 0, et_sum = 0, et_err = 0, w_sum = 0, w_err = 0;
       for (int q = 0; q < kPhases; ++q) {
-        const ImpactResult r = impact(law, m, radius, speed, tc / k, (q + 0.5) / kPhases);
+        const ImpactResult r = impact(setup, m, tc / k, (q + 0.5) / kPhases);
         if (std::isnan(r.restitution)) rc = 1;
         e_sum += r.restitution;
         t_sum += r.duration;
-        e_err = std::fmax(e_err, std::fabs(r.restitution / ref.restitution - 1));
-        t_err = std::fmax(t_err, std::fabs(r.duration / ref.duration - 1));
-        h_max = std::fmax(h_max, r.max_overlap / r_eff);
+        h_sum += r.max_overlap / r_eff;
+        e_err = std::fmax(e_err, rel(r.restitution, ref.restitution));
+        t_err = std::fmax(t_err, rel(r.duration, ref.duration));
+        h_err = std::fmax(h_err, rel(r.max_overlap, ref.max_overlap));
+        if (tangential_ratio > 0) {
+          et_sum += r.tangential_restitution;
+          w_sum += r.spin;
+          et_err = std::fmax(et_err, std::fabs(r.tangential_restitution - ref.tangential_restitution));
+          w_err = std::fmax(w_err, rel(r.spin, ref.spin));
+        }
       }
-      std::printf("%d,%.6e,%.8f,%.3e,%.8e,%.3e,%.5f\n", k, tc / k, e_sum / kPhases, e_err, t_sum / kPhases, t_err, h_max);
+      const double nan = std::nan("");
+      std::printf("%d,%.6e,%.8f,%.3e,%.8e,%.3e,%.5f,%.3e,%.8f,%.3e,%.8f,%.3e\n", k, tc / k, e_sum / kPhases, e_err,
+                  t_sum / kPhases, t_err, h_sum / kPhases, h_err, tangential_ratio > 0 ? et_sum / kPhases : nan,
+                  tangential_ratio > 0 ? et_err : nan, tangential_ratio > 0 ? w_sum / kPhases : nan,
+                  tangential_ratio > 0 ? w_err : nan);
     }
   }
   Kokkos::finalize();

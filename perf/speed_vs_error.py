@@ -1,35 +1,52 @@
 #!/usr/bin/python3
-"""Speed against error: the time step dt = t_c / k against
-  (a) a binary collision (granmix_impact_error: restitution and contact duration of two of the
-      smallest spheres, Hooke and Hertz, against dt = t_c / 4000), and
-  (b) the stirred paper bed (granmix run from one settled bed: P_B over [0, T] and the final
-      <Y> of small and large particles, against the finest k of the list), with the wall time
-      per simulated second of each run.
+"""Speed against error, for each time scheme (gear6, verlet) and dt = t_c / k:
+  impacts  a binary collision of two of the paper's smallest spheres (granmix_impact_error),
+           head-on and oblique (tangential speed 0.3 of the approach speed), Hooke and Hertz:
+           the largest relative error over 8 onset phases of the normal restitution e, the
+           contact duration t_c, the largest overlap h_max and (oblique) the tangential
+           restitution e_t, and the rebound spin's error, each against the same scheme at t_c/4000;
+  cost     the wall time per simulated second of the stirred paper bed at each setting: 1 s of
+           stirring from the settled bed's checkpoint, one thread, the settings interleaved,
+           ROUNDS rounds, the median (run it on a quiet machine);
+  table    the table a user reads: per setting the impact errors, the bed's dt-induced bias with
+           its ensemble error (perf/ensemble_bias.py's ensemble.csv), the cost, and the cheapest
+           setting that meets (a) 1 % impact error and (b) a bed bias below the ensemble error;
+           and the plot of error against cost.
 
-t_c is the engine's shortest contact time, the one `time.dt = "auto"` uses: each bed run is
-`--set time.dt="auto" --set time.dt_safety=1/k`, so k means the same in both parts.
+t_c is the engine's shortest contact time, the one `time.dt = "auto"` uses (Hooke: 2.947e-4 s
+for two r = 5 mm spheres of the paper's material), so k means the same in every part.
 
-    perf/speed_vs_error.py --build build-perf --out perf/results/speed_vs_error [--duration 0.5]
-        [--k 10,15,20,30,50,100,200] [--threads 2] [--bed BED.h5]
+    perf/speed_vs_error.py impacts --build build --out perf/results/speed_vs_error
+    perf/speed_vs_error.py cost --build build --out perf/results/speed_vs_error --bed BED.checkpoint.h5 [--rounds 3]
+    perf/speed_vs_error.py table --out perf/results/speed_vs_error --ensemble perf/results/ensemble
 
-Writes OUT/impact_<law>.csv, OUT/bed.csv, OUT/speed_vs_error.png and prints Markdown tables.
 Needs h5py, numpy, matplotlib (Debian: /usr/bin/python3).
 """
 import argparse
 import csv
 import io
+import math
 import os
 import pathlib
+import statistics
 import subprocess
 import sys
 import time
 
-import h5py
-import numpy as np
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+SCHEMES = ("gear6", "verlet")
+STARTS = ("step", "touch")  # contact.tangential_start
+VARIANTS = [(s, t) for s in SCHEMES for t in STARTS]
+LAWS = ("hooke", "hertz")
+GEOMETRIES = {"headon": 0.0, "oblique": 0.3}
+KS = (10, 15, 20, 30, 50, 100, 200)
+COST_KS = (10, 20, 30, 50)
+T_C_HOOKE = 2.947e-4  # the engine's t_c of the paper's smallest pair (granmix_impact_error prints it)
+
 
 
 def run(cmd, **kw):
@@ -37,138 +54,212 @@ def run(cmd, **kw):
     return subprocess.run([str(c) for c in cmd], check=True, **kw)
 
 
-def impact_table(build, law, ks):
-    exe = pathlib.Path(build) / "perf" / "granmix_impact_error"
-    out = run([exe, "--law", law, "--k", ",".join(map(str, ks))], capture_output=True, text=True).stdout
-    header = [line for line in out.splitlines() if line.startswith("#")]
-    rows = list(csv.DictReader(io.StringIO("\n".join(line for line in out.splitlines() if not line.startswith("#")))))
-    return header, rows
+def impact_csv(out_dir, variant, law, geometry):
+    return out_dir / f"impact_{variant[0]}_{variant[1]}_{law}_{geometry}.csv"
 
 
-def read_bed_output(out, row):
-    with h5py.File(out, "r") as f:
-        row["dt"] = float(f.attrs["dt"])
-        row["P_B"] = float(f["summary"].attrs["P_B"])
-        ts = f["timeseries"]
-        row["Y_small"] = float(ts["Y_small"][-1])
-        row["Y_large"] = float(ts["Y_large"][-1])
-        row["max_overlap"] = float(np.max(ts["max_overlap_ratio"][:]))
-    return row
+def impacts(a, out_dir):
+    exe = pathlib.Path(a.build) / "perf" / "granmix_impact_error"
+    for variant in VARIANTS:
+        for law in LAWS:
+            for geometry, ratio in GEOMETRIES.items():
+                text = run([exe, "--law", law, "--scheme", variant[0], "--tangential-start", variant[1],
+                            "--tangential-ratio", ratio, "--k", ",".join(map(str, KS))], capture_output=True, text=True).stdout
+                impact_csv(out_dir, variant, law, geometry).write_text(text)
+                print(text)
 
 
-def bed_run(granmix, bed, k, duration, threads, out_dir, previous):
-    out = pathlib.Path(out_dir) / f"bed_k{k}.h5"
-    if k in previous and previous[k].get("rc") == "0" and out.exists():
-        old = previous[k]
-        print(f"reusing {out} (wall {old['wall_s']} s from the run that wrote it)", file=sys.stderr)
-        row = {"k": k, "rc": 0, "wall_s": float(old["wall_s"]), "wall_per_sim_s": float(old["wall_per_sim_s"])}
-        return read_bed_output(out, row)
-    cmd = [granmix, "run", "--initial", bed, "-o", out, "-q", "--threads", threads,
-           "--set", 'time.dt="auto"', "--set", f"time.dt_safety={1.0 / k!r}",
-           "--set", f"time.duration={duration!r}", "--set", f"analysis.window=[0.0, {duration!r}]",
-           "--set", f"output.snapshot_interval={duration!r}", "--set", f"output.checkpoint_interval={duration!r}"]
-    t0 = time.monotonic()
-    proc = subprocess.run([str(c) for c in cmd], capture_output=True, text=True)
-    wall = time.monotonic() - t0
-    print("$ " + " ".join(str(c) for c in cmd) + f"   # rc {proc.returncode}, {wall:.1f} s", file=sys.stderr, flush=True)
-    row = {"k": k, "rc": proc.returncode, "wall_s": wall, "wall_per_sim_s": wall / duration}
-    if proc.returncode != 0:
-        row["error"] = proc.stderr.strip().splitlines()[-1] if proc.stderr.strip() else "?"
-        return row
-    return read_bed_output(out, row)
+def read_impact(out_dir, variant, law, geometry):
+    path = impact_csv(out_dir, variant, law, geometry)
+    lines = [line for line in path.read_text().splitlines() if not line.startswith("#")]
+    return {int(r["k"]): {k: float(v) for k, v in r.items()} for r in csv.DictReader(io.StringIO("\n".join(lines)))}
+
+
+def cost(a, out_dir):
+    path = out_dir / "cost.csv"
+    fields = ["round", "scheme", "tangential_start", "k", "dt", "duration", "wall_s", "wall_per_sim_s"]
+    print(f"date: {time.strftime('%Y-%m-%d %H:%M:%S', time.gmtime())} UTC; load: {os.getloadavg()}", flush=True)
+    granmix = a.granmix or str(pathlib.Path(a.build) / "apps" / "granmix")
+    rows = []
+    for rnd in range(1, a.rounds + 1):
+        # Every k with the default start, and the "touch" start beside it at k = 30 (its cost).
+        for k, start in [(k, "step") for k in COST_KS] + [(30, "touch")]:
+            for scheme in SCHEMES:
+                out = pathlib.Path(a.scratch) / f"cost_{scheme}_{start}_{k}.h5"
+                cmd = [granmix, "run", "--initial-checkpoint", a.bed, "-o", out, "-q", "--threads", "1",
+                       "--set", f"integrator.scheme={scheme}", "--set", f"contact.tangential_start={start}",
+                       "--set", 'time.dt="auto"',
+                       "--set", f"time.dt_safety={1.0 / k!r}", "--set", f"time.duration={a.cost_duration!r}",
+                       "--set", f"output.snapshot_interval={a.cost_duration!r}",
+                       "--set", f"output.checkpoint_interval={a.cost_duration!r}"]
+                t0 = time.monotonic()
+                run(cmd, capture_output=True)
+                wall = time.monotonic() - t0
+                import h5py
+                with h5py.File(out, "r") as f:
+                    dt = float(f.attrs["dt"])
+                rows.append({"round": rnd, "scheme": scheme, "tangential_start": start, "k": k, "dt": dt, "duration": a.cost_duration,
+                             "wall_s": f"{wall:.3f}", "wall_per_sim_s": f"{wall / a.cost_duration:.3f}"})
+                print(rows[-1], flush=True)
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(rows)
+    print(f"load at the end: {os.getloadavg()}; wrote {path}")
+
+
+def read_cost(out_dir):
+    path = out_dir / "cost.csv"
+    if not path.exists():
+        return {}
+    by = {}
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            by.setdefault((r["scheme"], r["tangential_start"], int(r["k"])), []).append(float(r["wall_per_sim_s"]))
+    return {key: statistics.median(v) for key, v in by.items()}
+
+
+def read_ensemble(path):
+    if path is None or not (path / "ensemble.csv").exists():
+        return {}
+    with open(path / "ensemble.csv") as f:
+        rows = list(csv.DictReader(f))
+    return {(r["scheme"], int(r["k"])): r for r in rows if int(r["members"]) > 1}
+
+
+def impact_error(out_dir, variant, k):
+    """Largest relative error over laws and geometries of e, t_c, h_max, e_t and the rebound spin; and the spin's alone."""
+    worst, spin = 0.0, 0.0
+    for law in LAWS:
+        for geometry in GEOMETRIES:
+            r = read_impact(out_dir, variant, law, geometry)[k]
+            for q in ("restitution_rel_error", "duration_rel_error", "max_overlap_rel_error"):
+                worst = max(worst, r[q])
+            if geometry == "oblique":
+                worst = max(worst, r["tangential_restitution_error"])
+                spin = max(spin, r["spin_rel_error"])
+    return max(worst, spin), spin
+
+
+def table(a, out_dir):
+    cost_of = read_cost(out_dir)
+    # Settings without a measured cost (k outside COST_KS) get the scheme's median measured wall
+    # time per step times k / t_c steps per simulated second (marked "~" in the table).
+    per_step = {}
+    for s in SCHEMES:
+        x = [c * T_C_HOOKE / k for (sc, st, k), c in cost_of.items() if sc == s and st == "step"]
+        if x:
+            per_step[s] = statistics.median(x)
+    # Or from a measured wall time per particle-step (--cost-per-particle-step gear6=US,verlet=US,
+    # microseconds on the 1.6k bed, e.g. granmix_bench_scene's, interleaved): the same "~" marking.
+    if a.cost_per_particle_step:
+        for item in a.cost_per_particle_step.split(","):
+            s, us = item.split("=")
+            per_step.setdefault(s, float(us) * 1e-6 * 1600)
+    ens = read_ensemble(pathlib.Path(a.ensemble) if a.ensemble else None)
+    for law in LAWS:
+        for geometry in GEOMETRIES:
+            print(f"\n{law}, {geometry} (largest error over 8 onset phases against t_c/4000 of the same variant; "
+                  "relative, e_t absolute)")
+            cols = ["e", "t_c", "h_max"] + (["e_t", "spin"] if geometry == "oblique" else [])
+            head = "| k |" + "".join(f" {v[0]}/{v[1]}: {cols[0]} |" + "".join(f" {c} |" for c in cols[1:]) for v in VARIANTS)
+            print(head)
+            print("|---" * (head.count("|") - 1) + "|")
+            rows = {v: read_impact(out_dir, v, law, geometry) for v in VARIANTS}
+            for k in KS:
+                cells = []
+                for v in VARIANTS:
+                    r = rows[v][k]
+                    cells += [f"{r['restitution_rel_error']:.2e}", f"{r['duration_rel_error']:.2e}",
+                              f"{r['max_overlap_rel_error']:.2e}"]
+                    if geometry == "oblique":
+                        cells += [f"{r['tangential_restitution_error']:.2e}", f"{r['spin_rel_error']:.2e}"]
+                print(f"| {k} | " + " | ".join(cells) + " |")
+
+    # The table a user reads.
+    ref = None
+    if ens:
+        ref_key = max((key for key in ens if key[0] == "gear6"), key=lambda key: key[1], default=None)
+        ref = ens.get(ref_key) if ref_key else None
+    print("\nPer setting: the worst impact error (relative, over Hooke/Hertz, head-on/oblique, e, t_c, h_max, e_t, "
+          "rebound spin), the spin's alone, the bed's difference from the reference with its combined standard error, the cost")
+    print("| scheme | tangential_start | k | dt [s] | impact error | spin error | bed P_B diff. [mm/s] | "
+          "bed <Y>_small diff. (of H_PB) | bed <Y>_large diff. (of H_PB) | wall s per simulated s (1 thread) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    plot = {v: [] for v in VARIANTS}
+    for v in VARIANTS:
+        s = v[0]
+        for k in KS:
+            worst, spin = impact_error(out_dir, v, k)
+            bed_cells, bed_ok = [], None
+            e = ens.get((s, k)) if v[1] == "step" else None  # the ensembles ran the default start
+            if e and ref:
+                bed_ok = True
+                for q, scale in (("P_B", 1e3), ("Y_small", 1.0), ("Y_large", 1.0)):
+                    m, se = float(e[q + "_mean"]) * scale, float(e[q + "_se"]) * scale
+                    if e is ref:
+                        bed_cells.append("reference")
+                        continue
+                    d = m - float(ref[q + "_mean"]) * scale
+                    c = math.hypot(se, float(ref[q + "_se"]) * scale)
+                    bed_ok = bed_ok and abs(d) <= 2 * c
+                    bed_cells.append(f"{d:+.4f} ± {c:.4f}{' *' if abs(d) > 2 * c else ''}")
+            else:
+                bed_cells = ["–"] * 3
+            cps = cost_of.get((s, v[1], k))
+            cost_cell = f"{cps:.1f}" if cps else "–"
+            if not cps and s in per_step:
+                cps = per_step[s] * k / T_C_HOOKE
+                cost_cell = f"~{cps:.1f}"
+            print(f"| {s} | {v[1]} | {k} | {T_C_HOOKE / k:.3e} | {worst:.2e} | {spin:.2e} | " + " | ".join(bed_cells)
+                  + f" | {cost_cell} |")
+            plot[v].append((k, worst, cps if cps else math.nan, bed_ok))
+    for v in VARIANTS:
+        ok_a = [(cps, k) for k, worst, cps, _ in plot[v] if cps == cps and worst <= 0.01]
+        ok_b = [(cps, k) for k, _, cps, bed_ok in plot[v] if cps == cps and bed_ok]
+        print(f"{v[0]}/{v[1]}: cheapest with impact error <= 1 %: " + (f"t_c/{min(ok_a)[1]} ({min(ok_a)[0]:.1f} s per simulated s)" if ok_a else "none measured")
+              + "; cheapest with bed bias within 2 standard errors: "
+              + (f"t_c/{min(ok_b)[1]} ({min(ok_b)[0]:.1f} s per simulated s)" if ok_b else "none measured"))
+
+    for s in SCHEMES:
+        if (s, "touch", 30) in cost_of and (s, "step", 30) in cost_of:
+            print(f"{s}: cost of tangential_start touch / step at t_c/30: "
+                  f"{cost_of[(s, 'touch', 30)] / cost_of[(s, 'step', 30)]:.3f} (medians of interleaved rounds)")
+
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for v, mark in zip(VARIANTS, ("o-", "o:", "s-", "s:")):
+        pts = [(cps, worst) for k, worst, cps, _ in plot[v]]
+        ax.loglog([p[0] for p in pts], [p[1] for p in pts], mark, label=f"{v[0]}, tangential_start {v[1]}")
+        for (k, _, _, _), p in zip(plot[v], pts):
+            ax.annotate(f"t_c/{k}", p, fontsize=6)
+    ax.axhline(0.01, color="grey", lw=0.8, ls=":")
+    ax.set_xlabel("wall s per simulated s, paper bed, 1 thread")
+    ax.set_ylabel("worst binary-impact relative error")
+    ax.set_title("Speed against error")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out_dir / "speed_vs_error_schemes.png", dpi=110)
+    print(f"\nwrote {out_dir / 'speed_vs_error_schemes.png'}")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--build", default="build-perf")
+    ap.add_argument("part", choices=["impacts", "cost", "table"])
+    ap.add_argument("--build", default="build")
     ap.add_argument("--granmix", default=None, help="granmix binary (default BUILD/apps/granmix)")
     ap.add_argument("--out", default="perf/results/speed_vs_error")
-    ap.add_argument("--k", default="10,15,20,30,50,100,200")
-    ap.add_argument("--duration", type=float, default=0.5)
-    ap.add_argument("--threads", default="2")
-    ap.add_argument("--bed", default=None, help="settled bed (default: settle one into OUT/bed.h5)")
-    ap.add_argument("--reuse", action="store_true", help="reuse the bed runs of OUT/bed.csv whose outputs exist")
+    ap.add_argument("--bed", default=None, help="settled bed's checkpoint (cost)")
+    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--cost-duration", type=float, default=1.0)
+    ap.add_argument("--scratch", default="/tmp")
+    ap.add_argument("--ensemble", default=None, help="perf/ensemble_bias.py's OUT folder (table)")
+    ap.add_argument("--cost-per-particle-step", default=None,
+                    help="gear6=US,verlet=US: measured µs per particle-step (1.6k bed, 1 thread) for settings without cost.csv rows")
     a = ap.parse_args()
-    ks = [int(k) for k in a.k.split(",")]
     out_dir = pathlib.Path(a.out)
     out_dir.mkdir(parents=True, exist_ok=True)
-    granmix = a.granmix or str(pathlib.Path(a.build) / "apps" / "granmix")
-    print(f"date: {time.strftime('%Y-%m-%d %H:%M:%S', time.gmtime())} UTC; load: {os.getloadavg()}", flush=True)
-
-    impacts = {}
-    for law in ("hooke", "hertz"):
-        header, rows = impact_table(a.build, law, ks)
-        impacts[law] = rows
-        with open(out_dir / f"impact_{law}.csv", "w") as f:
-            f.write("\n".join(header) + "\n")
-            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-            w.writeheader()
-            w.writerows(rows)
-        print("\n" + "\n".join(header))
-        print("| k | dt [s] | e | rel. error of e | t_c rel. error | max overlap / r_eff |")
-        print("|---|---|---|---|---|---|")
-        for r in rows:
-            print(f"| {r['k']} | {float(r['dt']):.3e} | {float(r['restitution']):.6f} | "
-                  f"{float(r['restitution_rel_error']):.2e} | {float(r['duration_rel_error']):.2e} | "
-                  f"{float(r['max_overlap_over_r_eff']):.4f} |")
-
-    bed = a.bed
-    if bed is None:
-        bed = str(out_dir / "bed.h5")
-        if not pathlib.Path(bed).exists():
-            run([granmix, "run", "--set", "time.duration=0", "-o", bed, "-q", "--threads", a.threads])
-    previous = {}
-    if a.reuse and (out_dir / "bed.csv").exists():
-        with open(out_dir / "bed.csv") as f:
-            previous = {int(r["k"]): r for r in csv.DictReader(f)}
-    beds = [bed_run(granmix, bed, k, a.duration, a.threads, out_dir, previous) for k in ks]
-    ref = max((r for r in beds if r["rc"] == 0), key=lambda r: r["k"])
-    for r in beds:
-        if r["rc"] == 0:
-            for q in ("P_B", "Y_small", "Y_large"):
-                r[q + "_rel_error"] = abs(r[q] / ref[q] - 1)
-    fields = ["k", "rc", "dt", "wall_s", "wall_per_sim_s", "P_B", "P_B_rel_error", "Y_small", "Y_small_rel_error",
-              "Y_large", "Y_large_rel_error", "max_overlap", "error"]
-    with open(out_dir / "bed.csv", "w") as f:
-        w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(beds)
-    print(f"\nStirred paper bed (Hooke), T = {a.duration} s from one settled bed, {a.threads} threads; "
-          f"reference k = {ref['k']}")
-    print("| k | dt [s] | wall s per simulated s | P_B [cm/s] | P_B rel. diff. | <Y>_small | rel. diff. | <Y>_large | rel. diff. | max overlap / r_eff |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    for r in beds:
-        if r["rc"] != 0:
-            print(f"| {r['k']} | – | – | exit {r['rc']}: {r.get('error', '')} | | | | | | |")
-            continue
-        print(f"| {r['k']} | {r['dt']:.3e} | {r['wall_per_sim_s']:.1f} | {100 * r['P_B']:.4f} | {r['P_B_rel_error']:.2e} | "
-              f"{r['Y_small']:.5f} | {r['Y_small_rel_error']:.2e} | {r['Y_large']:.5f} | {r['Y_large_rel_error']:.2e} | "
-              f"{r['max_overlap']:.3f} |")
-
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    for law, rows in impacts.items():
-        k = np.array([float(r["k"]) for r in rows])
-        axes[0].loglog(k, [float(r["restitution_rel_error"]) for r in rows], "o-", label=f"{law}: restitution")
-        axes[0].loglog(k, [float(r["duration_rel_error"]) for r in rows], "s--", label=f"{law}: contact duration")
-    axes[0].set_xlabel("k = t_c / dt")
-    axes[0].set_ylabel("relative error vs dt = t_c/4000")
-    axes[0].set_title("Binary collision (Gear-6)")
-    axes[0].grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize=8)
-    ok = [r for r in beds if r["rc"] == 0 and r["k"] != ref["k"]]
-    cost = [1.0 / r["dt"] for r in ok]  # steps per simulated second: the exact cost; wall times are in the table
-    for q, mark in (("P_B", "o-"), ("Y_small", "s--"), ("Y_large", "^:")):
-        axes[1].loglog(cost, [max(r[q + "_rel_error"], 1e-12) for r in ok], mark, label=q)
-    for r in ok:
-        axes[1].annotate(f"t_c/{r['k']}", (1.0 / r["dt"], max(r["P_B_rel_error"], 1e-12)), fontsize=7)
-    axes[1].set_xlabel("steps per simulated second (1/dt)")
-    axes[1].set_ylabel(f"relative difference vs t_c/{ref['k']}")
-    axes[1].set_title(f"Stirred paper bed, T = {a.duration} s")
-    axes[1].grid(True, which="both", alpha=0.3)
-    axes[1].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out_dir / "speed_vs_error.png", dpi=110)
-    print(f"\nwrote {out_dir}/impact_hooke.csv, impact_hertz.csv, bed.csv, speed_vs_error.png")
+    {"impacts": impacts, "cost": cost, "table": table}[a.part](a, out_dir)
 
 
 if __name__ == "__main__":

@@ -66,6 +66,28 @@ TEST(ContactLaw, SlidingNeverGrowsTheSpring) {
   EXPECT_NEAR(delta.x, 30.0 * dt, 1e-18);
 }
 
+TEST(ContactLaw, TangentialStartFromTouch) {
+  // A new contact 5e-7 m deep, approaching at 0.1 m/s: it touched h / -v_n = 5e-6 s ago, half
+  // a step of 1e-5 s. "touch" charges the spring for those 5e-6 s, "step" for the whole step.
+  const real r = 0.005, m = 1e-3, dt = 1e-5;
+  const Vec3 n{1, 0, 0}, v{-0.1, 0.02, 0};
+  ContactParams touch = kPaper;
+  touch.tangential_from_touch = true;
+  const auto first_increment = [&](const ContactParams& p, real h, Vec3 delta, const Vec3& vel) {
+    evaluate_contact<HookeNormal>(p, h, n, r, m, vel, delta, dt);
+    return delta;
+  };
+  EXPECT_NEAR(first_increment(touch, 5e-7, {0, 0, 0}, v).y, 0.02 * 5e-6, 1e-22);
+  EXPECT_NEAR(first_increment(kPaper, 5e-7, {0, 0, 0}, v).y, 0.02 * dt, 1e-22);
+  // Deeper than one step's approach (h / -v_n = 1e-3 s): at most dt.
+  EXPECT_EQ(first_increment(touch, 1e-4, {0, 0, 0}, v).y, first_increment(kPaper, 1e-4, {0, 0, 0}, v).y);
+  // A contact with a history, or a new one that separates (v_n > 0): the whole step, bit for bit.
+  const Vec3 loaded{0, 3e-7, 0};
+  EXPECT_EQ(first_increment(touch, 5e-7, loaded, v).y, first_increment(kPaper, 5e-7, loaded, v).y);
+  const Vec3 leaving{0.1, 0.02, 0};
+  EXPECT_EQ(first_increment(touch, 5e-7, {0, 0, 0}, leaving).y, first_increment(kPaper, 5e-7, {0, 0, 0}, leaving).y);
+}
+
 TEST(ContactLaw, HistoryIsRotatedIntoTheTangentPlaneKeepingLength) {
   Vec3 delta{1e-6, 1e-6, 0};  // has a normal component along y
   ContactParams p = kPaper;

@@ -227,6 +227,26 @@ ReboundDifference mean(const std::vector<ReboundDifference>& d) {
 }
 }  // namespace
 
+namespace {
+//! The engine's rebound minus the reference's (in v_t units) for `onsets` first touches spread
+//! evenly over one step of length `step`, none on a step (where rounding would pick the side).
+template <class Space>
+std::vector<ReboundDifference> sticking_rebound_differences(EngineConfig c, real step, real vt, real vn, real r,
+                                                            const reference::Rebound& ref, int onsets) {
+  c.dt = step;
+  std::vector<ReboundDifference> out;
+  for (int j = 0; j < onsets; ++j) {
+    const real gap = vn * step * (2 + (j + 0.5) / onsets);  // first touch between steps 2 and 3
+    // The engine's contact lasts the reference's within a step: 80 % of it in one call.
+    const auto unread = static_cast<std::int64_t>((gap / vn + 0.8 * ref.duration) / step);
+    const HostParticles after = floor_rebound<Space>(c, vt, vn, r, gap, unread);
+    const real slip = after.v(0, 0) + after.w(0, 2) * r;  // contact-point velocity
+    out.push_back({(after.v(0, 0) - ref.vt) / vt, (after.w(0, 2) - ref.spin) * r / vt, (slip - ref.slip) / vt});
+  }
+  return out;
+}
+}  // namespace
+
 TEST(Impact, SphereOnWallObliqueStickingRollsAway) {
   // Below the sliding threshold the contact point nearly comes to rest (rigid-body theory:
   // v_t' = (5/7) v_t, omega' = -v_t' / r), but with the tangential spring's compliance the rebound
@@ -271,18 +291,7 @@ TEST(Impact, SphereOnWallObliqueStickingRollsAway) {
     // step, where rounding would pick the side.
     const int onsets = 6;
     auto engine_differences = [&](real step) {
-      EngineConfig ce = c;
-      ce.dt = step;
-      std::vector<ReboundDifference> out;
-      for (int j = 0; j < onsets; ++j) {
-        const real gap = vn * step * (2 + (j + 0.5) / onsets);  // first touch between steps 2 and 3
-        // The engine's contact lasts the reference's within a step: 80 % of it in one call.
-        const auto unread = static_cast<std::int64_t>((gap / vn + 0.8 * ref.duration) / step);
-        const HostParticles after = floor_rebound<Space>(ce, vt, vn, r, gap, unread);
-        const real slip = after.v(0, 0) + after.w(0, 2) * r;  // contact-point velocity
-        out.push_back({(after.v(0, 0) - ref.vt) / vt, (after.w(0, 2) - ref.spin) * r / vt, (slip - ref.slip) / vt});
-      }
-      return out;
+      return sticking_rebound_differences<Space>(c, step, vt, vn, r, ref, onsets);
     };
     const std::vector<ReboundDifference> at_dt = engine_differences(dt), at_half = engine_differences(dt / 2);
     const ReboundDifference mean_dt = mean(at_dt), mean_half = mean(at_half);
@@ -313,6 +322,42 @@ TEST(Impact, SphereOnWallObliqueStickingRollsAway) {
     EXPECT_NEAR(mean_half.vt / mean_dt.vt, 0.5, 0.12);
     EXPECT_NEAR(mean_half.spin_r / mean_dt.spin_r, 0.5, 0.12);
     EXPECT_NEAR(mean_half.slip / mean_dt.slip, 0.5, 0.12);
+  });
+}
+
+TEST(Impact, SphereOnWallObliqueStickingTangentialStartFromTouch) {
+  // The sticking impact above, with contact.tangential_start = "touch" (the first step charges
+  // the spring for the time since the touch, not the whole step), for both schemes: closer to
+  // the same independent reference than "step", and still converging to it as dt halves.
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    for (const TimeScheme scheme : {TimeScheme::gear6, TimeScheme::verlet}) {
+      EngineConfig step = paper_config();
+      step.scheme = scheme;
+      step.wall.mu = 0.8;
+      EngineConfig touch = step;
+      touch.wall.tangential_from_touch = true;
+      const real r = 0.01, vn = 0.5, vt = 0.2, dt = step.dt;
+      const auto model = reference::SphereOnWall::solid(r, 700, 1e7, 0.2, 3e6, 100, 100, step.wall.mu);
+      const reference::Rebound ref = reference::oblique_rebound(model, vt, vn, dt / 200);
+      const int onsets = 6;
+      const ReboundDifference s1 = mean(sticking_rebound_differences<Space>(step, dt, vt, vn, r, ref, onsets));
+      const ReboundDifference t1 = mean(sticking_rebound_differences<Space>(touch, dt, vt, vn, r, ref, onsets));
+      const ReboundDifference t2 = mean(sticking_rebound_differences<Space>(touch, dt / 2, vt, vn, r, ref, onsets));
+      std::printf("%s, mean over the onsets (v_t units): step %+.3e %+.3e %+.3e; touch %+.3e %+.3e %+.3e at dt, "
+                  "%+.3e %+.3e %+.3e at dt/2\n",
+                  scheme == TimeScheme::gear6 ? "gear6" : "verlet", s1.vt, s1.spin_r, s1.slip, t1.vt, t1.spin_r,
+                  t1.slip, t2.vt, t2.spin_r, t2.slip);
+      // Measured (mean spin r, slip; v_t units): Gear-6 step -4.24e-3, -5.96e-3, touch +1.78e-3,
+      // +2.47e-3 (0.42 of step), at dt/2 +8.26e-4, +1.15e-3 (0.46); Verlet step -6.62e-3,
+      // -9.28e-3, touch -5.61e-4, -7.86e-4 (0.085 of step), at dt/2 -4.87e-4, -6.81e-4 (0.87:
+      // near the floor where the reference's model and the engine's differ by more than the
+      // touch's remaining error).
+      EXPECT_LT(std::abs(t1.spin_r), 0.6 * std::abs(s1.spin_r));
+      EXPECT_LT(std::abs(t1.slip), 0.6 * std::abs(s1.slip));
+      EXPECT_LT(std::abs(t2.spin_r), 0.95 * std::abs(t1.spin_r));
+      EXPECT_LT(std::abs(t2.slip), 0.95 * std::abs(t1.slip));
+    }
   });
 }
 

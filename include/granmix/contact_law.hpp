@@ -6,6 +6,7 @@
 //!   Hertz: F_n = k_n h sqrt(r_ij h) n - m_ij gamma_n v_n   (dimensionally consistent form)
 //! Tangential force (paper eq. 4, NOTES.md item 5): trial F_t = -gamma_t m_ij v_t - k_t sqrt(r_ij h) delta_t,
 //! capped at mu |F_n|; at the cap delta_t is shrunk (never grown) until the spring alone is within the cap.
+//! delta_t grows by v_t dt per step (a new contact's first step optionally by v_t times the time since its touch).
 //! k_n = (4/3) E / (2 (1 - nu)),  k_t = (8/3) G / (2 - nu)  (G is its own input, NOTES.md item 4).
 //!
 //! Every expression is written so that swapping i and j (n -> -n, v_rel -> -v_rel,
@@ -24,6 +25,9 @@ struct ContactParams {
   real gamma_n = 0;  //!< normal dissipation [1/s]
   real gamma_t = 0;  //!< tangential dissipation [1/s]
   real mu = 0;       //!< Coulomb friction coefficient
+  //! A new contact's first tangential displacement is v_t times the time since the touch
+  //! (h / -v_n, at most dt) instead of v_t dt (scene contact.tangential_start = "touch").
+  bool tangential_from_touch = false;
 
   //! Stiffness coefficients from the paper's formulas.
   static ContactParams from_material(real youngs, real poisson, real shear, real gamma_n, real gamma_t, real mu) {
@@ -91,7 +95,20 @@ KOKKOS_FORCEINLINE_FUNCTION ContactForceT<R> evaluate_contact(const ContactParam
     const Vec3T<R> scaled = f * d;
     d = simd::select(rescale, scaled, d);
   }
-  d = d + dt * vt;
+  // The displacement grows by v_t over the step. A new contact (no history yet) began between
+  // two steps: from its touch, the overlap has grown at the approach speed for h / -v_n, which
+  // tangential_from_touch takes as its first increment's duration (the usual update charges
+  // the whole step: the spring starts up to v_t dt too long; perf/RESULTS.md, "Speed against
+  // error", measures what each choice costs in an oblique impact's rebound).
+  Vec3T<R> increment = dt * vt;
+  if (p.tangential_from_touch) {
+    const simd::Mask<R> fresh = delta_len2 == 0.0 && vn < 0.0;
+    if (simd::any(fresh)) {
+      const R since = h / simd::select(fresh, -vn, R(1.0));
+      increment = simd::select(fresh && since < dt, since * vt, increment);
+    }
+  }
+  d = d + increment;
 
   const R fn = Normal::elastic(p.kn, r_eff, h) - m_eff * p.gamma_n * vn;
   const R kt_eff = p.kt * simd::sqrt(r_eff * h);

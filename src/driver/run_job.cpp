@@ -10,6 +10,7 @@
 #include <io/checkpoint.hpp>
 #include <io/output_truncation.hpp>
 #include <scene/bed_check.hpp>
+#include <scene/ensemble_perturbation.hpp>
 #include <scene/initial_state.hpp>
 #include <scene/input_error.hpp>
 
@@ -128,6 +129,10 @@ void RunJob<ExecSpace>::build_from_bed() {
     bed = make_initial_bed(scene_);
   }
   check_bed_masses(bed.particles, scene_);
+  perturb_velocities(bed.particles, scene_.ensemble);
+  if (log_ && scene_.ensemble.velocity_perturbation > 0)
+    *log_ << "note: ensemble member " << scene_.ensemble.member << ": initial velocities perturbed by up to "
+          << scene_.ensemble.velocity_perturbation << " m/s per component\n";
   extent_ = bed.extent;
   const EngineConfig config = make_engine_config(scene_, bed);
   schedule_ = make_schedule(scene_, config.dt, !from_file, options_.settle_only);

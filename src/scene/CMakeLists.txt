@@ -16,6 +16,7 @@ add_library(granmix_scene STATIC
   engine_config.cpp
   bed_check.cpp
   initial_state.cpp
+  ensemble_perturbation.cpp
 )
 # Users include "scene/scene.hpp", "scene/bed.hpp", "scene/engine_config.hpp", "scene/input_error.hpp",
 # "scene/initial_state.hpp".

@@ -94,6 +94,8 @@ EngineConfig make_engine_config(const Scene& s, const BedExtent& bed) {
   c.particle = params(s.material);
   c.wall = params(s.wall_material);
   c.law = s.contact_normal;
+  c.particle.tangential_from_touch = c.wall.tangential_from_touch =
+      s.contact_tangential_start == TangentialStart::touch;
   for (int k = 0; k < 6; ++k) {
     c.planes.position[k] = k % 2 == 0 ? s.domain.min[k / 2] : s.domain.max[k / 2];
     c.planes.active[k] = s.domain.walls[k];

@@ -18,6 +18,8 @@ namespace granmix {
 enum class Distribution { uniform, uniform_volume };
 //! Time integration scheme: Gear's six-value predictor-corrector (the paper's) or velocity Verlet.
 enum class IntegratorScheme { gear6, verlet };
+//! How a new contact's tangential displacement starts (contact.tangential_start).
+enum class TangentialStart { step, touch };
 
 //! Wall names in PlaneWalls slot order: slot k = 2*axis + (0 for "-", 1 for "+").
 constexpr std::array<const char*, 6> kWallNames = {"x-", "x+", "y-", "y+", "z-", "z+"};
@@ -108,6 +110,19 @@ struct GuardSpec {
   double energy_jump = 1000;    //!< trip when the bed's kinetic energy grows more than this from one row to the next; 0 = off
 };
 
+//! One member of an ensemble of runs (apps/scenes/README.md, [ensemble]): the members of a
+//! study differ only by `member`, and so by a perturbation of their initial velocities far
+//! below any measured quantity, which the bed's chaos grows into independent trajectories.
+//! Largest ensemble.velocity_perturbation [m/s]: a perturbation, far below the bar's speed.
+constexpr double kMaxVelocityPerturbation = 1e-3;
+
+struct EnsembleSpec {
+  //! [m/s]: every velocity component of the run's initial state moves by an amount uniform in
+  //! [-p, p]; 0 = none (the initial state as made or read).
+  double velocity_perturbation = 0;
+  std::uint64_t member = 0;  //!< seed of the perturbation
+};
+
 struct Scene {
   DomainSpec domain;
   std::optional<StirrerSpec> stirrer;  //!< no [stirrer] table: no bar
@@ -115,12 +130,14 @@ struct Scene {
   MaterialSpec material;
   SurfaceMaterial wall_material;  //!< each key defaults to material's
   NormalLaw contact_normal = NormalLaw::hooke;
+  TangentialStart contact_tangential_start = TangentialStart::step;
   IntegratorSpec integrator;
   TimeSpec time;
   std::array<double, 3> gravity{0, -10, 0};  //!< [m/s^2]
   OutputSpec output;
   AnalysisSpec analysis;
   GuardSpec guard;
+  EnsembleSpec ensemble;
 };
 
 bool operator==(const Scene& a, const Scene& b);
@@ -149,6 +166,7 @@ std::string to_toml(const Scene& s);
 const char* to_string(NormalLaw law);
 const char* to_string(Distribution d);
 const char* to_string(IntegratorScheme s);
+const char* to_string(TangentialStart t);
 const char* to_string(DtCheck c);
 
 }  // namespace granmix

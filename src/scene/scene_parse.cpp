@@ -34,13 +34,14 @@ const std::vector<TableSchema>& schema() {
         "friction"}},
       {"wall_material",
        {"youngs_modulus", "poisson_ratio", "shear_modulus", "damping_normal", "damping_tangential", "friction"}},
-      {"contact", {"normal"}},
+      {"contact", {"normal", "tangential_start"}},
       {"integrator", {"scheme", "skin"}},
       {"time", {"dt", "dt_safety", "dt_check", "duration", "settle", "resettle"}},
       {"physics", {"gravity"}},
       {"output", {"file", "snapshot_interval", "timeseries_interval", "checkpoint_interval"}},
       {"analysis", {"rv", "window", "exclude_stroke_ends"}},
       {"guard", {"max_overlap", "max_speed", "energy_jump"}},
+      {"ensemble", {"velocity_perturbation", "member"}},
   };
   return s;
 }
@@ -283,6 +284,7 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
 const std::vector<const char*> kLawNames = {"hooke", "hertz"};
 const std::vector<const char*> kDistributionNames = {"uniform", "uniform_volume"};
 const std::vector<const char*> kSchemeNames = {"gear6", "verlet"};
+const std::vector<const char*> kTangentialStartNames = {"step", "touch"};
 const std::vector<const char*> kDtCheckNames = {"refuse", "warn", "off"};
 
 void read_domain(const Reader& r, Scene& s) {
@@ -440,6 +442,18 @@ void read_time_and_output(const Reader& r, Scene& s) {
   }
 }
 
+void read_ensemble(const Reader& r, EnsembleSpec& e) {
+  e.velocity_perturbation = r.number("ensemble", "velocity_perturbation", e.velocity_perturbation);
+  r.check(e.velocity_perturbation >= 0 && e.velocity_perturbation <= kMaxVelocityPerturbation, "ensemble",
+          "velocity_perturbation",
+          "must be in [0, " + format_double(kMaxVelocityPerturbation) + "] m/s (a perturbation, 0 = none)");
+  if (r.has("ensemble", "member")) {
+    const std::int64_t member = r.integer("ensemble", "member");
+    r.check(member >= 0, "ensemble", "member", "must be >= 0");
+    e.member = static_cast<std::uint64_t>(member);
+  }
+}
+
 void read_guard(const Reader& r, GuardSpec& g) {
   g.max_overlap = r.number("guard", "max_overlap", g.max_overlap);
   // Up to 2: below it the contact point (the middle of the overlap) stays inside both spheres
@@ -474,6 +488,8 @@ Scene read_scene(const Reader& r) {
   s.wall_material = read_surface(r, "wall_material", &s.material);
 
   s.contact_normal = static_cast<NormalLaw>(r.choice("contact", "normal", kLawNames, 0));
+  s.contact_tangential_start =
+      static_cast<TangentialStart>(r.choice("contact", "tangential_start", kTangentialStartNames, 0));
   s.integrator.scheme = static_cast<IntegratorScheme>(r.choice("integrator", "scheme", kSchemeNames, 0));
   s.integrator.skin = r.number("integrator", "skin", s.integrator.skin);
   double smallest = s.domain.max[0] - s.domain.min[0];
@@ -501,6 +517,7 @@ Scene read_scene(const Reader& r) {
     r.check(s.analysis.exclude_stroke_ends == 0, "analysis", "exclude_stroke_ends",
             "must be 0: the scene has no moving stirrer, so no stroke ends");
   read_guard(r, s.guard);
+  read_ensemble(r, s.ensemble);
   return s;
 }
 

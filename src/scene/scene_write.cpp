@@ -69,6 +69,7 @@ using scene_detail::quote;
 const char* to_string(NormalLaw law) { return law == NormalLaw::hooke ? "hooke" : "hertz"; }
 const char* to_string(Distribution d) { return d == Distribution::uniform ? "uniform" : "uniform_volume"; }
 const char* to_string(IntegratorScheme s) { return s == IntegratorScheme::verlet ? "verlet" : "gear6"; }
+const char* to_string(TangentialStart t) { return t == TangentialStart::touch ? "touch" : "step"; }
 const char* to_string(DtCheck c) { return c == DtCheck::refuse ? "refuse" : c == DtCheck::warn ? "warn" : "off"; }
 
 namespace {
@@ -132,7 +133,8 @@ std::string to_toml(const Scene& s) {
   surface_keys(os, s.material);
   os << "\n[wall_material]\n";
   surface_keys(os, s.wall_material);
-  os << "\n[contact]\nnormal = \"" << to_string(s.contact_normal) << "\"\n"
+  os << "\n[contact]\nnormal = \"" << to_string(s.contact_normal) << "\"\ntangential_start = \""
+     << to_string(s.contact_tangential_start) << "\"\n"
      << "\n[integrator]\nscheme = \"" << to_string(s.integrator.scheme) << "\"\nskin = "
      << format_double(s.integrator.skin) << "\n"
      << "\n[time]\ndt = " << (s.time.dt_auto ? std::string("\"auto\"") : format_double(s.time.dt))
@@ -148,7 +150,9 @@ std::string to_toml(const Scene& s) {
      << "\nexclude_stroke_ends = " << format_double(s.analysis.exclude_stroke_ends) << "\n"
      << "\n[guard]\nmax_overlap = " << format_double(s.guard.max_overlap)
      << "\nmax_speed = " << (s.guard.max_speed_auto ? std::string("\"auto\"") : format_double(s.guard.max_speed))
-     << "\nenergy_jump = " << format_double(s.guard.energy_jump) << "\n";
+     << "\nenergy_jump = " << format_double(s.guard.energy_jump) << "\n"
+     << "\n[ensemble]\nvelocity_perturbation = " << format_double(s.ensemble.velocity_perturbation)
+     << "\nmember = " << s.ensemble.member << "\n";
   return os.str();
 }
 
@@ -161,6 +165,7 @@ bool operator==(const Scene& a, const Scene& b) {
              std::tie(pb.count, pb.radius_min, pb.radius_max, pb.distribution, pb.seed, pb.file) &&
          a.material.density == b.material.density && surface_tie(a.material) == surface_tie(b.material) &&
          surface_tie(a.wall_material) == surface_tie(b.wall_material) && a.contact_normal == b.contact_normal &&
+         a.contact_tangential_start == b.contact_tangential_start &&
          a.integrator.scheme == b.integrator.scheme && a.integrator.skin == b.integrator.skin &&
          std::tie(a.time.dt_auto, a.time.dt, a.time.dt_safety, a.time.dt_check, a.time.duration, a.time.settle,
                   a.time.resettle) == std::tie(b.time.dt_auto, b.time.dt, b.time.dt_safety, b.time.dt_check,
@@ -171,7 +176,9 @@ bool operator==(const Scene& a, const Scene& b) {
          a.output.snapshot_interval == b.output.snapshot_interval &&
          a.output.timeseries_interval == b.output.timeseries_interval &&
          a.output.checkpoint_interval == b.output.checkpoint_interval && a.analysis.rv == b.analysis.rv &&
-         a.analysis.window == b.analysis.window && a.analysis.exclude_stroke_ends == b.analysis.exclude_stroke_ends;
+         a.analysis.window == b.analysis.window && a.analysis.exclude_stroke_ends == b.analysis.exclude_stroke_ends &&
+         a.ensemble.velocity_perturbation == b.ensemble.velocity_perturbation &&
+         a.ensemble.member == b.ensemble.member;
 }
 
 std::string_view paper_scene_text() { return {scene_detail::kPaperSceneText, sizeof(scene_detail::kPaperSceneText) - 1}; }

@@ -84,6 +84,7 @@ friction = 0.5
 
 [contact]
 normal = "hooke"
+tangential_start = "touch"
 
 [integrator]
 scheme = "gear6"
@@ -113,6 +114,10 @@ window = [0.0, 0.002]
 max_overlap = 2.0
 max_speed = 100.0
 energy_jump = 1000.0
+
+[ensemble]
+velocity_perturbation = 1e-9
+member = 1
 
 [domain]
 walls = ["x-", "x+", "y-", "z-", "z+"]
@@ -325,6 +330,7 @@ const std::map<std::string, std::vector<std::string>>& out_of_range() {
       {"wall_material.damping_tangential", non_negative},
       {"wall_material.friction", non_negative},
       {"contact.normal", {"\"hook\"", "\"\"", "\"linear\"", "\"Hooke\""}},
+      {"contact.tangential_start", {"\"Touch\"", "\"\"", "\"first\"", "\"steps\""}},
       {"integrator.scheme", {"\"Verlet\"", "\"\"", "\"gear5\"", "\"leapfrog\""}},
       {"integrator.skin", {"-1", "0.2", "1e308", "nan", "inf", "-1e-300"}},
       // 1e-4 s and 6e-5 s: above the time-step check's hard limit 0.2 t_R = 5.3e-5 s.
@@ -333,6 +339,8 @@ const std::map<std::string, std::vector<std::string>>& out_of_range() {
       {"guard.max_overlap", {"0", "-0.0", "-0.5", "2.0000001", "3", "nan", "inf", "1e308", "\"auto\""}},
       {"guard.max_speed", {"-1", "-1e-300", "nan", "inf", "-inf", "\"Auto\"", "\"off\"", "\"\""}},
       {"guard.energy_jump", {"-1", "0.5", "1", "1.0", "nan", "inf", "-inf", "1e-300"}},
+      {"ensemble.velocity_perturbation", {"-1e-9", "-1e-300", "0.0011", "1e308", "nan", "inf", "\"small\""}},
+      {"ensemble.member", {"-1", "1.5", "\"a\"", "true"}},
       {"time.dt_safety", {"0", "-0.0", "1.5", "1e308", "nan", "inf", "-1"}},
       {"time.duration", {"0", "-0.0", "-1", "nan", "inf", "1e308", "1e12"}},
       {"time.settle", {"-1", "-1e-300", "nan", "inf", "1e308", "1e12"}},
@@ -404,7 +412,7 @@ std::vector<Case> scene_cases() {
     } else {
       wrong.insert(wrong.end(), {"\"text\"", "[]"});
     }
-    if (k.table + "." + k.key == "particles.count" || k.key == "seed") wrong.insert(wrong.end(), {"1.5", "1e12", "50.0"});
+    if (k.table + "." + k.key == "particles.count" || k.key == "seed" || k.key == "member") wrong.insert(wrong.end(), {"1.5", "1e12", "50.0"});
     for (const std::string& w : wrong)
       add("type", k.table + "." + k.key + " = " + w, with_value(lines, k, w), {k.table + "." + k.key, at_line(k.line)});
   }

@@ -5,6 +5,7 @@ add_executable(granmix_scene_tests
   test_validation.cpp
   test_bed.cpp
   test_engine_config.cpp
+  test_ensemble.cpp
 )
 target_link_libraries(granmix_scene_tests PRIVATE granmix_scene GTest::gtest granmix_warnings)
 # The tests read the shipped scenes and write scratch files in the build folder.

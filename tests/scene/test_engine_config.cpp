@@ -89,6 +89,15 @@ TEST(EngineConfig, WallMaterialLawBarAndGrid) {
   EXPECT_EQ(f.grid_hi.y, 0.4);
 }
 
+TEST(EngineConfig, TangentialStartReachesParticlesAndWalls) {
+  const EngineConfig step = make_engine_config(default_scene(), paper_extent());
+  EXPECT_FALSE(step.particle.tangential_from_touch);
+  EXPECT_FALSE(step.wall.tangential_from_touch);
+  const EngineConfig touch = make_engine_config(default_scene({"contact.tangential_start=touch"}), paper_extent());
+  EXPECT_TRUE(touch.particle.tangential_from_touch);
+  EXPECT_TRUE(touch.wall.tangential_from_touch);
+}
+
 TEST(EngineConfig, EmptyBedIsRejected) {
   EXPECT_THROW(make_engine_config(default_scene(), BedExtent{}), std::invalid_argument);
 }

@@ -280,7 +280,8 @@ TEST(SceneRoundTrip, EqualityNoticesEveryChange) {
                         "wall_material.friction=0.6", "contact.normal=hertz", "integrator.skin=0.002", "time.dt=auto",
                         "time.dt_safety=0.1", "time.settle=0", "physics.gravity=[0,-9.81,0]", "output.file=x.h5",
                         "output.checkpoint_interval=5", "analysis.window=[0,50]", "analysis.rv=0.02",
-                        "time.dt_check=warn", "guard.max_overlap=0.4", "guard.max_speed=0", "guard.energy_jump=0"}) {
+                        "time.dt_check=warn", "guard.max_overlap=0.4", "guard.max_speed=0", "guard.energy_jump=0",
+                        "ensemble.velocity_perturbation=1e-9", "ensemble.member=3", "contact.tangential_start=touch"}) {
     EXPECT_FALSE(default_scene({o}) == base) << o;
   }
   Scene no_bar = base;
@@ -307,6 +308,18 @@ TEST(SceneRoundTrip, GuardAndTimeStepCheck) {
   const Scene back = parse_scene(to_toml(s), {}, "round trip");
   EXPECT_TRUE(back == s) << to_toml(s);
   EXPECT_TRUE(default_scene({"guard.max_speed=12.5", "guard.max_speed=auto"}).guard.max_speed_auto);
+}
+
+TEST(SceneRoundTrip, Ensemble) {
+  const Scene d = default_scene();
+  EXPECT_EQ(d.ensemble.velocity_perturbation, 0.0);
+  EXPECT_EQ(d.ensemble.member, 0u);
+  EXPECT_NE(to_toml(d).find("\n[ensemble]\nvelocity_perturbation = 0.0\nmember = 0\n"), std::string::npos) << to_toml(d);
+  const Scene s = default_scene({"ensemble.velocity_perturbation=1e-9", "ensemble.member=12"});
+  EXPECT_EQ(s.ensemble.velocity_perturbation, 1e-9);
+  EXPECT_EQ(s.ensemble.member, 12u);
+  const Scene back = parse_scene(to_toml(s), {}, "round trip");
+  EXPECT_TRUE(back == s) << to_toml(s);
 }
 
 TEST(SceneBuiltin, DefaultSceneIsPaperToml) {

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -81,6 +82,54 @@ TEST(InitialCheckpoint, ContinuesTheSettledBedBitForBitWithItsHistory) {
   EXPECT_TRUE(same_bits(ea.w, eb.w));
   // From the last snapshot, with every tangential spring at zero, it is another run.
   EXPECT_FALSE(same_bits(ea.x, ec.x));
+}
+
+TEST(InitialCheckpoint, EnsembleMembersArePerturbedCopiesOfTheBed) {
+  const std::string dir = scratch_dir();
+  settle_bed(dir);
+  const auto member = [&](const std::string& out, const std::vector<std::string>& keys) {
+    std::vector<std::string> more = {"--set", "time.duration=0.03", "--initial-checkpoint", "bed.checkpoint.h5", "-o", out};
+    for (const std::string& k : keys) more.insert(more.end(), {"--set", k});
+    return run_granmix(small({"run"}, more), dir);
+  };
+  const auto plain = member("plain.h5", {});
+  ASSERT_EQ(plain.rc, 0) << plain.err;
+  const auto one = member("one.h5", {"ensemble.velocity_perturbation=1e-9", "ensemble.member=1"});
+  ASSERT_EQ(one.rc, 0) << one.err;
+  EXPECT_NE(one.err.find("note: ensemble member 1: initial velocities perturbed by up to 1e-09 m/s per component"),
+            std::string::npos)
+      << one.err;
+  const auto again = member("again.h5", {"ensemble.velocity_perturbation=1e-9", "ensemble.member=1"});
+  const auto two = member("two.h5", {"ensemble.velocity_perturbation=1e-9", "ensemble.member=2"});
+  const auto zero = member("zero.h5", {"ensemble.velocity_perturbation=0", "ensemble.member=2"});
+  ASSERT_EQ(again.rc, 0) << again.err;
+  ASSERT_EQ(two.rc, 0) << two.err;
+  ASSERT_EQ(zero.rc, 0) << zero.err;
+
+  // t = 0: the bed's positions, its velocities moved by at most the amplitude, every one of them.
+  const Snapshot bed = read_last_snapshot(dir + "/bed.h5"), one0 = read_snapshot(dir + "/one.h5", 0);
+  EXPECT_TRUE(same_bits(one0.x, bed.x));
+  ASSERT_EQ(one0.v.size(), bed.v.size());
+  std::size_t moved = 0;
+  for (std::size_t k = 0; k < bed.v.size(); ++k) {
+    EXPECT_LE(std::fabs(one0.v[k] - bed.v[k]), 1e-9 * (1 + 1e-6)) << k;
+    moved += one0.v[k] != bed.v[k];
+  }
+  EXPECT_EQ(moved, bed.v.size());
+  // A member is a function of its number alone; members differ; amplitude 0 is the plain run.
+  const Snapshot p = read_last_snapshot(dir + "/plain.h5"), a = read_last_snapshot(dir + "/one.h5"),
+                 b = read_last_snapshot(dir + "/again.h5"), c = read_last_snapshot(dir + "/two.h5"),
+                 z = read_last_snapshot(dir + "/zero.h5");
+  EXPECT_TRUE(same_bits(a.x, b.x));
+  EXPECT_TRUE(same_bits(a.v, b.v));
+  EXPECT_FALSE(same_bits(a.v, c.v));
+  EXPECT_FALSE(same_bits(a.v, p.v));
+  EXPECT_TRUE(same_bits(z.x, p.x));
+  EXPECT_TRUE(same_bits(z.v, p.v));
+  // The run records its member in its resolved scene, so a study can tell its runs apart.
+  const Scene resolved = parse_scene(read_root_string_attribute(dir + "/two.h5", "scene"), {}, "two.h5:/scene");
+  EXPECT_EQ(resolved.ensemble.member, 2u);
+  EXPECT_EQ(resolved.ensemble.velocity_perturbation, 1e-9);
 }
 
 TEST(InitialCheckpoint, ResettlesWhenTheForcesAtRestDiffer) {
