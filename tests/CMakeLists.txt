@@ -21,6 +21,13 @@ add_executable(granmix_kernel_tests
   test_wall_list.cpp
 )
 target_link_libraries(granmix_kernel_tests PRIVATE granmix_core GTest::gtest granmix_warnings)
+if(GRANMIX_SANITIZE)
+  # These files instantiate the step loop's kernels themselves, and the linker keeps one copy
+  # of each instantiation (the first object's, not src/simulation.cpp's): without the same
+  # flag as there (src/CMakeLists.txt) the whole entry ran the slow copies.
+  set_source_files_properties(test_contact_batches.cpp test_neighbors.cpp test_float_index.cpp
+                              PROPERTIES COMPILE_OPTIONS -fno-sanitize-address-use-after-scope)
+endif()
 
 function(granmix_add_backend_tests exe)
   add_test(NAME ${exe}.serial COMMAND ${exe} --backend=serial)
