@@ -11,17 +11,10 @@ if(GRANMIX_NATIVE)
 endif()
 if(GRANMIX_SANITIZE)
   # The step loop's kernels (instantiated here) without ASan's use-after-scope markers: GCC
-  # keeps every temporary that is marked (the SIMD packs, masks and empty tags bound to const&
-  # in the inlined pack arithmetic) in its own poisoned stack slot, so the Gear corrector's
-  # chunk function had a 40 KB frame poisoned and unpoisoned for every 8 particles. Measured
-  # (2026-12-17, 300-particle collapse, ASan+UBSan -O2 -g1): 828 us/step with the markers,
-  # 124 us/step without; heap and stack overflows, use after free and after return and UBSan
-  # stay checked here, and use-after-scope everywhere else.
+  # keeps every marked temporary (the SIMD packs, masks and tags bound to const& in the
+  # inlined pack arithmetic) in its own poisoned stack slot, so the Gear corrector's function
+  # for a chunk of 8 particles had a 40 KB frame to poison and unpoison per call. Measured
+  # (2026-12-17, a 300-particle bed, ASan+UBSan -O2 -g1): 828 us/step with the markers, 124
+  # without. The rest of ASan and UBSan stays; the numbers and what else was tried: .ci/sanitize.
   set_source_files_properties(simulation.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize-address-use-after-scope)
 endif()
-
-foreach(part scene io driver analysis study)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
