@@ -9,9 +9,12 @@ target_compile_options(granmix_core PUBLIC -fno-math-errno)
 if(GRANMIX_NATIVE)
   target_compile_options(granmix_core PUBLIC -march=native)
 endif()
-
-foreach(part scene io driver analysis study)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+if(GRANMIX_SANITIZE)
+  # The step loop's kernels (instantiated here) without ASan's use-after-scope markers: GCC
+  # keeps every marked temporary (the SIMD packs, masks and tags bound to const& in the
+  # inlined pack arithmetic) in its own poisoned stack slot, so the Gear corrector's function
+  # for a chunk of 8 particles had a 40 KB frame to poison and unpoison per call. Measured
+  # (2026-12-17, a 300-particle bed, ASan+UBSan -O2 -g1): 828 us/step with the markers, 124
+  # without. The rest of ASan and UBSan stays; the numbers and what else was tried: .ci/sanitize.
+  set_source_files_properties(simulation.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize-address-use-after-scope)
+endif()
