@@ -233,7 +233,7 @@ def table(a, out_dir):
         for (k, _, _, _), p in zip(plot[v], pts):
             ax.annotate(f"t_c/{k}", p, fontsize=6)
     ax.axhline(0.01, color="grey", lw=0.8, ls=":")
-    ax.set_xlabel("wall s per simulated s, paper bed, 1 thread")
+    ax.set_xlabel("wall s per simulated s, paper bed, 1 thread (measured, or µs per step x k / t_c)")
     ax.set_ylabel("worst binary-impact relative error")
     ax.set_title("Speed against error")
     ax.grid(True, which="both", alpha=0.3)

@@ -18,3 +18,9 @@ if(GRANMIX_SANITIZE)
   # without. The rest of ASan and UBSan stays; the numbers and what else was tried: .ci/sanitize.
   set_source_files_properties(simulation.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize-address-use-after-scope)
 endif()
+
+foreach(part scene io driver analysis study)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
