@@ -50,16 +50,32 @@ def read_output(path):
                 "max_overlap": float(np.max(ts["max_overlap_ratio"][:]))}
 
 
-def one_run(a, scheme, k, member, runs_dir):
-    out = runs_dir / f"{scheme}_k{k}_m{member}.h5"
+def remove_outputs(out):
+    """A run's output file and the checkpoint and XDMF files beside it."""
     for p in (out, out.with_suffix(".checkpoint.h5"), out.with_suffix(".xdmf")):
         p.unlink(missing_ok=True)
-    d = a.duration
-    cmd = [a.granmix, "run", "--initial-checkpoint", a.bed, "-o", str(out), "-q", "--threads", "1",
+
+
+def bed_run_command(granmix, bed, out, scheme, k, duration, more=()):
+    """`granmix run` of the stirred bed from the settled checkpoint `bed`: one thread, dt = t_c / k,
+    DURATION s with P_B over all of it, a snapshot and a checkpoint only at the end; `more` adds
+    "table.key=value" overrides."""
+    d = duration
+    cmd = [granmix, "run", "--initial-checkpoint", str(bed), "-o", str(out), "-q", "--threads", "1",
            "--set", f"integrator.scheme={scheme}", "--set", 'time.dt="auto"', "--set", f"time.dt_safety={1.0 / k!r}",
            "--set", f"time.duration={d!r}", "--set", f"analysis.window=[0.0, {d!r}]",
-           "--set", f"output.snapshot_interval={d!r}", "--set", f"output.checkpoint_interval={d!r}",
-           "--set", f"ensemble.velocity_perturbation={a.amplitude!r}", "--set", f"ensemble.member={member}"]
+           "--set", f"output.snapshot_interval={d!r}", "--set", f"output.checkpoint_interval={d!r}"]
+    for override in more:
+        cmd += ["--set", override]
+    return cmd
+
+
+def one_run(a, scheme, k, member, runs_dir):
+    out = runs_dir / f"{scheme}_k{k}_m{member}.h5"
+    remove_outputs(out)
+    d = a.duration
+    cmd = bed_run_command(a.granmix, a.bed, out, scheme, k, d,
+                          [f"ensemble.velocity_perturbation={a.amplitude!r}", f"ensemble.member={member}"])
     t0 = time.monotonic()
     proc = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.monotonic() - t0
@@ -71,8 +87,7 @@ def one_run(a, scheme, k, member, runs_dir):
     row.update(read_output(out))
     row["steps"] = round(d / row["dt"])
     if not a.keep:
-        for p in (out, out.with_suffix(".checkpoint.h5"), out.with_suffix(".xdmf")):
-            p.unlink(missing_ok=True)
+        remove_outputs(out)
     return row
 
 

@@ -128,16 +128,16 @@ std::vector<int> parse_list(const std::string& text) {
 int main(int argc, char** argv) {
   CLI::App app{"granmix: error of a binary collision against the time step"};
   std::string law_name = "hooke", scheme_name = "gear6", start_name = "step", k_list = "10,15,20,30,50,100,200";
-  double speed = 1.0, radius = 0.005, tangential_ratio = 0;
+  Impact setup;
   int k_ref = 4000;
   app.add_option("--law", law_name, "normal contact law")->check(CLI::IsMember({"hooke", "hertz"}));
   app.add_option("--scheme", scheme_name, "time integration scheme")->check(CLI::IsMember({"gear6", "verlet"}));
   app.add_option("--tangential-start", start_name, "a new contact's first tangential increment (contact.tangential_start)")
       ->check(CLI::IsMember({"step", "touch"}));
-  app.add_option("--speed", speed, "approach speed [m/s]")->check(CLI::PositiveNumber);
-  app.add_option("--tangential-ratio", tangential_ratio, "relative tangential speed / approach speed (0: head-on)")
+  app.add_option("--speed", setup.speed, "approach speed [m/s]")->check(CLI::PositiveNumber);
+  app.add_option("--tangential-ratio", setup.tangential_ratio, "relative tangential speed / approach speed (0: head-on)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--radius", radius, "sphere radius [m] (the paper's smallest: 0.005)")->check(CLI::PositiveNumber);
+  app.add_option("--radius", setup.radius, "sphere radius [m] (the paper's smallest: 0.005)")->check(CLI::PositiveNumber);
   app.add_option("--k", k_list, "dt = t_c / k for each k (comma-separated)");
   app.add_option("--k-ref", k_ref, "reference run at dt = t_c / k_ref")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
@@ -147,21 +147,19 @@ int main(int argc, char** argv) {
   int rc = 0;
   {
     const Material m;
-    Impact setup;
     setup.law = law_name == "hooke" ? NormalLaw::hooke : NormalLaw::hertz;
     setup.scheme = scheme_name == "gear6" ? TimeScheme::gear6 : TimeScheme::verlet;
     setup.from_touch = start_name == "touch";
-    setup.radius = radius;
-    setup.speed = speed;
-    setup.tangential_ratio = tangential_ratio;
+    const double radius = setup.radius, speed = setup.speed;
+    const bool oblique = setup.tangential_ratio > 0;
     const ContactParams p = ContactParams::from_material(m.youngs, m.poisson, m.shear, m.gamma_n, m.gamma_t, m.mu);
     const double mass = contact_time::sphere_mass(m.density, radius), r_eff = 0.5 * radius, m_eff = 0.5 * mass;
     const double tc = setup.law == NormalLaw::hooke ? contact_time::hooke(p.kn, r_eff, m_eff, p.gamma_n)
                                                     : contact_time::hertz(p.kn, r_eff, m_eff, speed);
     const ImpactResult ref = impact(setup, m, tc / k_ref, 0.5);
     std::printf("# %s %s impact (%s, tangential_start %s), r = %g m, v = %g m/s, tangential %g v, t_c = %.6e s (engine formula)\n",
-                law_name.c_str(), tangential_ratio > 0 ? "oblique" : "head-on", scheme_name.c_str(), start_name.c_str(), radius, speed,
-                tangential_ratio, tc);
+                law_name.c_str(), oblique ? "oblique" : "head-on", scheme_name.c_str(), start_name.c_str(), radius, speed,
+                setup.tangential_ratio, tc);
     std::printf("# reference dt = t_c/%d: e = %.8f, duration = %.8e s, max overlap / r_eff = %.8f, e_t = %.8f, spin = %.8f\n",
                 k_ref, ref.restitution, ref.duration, ref.max_overlap / r_eff, ref.tangential_restitution, ref.spin);
     std::printf("# %d onset phases per k: mean of each quantity, largest relative errors (e_t: absolute, in units of the incoming tangential speed)\n", kPhases);
@@ -169,7 +167,10 @@ int main(int argc, char** argv) {
                 "max_overlap_rel_error,tangential_restitution,tangential_restitution_error,spin,spin_rel_error\n");
     const auto rel = [](double a, double b) { return std::fabs(a / b - 1); };
     for (const int k : parse_list(k_list)) {
-      double e_sum = 0, e_err = 0, t_sum = 0, t_err = 0, h_sum = 0, h_err = 0, et_sum = 0, et_err = 0, w_sum = 0, w_err = 0;
+      // The tangential columns stay NaN for a head-on impact.
+      const double none = oblique ? 0 : std::nan("");
+      double e_sum = 0, e_err = 0, t_sum = 0, t_err = 0, h_sum = 0, h_err = 0;
+      double et_sum = none, et_err = none, w_sum = none, w_err = none;
       for (int q = 0; q < kPhases; ++q) {
         const ImpactResult r = impact(setup, m, tc / k, (q + 0.5) / kPhases);
         if (std::isnan(r.restitution)) rc = 1;
@@ -179,18 +180,15 @@ int main(int argc, char** argv) {
         e_err = std::fmax(e_err, rel(r.restitution, ref.restitution));
         t_err = std::fmax(t_err, rel(r.duration, ref.duration));
         h_err = std::fmax(h_err, rel(r.max_overlap, ref.max_overlap));
-        if (tangential_ratio > 0) {
+        if (oblique) {
           et_sum += r.tangential_restitution;
           w_sum += r.spin;
           et_err = std::fmax(et_err, std::fabs(r.tangential_restitution - ref.tangential_restitution));
           w_err = std::fmax(w_err, rel(r.spin, ref.spin));
         }
       }
-      const double nan = std::nan("");
       std::printf("%d,%.6e,%.8f,%.3e,%.8e,%.3e,%.5f,%.3e,%.8f,%.3e,%.8f,%.3e\n", k, tc / k, e_sum / kPhases, e_err,
-                  t_sum / kPhases, t_err, h_sum / kPhases, h_err, tangential_ratio > 0 ? et_sum / kPhases : nan,
-                  tangential_ratio > 0 ? et_err : nan, tangential_ratio > 0 ? w_sum / kPhases : nan,
-                  tangential_ratio > 0 ? w_err : nan);
+                  t_sum / kPhases, t_err, h_sum / kPhases, h_err, et_sum / kPhases, et_err, w_sum / kPhases, w_err);
     }
   }
   Kokkos::finalize();

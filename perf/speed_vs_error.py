@@ -33,7 +33,10 @@ import subprocess
 import sys
 import time
 
+import h5py
 import matplotlib
+
+from ensemble_bias import bed_run_command, remove_outputs  # perf/, beside this script
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -86,18 +89,13 @@ def cost(a, out_dir):
         for k, start in [(k, "step") for k in COST_KS] + [(30, "touch")]:
             for scheme in SCHEMES:
                 out = pathlib.Path(a.scratch) / f"cost_{scheme}_{start}_{k}.h5"
-                cmd = [granmix, "run", "--initial-checkpoint", a.bed, "-o", out, "-q", "--threads", "1",
-                       "--set", f"integrator.scheme={scheme}", "--set", f"contact.tangential_start={start}",
-                       "--set", 'time.dt="auto"',
-                       "--set", f"time.dt_safety={1.0 / k!r}", "--set", f"time.duration={a.cost_duration!r}",
-                       "--set", f"output.snapshot_interval={a.cost_duration!r}",
-                       "--set", f"output.checkpoint_interval={a.cost_duration!r}"]
+                cmd = bed_run_command(granmix, a.bed, out, scheme, k, a.cost_duration, [f"contact.tangential_start={start}"])
                 t0 = time.monotonic()
                 run(cmd, capture_output=True)
                 wall = time.monotonic() - t0
-                import h5py
                 with h5py.File(out, "r") as f:
                     dt = float(f.attrs["dt"])
+                remove_outputs(out)
                 rows.append({"round": rnd, "scheme": scheme, "tangential_start": start, "k": k, "dt": dt, "duration": a.cost_duration,
                              "wall_s": f"{wall:.3f}", "wall_per_sim_s": f"{wall / a.cost_duration:.3f}"})
                 print(rows[-1], flush=True)

@@ -225,9 +225,7 @@ ReboundDifference mean(const std::vector<ReboundDifference>& d) {
   }
   return m;
 }
-}  // namespace
 
-namespace {
 //! The engine's rebound minus the reference's (in v_t units) for `onsets` first touches spread
 //! evenly over one step of length `step`, none on a step (where rounding would pick the side).
 template <class Space>

@@ -110,12 +110,12 @@ struct GuardSpec {
   double energy_jump = 1000;    //!< trip when the bed's kinetic energy grows more than this from one row to the next; 0 = off
 };
 
-//! One member of an ensemble of runs (apps/scenes/README.md, [ensemble]): the members of a
-//! study differ only by `member`, and so by a perturbation of their initial velocities far
-//! below any measured quantity, which the bed's chaos grows into independent trajectories.
 //! Largest ensemble.velocity_perturbation [m/s]: a perturbation, far below the bar's speed.
 constexpr double kMaxVelocityPerturbation = 1e-3;
 
+//! One member of an ensemble of runs (apps/scenes/README.md, [ensemble]): the members of a
+//! study differ only by `member`, and so by a perturbation of their initial velocities far
+//! below any measured quantity, which the bed's chaos grows into independent trajectories.
 struct EnsembleSpec {
   //! [m/s]: every velocity component of the run's initial state moves by an amount uniform in
   //! [-p, p]; 0 = none (the initial state as made or read).
