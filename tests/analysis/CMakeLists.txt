@@ -15,3 +15,4 @@ target_link_libraries(granmix_analysis_tests PRIVATE granmix_analysis granmix_dr
 target_compile_definitions(granmix_analysis_tests PRIVATE GRANMIX_ANALYSIS_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(granmix_analysis_tests TEST_PREFIX "analysis." DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+granmix_host_test_options(granmix_analysis_tests)

@@ -48,3 +48,6 @@ set_tests_properties(app.settle PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_
 add_test(NAME app.cli_determinism COMMAND granmix_app_determinism_tests)
 set_tests_properties(app.cli_determinism PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1" TIMEOUT 600
                      PROCESSORS 2)
+foreach(target granmix_app_test_main granmix_app_test_support granmix_app_tests granmix_app_settle_tests granmix_app_determinism_tests)
+  granmix_host_test_options(${target})
+endforeach()

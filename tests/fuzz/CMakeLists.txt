@@ -13,3 +13,4 @@ target_compile_definitions(granmix_fuzz_tests PRIVATE
 add_test(NAME fuzz.bad_input COMMAND granmix_fuzz_tests)
 # The timeout only catches a hung test: the sanitized build takes 130-240 s on a 2-core machine.
 set_tests_properties(fuzz.bad_input PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1" TIMEOUT 900)
+granmix_host_test_options(granmix_fuzz_tests)

@@ -31,3 +31,4 @@ target_compile_definitions(granmix_io_tests PRIVATE
 
 add_test(NAME granmix_io_tests COMMAND granmix_io_tests)
 set_tests_properties(granmix_io_tests PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+granmix_host_test_options(granmix_io_tests)

@@ -14,3 +14,4 @@ target_compile_definitions(granmix_scene_tests PRIVATE
   GRANMIX_SCENE_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(granmix_scene_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+granmix_host_test_options(granmix_scene_tests)

@@ -24,3 +24,4 @@ target_compile_definitions(granmix_study_tests PRIVATE
   GRANMIX_SLURM_STUB_DIR="${CMAKE_CURRENT_SOURCE_DIR}/slurm_stub")
 gtest_discover_tests(granmix_study_tests TEST_PREFIX "study." DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1" TIMEOUT 120)
+granmix_host_test_options(granmix_study_tests)
