@@ -7,8 +7,3 @@ target_link_libraries(granmix PRIVATE granmix_driver granmix_study CLI11::CLI11 
 set_target_properties(granmix PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
 install(TARGETS granmix RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS scripts/plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/granmix)
-if(GRANMIX_SANITIZE)
-  # The instrumented binary's own file is the CLI's wiring (CLI11 templates, 48 s of CPU at
-  # -O2 under ASan+UBSan); the runs it starts are the libraries', built at the build's level.
-  set_source_files_properties(granmix.cpp PROPERTIES COMPILE_OPTIONS -O0)
-endif()

@@ -47,7 +47,7 @@ VARIANTS = [(s, t) for s in SCHEMES for t in STARTS]
 LAWS = ("hooke", "hertz")
 GEOMETRIES = {"headon": 0.0, "oblique": 0.3}
 KS = (10, 15, 20, 30, 50, 100, 200)
-COST_KS = (10, 20, 30, 50)
+COST_KS = (10, 15, 20, 30, 50)
 T_C_HOOKE = 2.947e-4  # the engine's t_c of the paper's smallest pair (granmix_impact_error prints it)
 
 

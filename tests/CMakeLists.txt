@@ -21,14 +21,6 @@ add_executable(granmix_kernel_tests
   test_wall_list.cpp
 )
 target_link_libraries(granmix_kernel_tests PRIVATE granmix_core GTest::gtest granmix_warnings)
-# The files whose tests drive the engine through Simulation (compiled once, in src/, at the
-# build's level) and check its results in a few host loops are compiled at -O0, as the host
-# suites are (below); the files that instantiate kernels themselves (contact batches,
-# neighbors, float index) or integrate a reference (impacts) keep the build's level.
-set_source_files_properties(test_contact_law.cpp test_bar_geometry.cpp test_gear.cpp test_verlet.cpp
-                            test_determinism.cpp test_restart.cpp test_bar_drive.cpp test_guard.cpp
-                            test_wall_list.cpp unit_test_main.cpp
-                            PROPERTIES COMPILE_OPTIONS -O0)
 if(GRANMIX_SANITIZE)
   # These files instantiate the step loop's kernels themselves, and the linker keeps one copy
   # of each instantiation (the first object's, not src/simulation.cpp's): without the same
@@ -57,7 +49,10 @@ granmix_add_backend_tests(granmix_kernel_tests)
 # start, while their own code is GoogleTest macros and set-up, which the optimiser took 60-70 %
 # of the compile time for (tests/scene/test_parse.cpp: Release 10.4 s of CPU at -O3, 4.3 s at
 # -O0; instrumented 26.7 s at -O2, 8.1 s at -O0). The kernel and hard suites keep the build's
-# level: they run the kernels, or brute-force references over 20k particles, in their own code.
+# level: they run the kernels, or brute-force references over 20k particles, in their own code,
+# and the linker keeps the first object's copy of an inline function that the engine shares
+# with them (Kokkos's View members, the contact law): kernel-test files at -O0 made the
+# instrumented Serial kernel entry 1.5x slower (118 s against 79 s).
 function(granmix_host_test_options target)
   target_compile_options(${target} PRIVATE -O0)
 endfunction()

@@ -11,14 +11,14 @@ namespace granmix::analysis {
 
 void AnalysisSeries::push(double time, const StateAnalysis& row) {
   t.push_back(time);
-  Pi.push_back(row.Pi);
-  Pi_x.push_back(row.Pi_x);
-  Pi_y.push_back(row.Pi_y);
-  Pi_z.push_back(row.Pi_z);
-  Y_small.push_back(row.Y_small);
-  Y_large.push_back(row.Y_large);
-  Y_all.push_back(row.Y_all);
-  H_PB.push_back(row.H_PB);
+  rows.push_back(row);
+}
+
+std::vector<double> AnalysisSeries::column(double StateAnalysis::*member) const {
+  std::vector<double> values;
+  values.reserve(rows.size());
+  for (const StateAnalysis& row : rows) values.push_back(row.*member);
+  return values;
 }
 
 AnalysisResult analyze_file(const std::string& path, std::optional<std::array<double, 2>> window,
@@ -38,16 +38,19 @@ AnalysisResult analyze_file(const std::string& path, std::optional<std::array<do
     result.series.push(s.t, analyze_state(s.x, s.v, s.r, result.params));
   }
   const AnalysisSeries& a = result.series;
-  result.summary = time_averaged(a.t, a.Pi_x, a.Pi_y, a.Pi_z, result.window[0], result.window[1]);
+  result.summary = time_averaged(a.t, a.column(&StateAnalysis::Pi_x), a.column(&StateAnalysis::Pi_y),
+                                 a.column(&StateAnalysis::Pi_z), result.window[0], result.window[1]);
   return result;
 }
 
 void write_analysis(const std::string& path, const AnalysisResult& result) {
   const AnalysisSeries& s = result.series;
-  const std::vector<SeriesColumn> columns = {
-      {"t", "s", &s.t},           {"Pi", "m/s", &s.Pi},         {"Pi_x", "m/s", &s.Pi_x},
-      {"Pi_y", "m/s", &s.Pi_y},   {"Pi_z", "m/s", &s.Pi_z},     {"Y_small", "1", &s.Y_small},
-      {"Y_large", "1", &s.Y_large}, {"Y_all", "1", &s.Y_all}, {"H_PB", "m", &s.H_PB}};
+  std::vector<std::vector<double>> values;
+  values.reserve(state_measures().size());
+  for (const StateMeasure& m : state_measures()) values.push_back(s.column(m.member));
+  std::vector<SeriesColumn> columns = {{"t", "s", &s.t}};
+  for (std::size_t k = 0; k < values.size(); ++k)
+    columns.push_back({state_measures()[k].name, state_measures()[k].unit, &values[k]});
   // Beside the run's own P_B (P_B, t1, ... from /timeseries), never over it.
   const TimeAverage& p = result.summary;
   const std::string x = kSnapshotSuffix;

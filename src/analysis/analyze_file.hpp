@@ -22,10 +22,13 @@ namespace granmix::analysis {
 
 //! Columns of per-snapshot values, in snapshot order.
 struct AnalysisSeries {
-  std::vector<double> t, Pi, Pi_x, Pi_y, Pi_z, Y_small, Y_large, Y_all, H_PB;
+  std::vector<double> t;
+  std::vector<StateAnalysis> rows;  //!< rows[k]: the measures of the snapshot at t[k]
 
   void push(double time, const StateAnalysis& row);
   std::size_t size() const { return t.size(); }
+  //! One measure over the series, e.g. column(&StateAnalysis::Pi_x).
+  std::vector<double> column(double StateAnalysis::*member) const;
 };
 
 struct AnalysisResult {

@@ -65,13 +65,29 @@ StateAnalysis analyze_state(const std::vector<double>& x, const std::vector<doub
   return row;
 }
 
+const std::vector<StateMeasure>& state_measures() {
+  static const std::vector<StateMeasure> measures = {
+      {"Pi", "m/s", &StateAnalysis::Pi},          {"Pi_x", "m/s", &StateAnalysis::Pi_x},
+      {"Pi_y", "m/s", &StateAnalysis::Pi_y},      {"Pi_z", "m/s", &StateAnalysis::Pi_z},
+      {"Y_small", "1", &StateAnalysis::Y_small},  {"Y_large", "1", &StateAnalysis::Y_large},
+      {"Y_all", "1", &StateAnalysis::Y_all},      {"H_PB", "m", &StateAnalysis::H_PB}};
+  return measures;
+}
+
 const std::vector<std::string>& state_columns() {
-  static const std::vector<std::string> names = {"Pi", "Pi_x", "Pi_y", "Pi_z", "Y_small", "Y_large", "Y_all", "H_PB"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const StateMeasure& m : state_measures()) n.emplace_back(m.name);
+    return n;
+  }();
   return names;
 }
 
 std::vector<double> to_row(const StateAnalysis& s) {
-  return {s.Pi, s.Pi_x, s.Pi_y, s.Pi_z, s.Y_small, s.Y_large, s.Y_all, s.H_PB};
+  std::vector<double> row;
+  row.reserve(state_measures().size());
+  for (const StateMeasure& m : state_measures()) row.push_back(s.*m.member);
+  return row;
 }
 
 }  // namespace granmix::analysis

@@ -32,7 +32,7 @@ struct AnalysisParams {
 //! or no radius range is known.
 AnalysisParams analysis_params(const Scene& scene, const std::vector<double>& radii);
 
-//! One row of measures (field order = state_columns()).
+//! One row of measures (their names, units and order: state_measures()).
 struct StateAnalysis {
   double Pi = 0, Pi_x = 0, Pi_y = 0, Pi_z = 0;  //!< [m/s]
   double Y_small = 0, Y_large = 0, Y_all = 0;   //!< (<y> - floor) / H_PB; NaN for an empty class
@@ -44,8 +44,19 @@ struct StateAnalysis {
 StateAnalysis analyze_state(const std::vector<double>& x, const std::vector<double>& v, const std::vector<double>& r,
                             const AnalysisParams& params);
 
-//! {"Pi", "Pi_x", "Pi_y", "Pi_z", "Y_small", "Y_large", "Y_all", "H_PB"}: the /timeseries and
-//! /analysis column names.
+//! One measure of a state: its column name (in /timeseries and /analysis), its unit and its
+//! member. state_measures() is the one list of them, in column order: the column names, a row's
+//! values, a series' columns and the /analysis writer all walk it, so a new measure is a member
+//! of StateAnalysis, its computation in analyze_state and one line of the list.
+struct StateMeasure {
+  const char* name;
+  const char* unit;
+  double StateAnalysis::*member;
+};
+const std::vector<StateMeasure>& state_measures();
+
+//! The measures' names, in order: {"Pi", "Pi_x", "Pi_y", "Pi_z", "Y_small", "Y_large", "Y_all",
+//! "H_PB"}.
 const std::vector<std::string>& state_columns();
 //! The row's values in state_columns() order.
 std::vector<double> to_row(const StateAnalysis& row);

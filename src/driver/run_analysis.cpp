@@ -173,8 +173,9 @@ int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
                 "Y_all", "H_PB [m]");
   out << line;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    std::snprintf(line, sizeof line, "  %10.4g %11.4f %9.4f %9.4f %9.4f %10.5f\n", s.t[i], 100 * s.Pi[i], s.Y_small[i],
-                  s.Y_large[i], s.Y_all[i], s.H_PB[i]);
+    const analysis::StateAnalysis& m = s.rows[i];
+    std::snprintf(line, sizeof line, "  %10.4g %11.4f %9.4f %9.4f %9.4f %10.5f\n", s.t[i], 100 * m.Pi, m.Y_small,
+                  m.Y_large, m.Y_all, m.H_PB);
     out << line;
   }
   out << "wrote /analysis and the *_snapshots attributes of /summary" << (strokes ? " (and *_without_stroke_ends)" : "")

@@ -8,10 +8,24 @@
 
 namespace granmix {
 
+const std::vector<RunColumn>& run_columns() {
+  static const std::vector<RunColumn> columns = {
+      {"t", "s", [](const RunRowValues& r) { return r.engine.t; }},
+      {"kinetic_energy", "J", [](const RunRowValues& r) { return r.energies.kinetic; }},
+      {"rotational_energy", "J", [](const RunRowValues& r) { return r.energies.rotational; }},
+      {"max_overlap_ratio", "1", [](const RunRowValues& r) { return r.engine.max_overlap_ratio; }},
+      {"bar_x", "m", [](const RunRowValues& r) { return r.engine.bar_x; }},
+      {"bar_position", "m", [](const RunRowValues& r) { return r.engine.bar_position; }},
+      {"bar_force_x", "N", [](const RunRowValues& r) { return r.engine.bar_force_x; }},
+      {"bar_stalled_steps", "1", [](const RunRowValues& r) { return static_cast<double>(r.stalled_since_previous_row); }},
+  };
+  return columns;
+}
+
 const std::vector<std::string>& timeseries_column_names() {
   static const std::vector<std::string> names = [] {
-    std::vector<std::string> n{"t",           "kinetic_energy", "rotational_energy", "max_overlap_ratio",
-                               "bar_x",       "bar_position",   "bar_force_x",       "bar_stalled_steps"};
+    std::vector<std::string> n;
+    for (const RunColumn& c : run_columns()) n.emplace_back(c.name);
     for (const std::string& c : analysis::state_columns()) n.push_back(c);
     return n;
   }();
@@ -20,8 +34,10 @@ const std::vector<std::string>& timeseries_column_names() {
 
 std::vector<double> timeseries_row(const EngineRowState& e, const BedEnergies& b, std::int64_t stalled_at_previous_row,
                                    const Snapshot& snap, const std::optional<analysis::AnalysisParams>& analysis) {
-  std::vector<double> row{e.t,     b.kinetic,      b.rotational,  e.max_overlap_ratio,
-                          e.bar_x, e.bar_position, e.bar_force_x, static_cast<double>(e.stalled_steps - stalled_at_previous_row)};
+  const RunRowValues values{e, b, e.stalled_steps - stalled_at_previous_row};
+  std::vector<double> row;
+  row.reserve(timeseries_column_names().size());
+  for (const RunColumn& c : run_columns()) row.push_back(c.value(values));
   if (analysis) {
     const std::vector<double> a = analysis::to_row(analysis::analyze_state(snap.x, snap.v, snap.r, *analysis));
     row.insert(row.end(), a.begin(), a.end());
@@ -31,9 +47,18 @@ std::vector<double> timeseries_row(const EngineRowState& e, const BedEnergies& b
   return row;
 }
 
+namespace {
+std::size_t run_column_index(const std::string& name) {
+  const auto& c = run_columns();
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (name == c[k].name) return k;
+  throw std::logic_error("timeseries_row: no run column " + name);
+}
+}  // namespace
+
 double row_energy(const std::vector<double>& row) {
-  // Columns 1 and 2 are kinetic_energy and rotational_energy (timeseries_column_names()).
-  return row.size() > 2 ? row[1] + row[2] : 0;
+  static const std::size_t kinetic = run_column_index("kinetic_energy"), rotational = run_column_index("rotational_energy");
+  return row.size() > std::max(kinetic, rotational) ? row[kinetic] + row[rotational] : 0;
 }
 
 std::optional<analysis::AnalysisParams> row_analysis_params(const Scene& scene, const HostParticles& host,

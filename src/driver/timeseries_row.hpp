@@ -1,15 +1,12 @@
 #pragma once
-//! One /timeseries row of `granmix run` and its columns.
-//!
-//! Columns (timeseries_column_names()): t [s], kinetic_energy, rotational_energy [J],
-//! max_overlap_ratio [1], bar_x [m] (the schedule's left face, NaN without a stirrer),
-//! bar_position [m] (the left face where the bar stands: the schedule's with the rigid drive),
-//! bar_force_x [N] (the x-force the particles exert on the bar at the row's step; 0 without a
-//! stirrer), bar_stalled_steps [1] (steps since the previous row in which the force-limited
-//! drive stood still; 0 with the rigid drive), then the analysis of the state at that row
-//! (analysis::state_columns(), SI units): Pi, Pi_x, Pi_y, Pi_z [m/s], Y_small, Y_large, Y_all
-//! [1], H_PB [m] (NaN when the scene's gravity points up its axis, for which the analysis has
-//! no floor).
+//! One /timeseries row of `granmix run` and its columns (their names and units: run_columns(),
+//! then analysis::state_measures()): t, the bed's kinetic and rotational energies,
+//! max_overlap_ratio, bar_x (the schedule's left face, NaN without a stirrer), bar_position (the
+//! left face where the bar stands: the schedule's with the rigid drive), bar_force_x (the
+//! x-force the particles exert on the bar at the row's step; 0 without a stirrer),
+//! bar_stalled_steps (steps since the previous row in which the force-limited drive stood
+//! still; 0 with the rigid drive), then the analysis of the state at that row (NaN when the
+//! scene's gravity points up its axis, for which the analysis has no floor).
 #include "driver/observables.hpp"
 
 #include <analysis/state.hpp>
@@ -26,9 +23,6 @@
 
 namespace granmix {
 
-//! The /timeseries columns, in order (the eight run columns, then analysis::state_columns()).
-const std::vector<std::string>& timeseries_column_names();
-
 //! What the engine says about a row's state besides the particles.
 struct EngineRowState {
   double t = 0;
@@ -36,6 +30,27 @@ struct EngineRowState {
   double bar_x = 0, bar_position = 0, bar_force_x = 0;
   std::int64_t stalled_steps = 0;  //!< the drive's count since t = 0 of the engine
 };
+
+//! A row's values besides the analysis of its state.
+struct RunRowValues {
+  EngineRowState engine;
+  BedEnergies energies;
+  std::int64_t stalled_since_previous_row = 0;
+};
+
+//! One of the run's own /timeseries columns: its name, its unit and its value in a row.
+//! run_columns() is the one list of them, in column order (the analysis columns,
+//! analysis::state_measures(), follow): the column names and the row builder walk it, so a new
+//! column is a line there (and, for a new engine value, a member of EngineRowState).
+struct RunColumn {
+  const char* name;
+  const char* unit;
+  double (*value)(const RunRowValues&);
+};
+const std::vector<RunColumn>& run_columns();
+
+//! The /timeseries columns, in order: run_columns(), then analysis::state_columns().
+const std::vector<std::string>& timeseries_column_names();
 
 template <class Sim>
 EngineRowState engine_row_state(const Sim& sim) {

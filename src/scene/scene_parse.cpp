@@ -419,7 +419,7 @@ void read_time_and_output(const Reader& r, Scene& s) {
       r.check(t.dt > 0, "time", "dt", "must be > 0 (or \"auto\")");
     }
   }
-  t.dt_safety = r.number("time", "dt_safety", t.dt_safety);
+  t.dt_safety = r.number("time", "dt_safety", default_dt_safety(s.integrator.scheme));
   r.check(t.dt_safety > 0 && t.dt_safety <= 1, "time", "dt_safety", "must be in (0, 1]");
   t.dt_check = static_cast<DtCheck>(r.choice("time", "dt_check", kDtCheckNames, 0));
   t.duration = r.number("time", "duration", t.duration);

@@ -111,14 +111,14 @@ TEST(AnalyzeFile, LatticeSeriesAndSummary) {
   for (int s = 0; s < 3; ++s) {
     SCOPED_TRACE(s);
     EXPECT_EQ(a.series.t[s], s);
-    EXPECT_NEAR(a.series.Pi_x[s], s * c, 1e-12 * c);
-    EXPECT_NEAR(a.series.Pi_y[s], s * c, 1e-12 * c);
-    EXPECT_NEAR(a.series.Pi_z[s], 0, 1e-12 * c);
-    EXPECT_NEAR(a.series.Pi[s], std::sqrt(2.0) * s * c, 1e-12 * c);
-    EXPECT_NEAR(a.series.H_PB[s], h, 1e-15);
-    EXPECT_NEAR(a.series.Y_small[s], (kY0 + 0.5 * kA) / h, 1e-14);
-    EXPECT_NEAR(a.series.Y_large[s], (kY0 + 2.5 * kA) / h, 1e-14);
-    EXPECT_NEAR(a.series.Y_all[s], (kY0 + 1.5 * kA) / h, 1e-14);
+    EXPECT_NEAR(a.series.rows[s].Pi_x, s * c, 1e-12 * c);
+    EXPECT_NEAR(a.series.rows[s].Pi_y, s * c, 1e-12 * c);
+    EXPECT_NEAR(a.series.rows[s].Pi_z, 0, 1e-12 * c);
+    EXPECT_NEAR(a.series.rows[s].Pi, std::sqrt(2.0) * s * c, 1e-12 * c);
+    EXPECT_NEAR(a.series.rows[s].H_PB, h, 1e-15);
+    EXPECT_NEAR(a.series.rows[s].Y_small, (kY0 + 0.5 * kA) / h, 1e-14);
+    EXPECT_NEAR(a.series.rows[s].Y_large, (kY0 + 2.5 * kA) / h, 1e-14);
+    EXPECT_NEAR(a.series.rows[s].Y_all, (kY0 + 1.5 * kA) / h, 1e-14);
   }
   // Pi_x^2 = c^2 t^2 at t = 0, 1, 2: trapezoids 0.5 + 2.5 = 3 c^2 over 2 s: P_B_x = c sqrt(1.5).
   EXPECT_NEAR(a.summary.P_B_x, c * std::sqrt(1.5), 1e-12 * c);
@@ -140,7 +140,7 @@ TEST(AnalyzeFile, WindowAndRvOverrides) {
   // R_V below the spacing: every particle is alone, V_i = v_i, no fluctuation.
   const AnalysisResult r = analyze_file(path, std::nullopt, 0.02);
   EXPECT_EQ(r.params.rv, 0.02);
-  EXPECT_EQ(r.series.Pi[2], 0.0);
+  EXPECT_EQ(r.series.rows[2].Pi, 0.0);
   EXPECT_EQ(r.summary.P_B, 0.0);
   EXPECT_THROW(analyze_file(path, std::array<double, 2>{1.5, 3}), std::invalid_argument);
 }
@@ -166,12 +166,13 @@ TEST(WriteAnalysis, RoundTripAndRewrite) {
   const std::string path = write_lattice_file("roundtrip.h5");
   AnalysisResult a = analyze_file(path);
   write_analysis(path, a);
-  const std::pair<const char*, const std::vector<double>*> columns[] = {
-      {"t", &a.series.t},         {"Pi", &a.series.Pi},           {"Pi_x", &a.series.Pi_x},
-      {"Pi_y", &a.series.Pi_y},   {"Pi_z", &a.series.Pi_z},       {"Y_small", &a.series.Y_small},
-      {"Y_large", &a.series.Y_large}, {"Y_all", &a.series.Y_all}, {"H_PB", &a.series.H_PB}};
-  for (const auto& [name, values] : columns) {
-    EXPECT_EQ(read_dataset(path, std::string("/analysis/") + name), *values) << name;
+  EXPECT_EQ(read_dataset(path, "/analysis/t"), a.series.t);
+  const std::pair<const char*, double StateAnalysis::*> columns[] = {
+      {"Pi", &StateAnalysis::Pi},           {"Pi_x", &StateAnalysis::Pi_x},       {"Pi_y", &StateAnalysis::Pi_y},
+      {"Pi_z", &StateAnalysis::Pi_z},       {"Y_small", &StateAnalysis::Y_small}, {"Y_large", &StateAnalysis::Y_large},
+      {"Y_all", &StateAnalysis::Y_all},     {"H_PB", &StateAnalysis::H_PB}};
+  for (const auto& [name, member] : columns) {
+    EXPECT_EQ(read_dataset(path, std::string("/analysis/") + name), a.series.column(member)) << name;
   }
   EXPECT_EQ(read_attribute(path, "/summary", "P_B_snapshots"), std::vector<double>{a.summary.P_B});
   EXPECT_EQ(read_attribute(path, "/summary", "P_B_x_snapshots"), std::vector<double>{a.summary.P_B_x});
@@ -185,7 +186,8 @@ TEST(WriteAnalysis, RoundTripAndRewrite) {
 
   // A second analysis replaces the first: shorter series, new summary, no stale rows.
   AnalysisResult b = analyze_file(path, std::array<double, 2>{1, 2});
-  for (auto* v : {&b.series.t, &b.series.Pi, &b.series.H_PB}) v->pop_back();
+  b.series.t.pop_back();
+  b.series.rows.pop_back();
   write_analysis(path, b);
   EXPECT_EQ(read_dataset(path, "/analysis/t"), (std::vector<double>{0, 1}));
   EXPECT_EQ(read_dataset(path, "/analysis/H_PB").size(), 2u);

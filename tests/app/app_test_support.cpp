@@ -1,6 +1,8 @@
 // Helpers of the app tests (see app_test_support.hpp).
 #include "app_test_support.hpp"
 
+#include "../spawn_child.hpp"
+
 #include <gtest/gtest.h>
 
 #include <hdf5.h>
@@ -42,25 +44,13 @@ Result run_granmix(const std::vector<std::string>& args, const std::string& cwd)
   const std::string out_path = base + ".out", err_path = base + ".err";
   std::vector<std::string> argv_text{GRANMIX_EXE};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  // Everything the child needs is prepared before fork: between fork and exec only
-  // async-signal-safe calls (this process runs OpenMP threads).
   const int out_fd = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   const int err_fd = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (out_fd < 0 || err_fd < 0) throw std::runtime_error("cannot create " + base + ".out/.err");
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(cwd.c_str()) != 0) ::_exit(127);
-    ::dup2(out_fd, 1);
-    ::dup2(err_fd, 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = testspawn::spawn_child(argv_text, cwd, out_fd, err_fd);
   ::close(out_fd);
   ::close(err_fd);
-  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid < 0) throw std::runtime_error("cannot start " + argv_text[0] + " in " + cwd);
   int status = 0;
   ::waitpid(pid, &status, 0);
   Result r;
@@ -89,23 +79,13 @@ int spawn_granmix(const std::vector<std::string>& args, const std::string& cwd, 
                   const std::string& err_path) {
   std::vector<std::string> argv_text{GRANMIX_EXE};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
   const int out_fd = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   const int err_fd = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (out_fd < 0 || err_fd < 0) throw std::runtime_error("cannot create " + out_path + " / " + err_path);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(cwd.c_str()) != 0) ::_exit(127);
-    ::dup2(out_fd, 1);
-    ::dup2(err_fd, 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = testspawn::spawn_child(argv_text, cwd, out_fd, err_fd);
   ::close(out_fd);
   ::close(err_fd);
-  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid < 0) throw std::runtime_error("cannot start " + argv_text[0] + " in " + cwd);
   return pid;
 }
 

@@ -128,6 +128,35 @@ TEST(Restart, ContinuedRunIsBitwiseEqualToTheUninterruptedRun) {
   EXPECT_EQ(h.step, 8000);
 }
 
+// The same with velocity Verlet and the tangential start at the touch: the checkpoint carries
+// what that scheme needs (its forces and torques of the last step, the contacts' history) and
+// the restart takes the scheme and the start from the checkpoint's scene.
+TEST(Restart, VerletWithTangentialStartFromTouchBitwiseEqual) {
+  const std::string dir = scratch_dir();
+  const std::vector<std::string> verlet{"--set", "integrator.scheme=\"verlet\"", "--set",
+                                        "contact.tangential_start=\"touch\""};
+  auto with_verlet = [&verlet](std::vector<std::string> extra) {
+    extra.insert(extra.end(), verlet.begin(), verlet.end());
+    return extra;
+  };
+  ASSERT_EQ(run_granmix(small_run("0.08", with_verlet({"-o", "ref.h5"})), dir).rc, 0);
+  ASSERT_EQ(run_granmix(small_run("0.04", with_verlet({"-o", "run.h5"})), dir).rc, 0);
+  ASSERT_EQ(read_checkpoint_header(dir + "/run.checkpoint.h5").step, 4000);
+  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads",
+                                   "1", "-q"},
+                                  dir);
+  ASSERT_EQ(rest.rc, 0) << rest.err;
+  const std::string ref = dir + "/ref.h5", run = dir + "/run.h5";
+  const Scene resumed = parse_scene(read_run_attributes(run).scene);
+  EXPECT_EQ(resumed.integrator.scheme, IntegratorScheme::verlet);
+  EXPECT_EQ(resumed.contact_tangential_start, TangentialStart::touch);
+  EXPECT_EQ(expect_snapshots_equal(ref, run), 5u);
+  expect_timeseries_equal(run, ref);
+  // Not the Gear-6 run: the scheme reached the engine.
+  ASSERT_EQ(run_granmix(small_run("0.08", {"-o", "gear.h5"}), dir).rc, 0);
+  EXPECT_NE(read_timeseries(dir + "/gear.h5", "kinetic_energy").back(), read_timeseries(ref, "kinetic_energy").back());
+}
+
 // The same through stalls of the force-limited drive: with a limit of 0.5 N the 200-particle
 // bed holds the bar back on both sides of the checkpoint, so the drive's own state (where the
 // bar stands, the force it last felt) has to come back from the checkpoint.

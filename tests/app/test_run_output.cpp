@@ -4,12 +4,15 @@
 
 #include <driver/backend.hpp>
 #include <driver/run_job.hpp>
+#include <driver/timeseries_row.hpp>
 #include <io/reader.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 
 namespace granmix::apptest {
 namespace {
@@ -89,6 +92,22 @@ TEST(RunOutput, ShortRunWritesTheLayout) {
     for (std::size_t i = 0; i < s.size(); ++i) EXPECT_EQ(s.id[i], static_cast<std::int64_t>(i));
   }
   EXPECT_EQ(read_snapshot(file, 0).t, 0.0);
+}
+
+// The README's layout paragraph names every /timeseries column of the column lists
+// (driver/timeseries_row.hpp, analysis/state.hpp), so a column added to a list and not to the
+// user's documentation fails here.
+TEST(RunOutput, ReadmeNamesEveryTimeseriesColumn) {
+  std::ifstream in(std::string(GRANMIX_SCENES_DIR) + "/../../README.md");
+  ASSERT_TRUE(in) << "README.md next to apps/";
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t from = readme.find("`/timeseries/`"), to = readme.find("`/snapshots/", from);
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  const std::string layout = readme.substr(from, to - from);
+  ASSERT_EQ(timeseries_column_names().size(), run_columns().size() + analysis::state_measures().size());
+  for (const std::string& c : timeseries_column_names())
+    EXPECT_NE(layout.find("`" + c + "`"), std::string::npos) << c << " is not in README.md's /timeseries paragraph";
 }
 
 TEST(RunOutput, SettleOnlyWritesTheSettledBedAtTimeZero) {

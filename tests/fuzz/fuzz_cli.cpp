@@ -25,6 +25,8 @@
 // input, a message naming the key) or 3 (a guard trip, with its diagnostic), 0 and 3 with an
 // output; never 1 (an internal failure, or a sanitizer's report in the instrumented build).
 // The counts are printed.
+#include "../spawn_child.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -197,24 +199,19 @@ Outcome run(const std::vector<std::string>& args, double timeout_s) {
   const std::string out = scratch() + "/stdout.txt", err = scratch() + "/stderr.txt";
   std::vector<std::string> text{GRANMIX_EXE};
   text.insert(text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : text) argv.push_back(a.data());
-  argv.push_back(nullptr);
   const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   const std::string dir = scratch() + "/work";
   const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(127);
-    ::dup2(out_fd, 1);
-    ::dup2(err_fd, 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = granmix::testspawn::spawn_child(text, dir, out_fd, err_fd);
   ::close(out_fd);
   ::close(err_fd);
   Outcome o;
+  if (pid < 0) {
+    o.rc = 127;
+    o.err = "could not start " + text[0] + " in " + dir;
+    return o;
+  }
   int status = 0;
   while (true) {
     const pid_t r = ::waitpid(pid, &status, WNOHANG);

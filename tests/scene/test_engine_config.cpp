@@ -165,6 +165,18 @@ TEST(AutoDt, HookePaperScene) {
   EXPECT_EQ(resolve_dt(default_scene(), paper_extent()), 1e-5);
 }
 
+// The default dt_safety follows the scheme (src/scene/scene.hpp, default_dt_safety): Gear-6
+// at t_c/20, velocity Verlet at t_c/15; a given dt_safety is taken for either.
+TEST(AutoDt, DefaultSafetyPerScheme) {
+  const double tc = shortest_contact_time(default_scene({"time.dt=auto"}), paper_extent());
+  EXPECT_EQ(default_scene({"time.dt=auto"}).time.dt_safety, 0.05);
+  const Scene verlet = default_scene({"time.dt=auto", "integrator.scheme=\"verlet\""});
+  EXPECT_EQ(verlet.time.dt_safety, 1.0 / 15.0);
+  EXPECT_NEAR(resolve_dt(verlet, paper_extent()), tc / 15.0, 1e-16);
+  EXPECT_EQ(default_scene({"time.dt=auto", "integrator.scheme=\"verlet\"", "time.dt_safety=0.02"}).time.dt_safety, 0.02);
+  EXPECT_EQ(default_scene({"time.dt=auto", "integrator.scheme=\"gear6\"", "time.dt_safety=0.1"}).time.dt_safety, 0.1);
+}
+
 TEST(AutoDt, StifferWallsSetTheStep) {
   const Scene s = default_scene({"time.dt=auto", "wall_material.youngs_modulus=4e7"});
   const double knw = (4.0 / 3.0) * 4e7 / (2.0 * 0.8);
