@@ -126,17 +126,18 @@ def read_ensemble(path):
 
 
 def impact_error(out_dir, variant, k):
-    """Largest relative error over laws and geometries of e, t_c, h_max, e_t and the rebound spin; and the spin's alone."""
-    worst, spin = 0.0, 0.0
+    """Largest error over laws and geometries of e, t_c, h_max, e_t and the rebound spin; that of
+    the normal quantities alone (e, t_c, h_max); and the spin's alone."""
+    normal, tangential, spin = 0.0, 0.0, 0.0
     for law in LAWS:
         for geometry in GEOMETRIES:
             r = read_impact(out_dir, variant, law, geometry)[k]
             for q in ("restitution_rel_error", "duration_rel_error", "max_overlap_rel_error"):
-                worst = max(worst, r[q])
+                normal = max(normal, r[q])
             if geometry == "oblique":
-                worst = max(worst, r["tangential_restitution_error"])
+                tangential = max(tangential, r["tangential_restitution_error"])
                 spin = max(spin, r["spin_rel_error"])
-    return max(worst, spin), spin
+    return max(normal, tangential, spin), normal, spin
 
 
 def table(a, out_dir):
@@ -177,18 +178,22 @@ def table(a, out_dir):
     # The table a user reads.
     ref = None
     if ens:
-        ref_key = max((key for key in ens if key[0] == "gear6"), key=lambda key: key[1], default=None)
+        # The finest Gear-6 setting with a full ensemble (as many members as the largest one).
+        full = max(int(e["members"]) for e in ens.values())
+        ref_key = max((key for key in ens if key[0] == "gear6" and int(ens[key]["members"]) >= full),
+                      key=lambda key: key[1], default=None)
         ref = ens.get(ref_key) if ref_key else None
     print("\nPer setting: the worst impact error (relative, over Hooke/Hertz, head-on/oblique, e, t_c, h_max, e_t, "
-          "rebound spin), the spin's alone, the bed's difference from the reference with its combined standard error, the cost")
-    print("| scheme | tangential_start | k | dt [s] | impact error | spin error | bed P_B diff. [mm/s] | "
+          "rebound spin), that of the normal quantities (e, t_c, h_max), the spin's alone, the bed's difference from the "
+          "reference with its combined standard error, the cost")
+    print("| scheme | tangential_start | k | dt [s] | impact error | normal impact error | spin error | bed P_B diff. [mm/s] | "
           "bed <Y>_small diff. (of H_PB) | bed <Y>_large diff. (of H_PB) | wall s per simulated s (1 thread) |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     plot = {v: [] for v in VARIANTS}
     for v in VARIANTS:
         s = v[0]
         for k in KS:
-            worst, spin = impact_error(out_dir, v, k)
+            worst, normal, spin = impact_error(out_dir, v, k)
             bed_cells, bed_ok = [], None
             e = ens.get((s, k)) if v[1] == "step" else None  # the ensembles ran the default start
             if e and ref:
@@ -209,15 +214,17 @@ def table(a, out_dir):
             if not cps and s in per_step:
                 cps = per_step[s] * k / T_C_HOOKE
                 cost_cell = f"~{cps:.1f}"
-            print(f"| {s} | {v[1]} | {k} | {T_C_HOOKE / k:.3e} | {worst:.2e} | {spin:.2e} | " + " | ".join(bed_cells)
-                  + f" | {cost_cell} |")
-            plot[v].append((k, worst, cps if cps else math.nan, bed_ok))
+            print(f"| {s} | {v[1]} | {k} | {T_C_HOOKE / k:.3e} | {worst:.2e} | {normal:.2e} | {spin:.2e} | "
+                  + " | ".join(bed_cells) + f" | {cost_cell} |")
+            plot[v].append((k, worst, cps if cps else math.nan, bed_ok, normal))
+    def cheapest(ok):
+        return f"t_c/{min(ok)[1]} ({min(ok)[0]:.1f} s per simulated s)" if ok else "none measured"
     for v in VARIANTS:
-        ok_a = [(cps, k) for k, worst, cps, _ in plot[v] if cps == cps and worst <= 0.01]
-        ok_b = [(cps, k) for k, _, cps, bed_ok in plot[v] if cps == cps and bed_ok]
-        print(f"{v[0]}/{v[1]}: cheapest with impact error <= 1 %: " + (f"t_c/{min(ok_a)[1]} ({min(ok_a)[0]:.1f} s per simulated s)" if ok_a else "none measured")
-              + "; cheapest with bed bias within 2 standard errors: "
-              + (f"t_c/{min(ok_b)[1]} ({min(ok_b)[0]:.1f} s per simulated s)" if ok_b else "none measured"))
+        ok_a = [(cps, k) for k, worst, cps, _, _ in plot[v] if cps == cps and worst <= 0.01]
+        ok_n = [(cps, k) for k, _, cps, _, normal in plot[v] if cps == cps and normal <= 0.01]
+        ok_b = [(cps, k) for k, _, cps, bed_ok, _ in plot[v] if cps == cps and bed_ok]
+        print(f"{v[0]}/{v[1]}: cheapest with impact error <= 1 %: {cheapest(ok_a)}; with the normal impact error <= 1 %: "
+              f"{cheapest(ok_n)}; with bed bias within 2 standard errors: {cheapest(ok_b)}")
 
     for s in SCHEMES:
         if (s, "touch", 30) in cost_of and (s, "step", 30) in cost_of:
@@ -226,9 +233,9 @@ def table(a, out_dir):
 
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     for v, mark in zip(VARIANTS, ("o-", "o:", "s-", "s:")):
-        pts = [(cps, worst) for k, worst, cps, _ in plot[v]]
+        pts = [(cps, worst) for k, worst, cps, _, _ in plot[v]]
         ax.loglog([p[0] for p in pts], [p[1] for p in pts], mark, label=f"{v[0]}, tangential_start {v[1]}")
-        for (k, _, _, _), p in zip(plot[v], pts):
+        for (k, _, _, _, _), p in zip(plot[v], pts):
             ax.annotate(f"t_c/{k}", p, fontsize=6)
     ax.axhline(0.01, color="grey", lw=0.8, ls=":")
     ax.set_xlabel("wall s per simulated s, paper bed, 1 thread (measured, or µs per step x k / t_c)")

@@ -2,7 +2,7 @@
 //! Starting the granmix binary from a test: posix_spawn, not fork + exec. glibc's posix_spawn
 //! clones without copying the parent's page tables; fork copies them, and under
 //! AddressSanitizer (whose shadow maps the whole address space) that was most of a spawned
-//! case's cost: the instrumented fuzz test spent 136 s of system time on its 1241 children,
+//! case's cost: the instrumented fuzz test spent 136 s of system time on its 1271 children,
 //! 110 ms each, against 50 ms for the child alone.
 #include <spawn.h>
 #include <sys/types.h>
