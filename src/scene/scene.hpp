@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace granmix {
@@ -176,5 +177,9 @@ const char* to_string(Distribution d);
 const char* to_string(IntegratorScheme s);
 const char* to_string(TangentialStart t);
 const char* to_string(DtCheck c);
+
+//! The scene format's tables and the keys each allows (what parse_scene accepts; a key not in
+//! this list is refused with the nearest allowed name), in the format's order.
+std::vector<std::pair<std::string, std::vector<std::string>>> scene_keys();
 
 }  // namespace granmix

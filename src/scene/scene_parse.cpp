@@ -545,6 +545,12 @@ Scene parse_scene_in(const std::string& toml_text, const std::vector<std::string
 
 }  // namespace
 
+std::vector<std::pair<std::string, std::vector<std::string>>> scene_keys() {
+  std::vector<std::pair<std::string, std::vector<std::string>>> keys;
+  for (const TableSchema& t : schema()) keys.emplace_back(t.name, std::vector<std::string>(t.keys.begin(), t.keys.end()));
+  return keys;
+}
+
 Scene parse_scene(const std::string& toml_text, const std::vector<std::string>& overrides, const std::string& origin) {
   return parse_scene_in(toml_text, overrides, origin, {});
 }

@@ -3,6 +3,9 @@
 #include "scene_test_util.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
 
 namespace granmix::test {
 namespace {
@@ -368,6 +371,53 @@ TEST(SceneFiles, UnreadableFile) {
     FAIL() << "accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no-such-scene.toml"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace granmix::test
+
+namespace granmix::test {
+namespace {
+
+// apps/scenes/README.md documents every key the parser accepts, and no other: each section
+// "### `[table]`" has a key table (header "| key | ...") with a row "| `key` | ..." per key
+// ([wall_material] says "the keys of `[material]` except `density`" instead), and the tables
+// and keys are those of scene_keys().
+TEST(SceneDocs, TheKeyTablesAreTheParsersKeys) {
+  std::ifstream in(std::string(GRANMIX_SCENES_DIR) + "/README.md");
+  ASSERT_TRUE(in) << GRANMIX_SCENES_DIR << "/README.md";
+  std::map<std::string, std::set<std::string>> documented;
+  std::string line, table;
+  bool in_keys = false, in_key_table = false;  // a key table's header row starts "| key |"
+  while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) in_keys = line == "## Keys";
+    if (!in_keys) continue;
+    if (line.rfind("| key |", 0) == 0) in_key_table = true;
+    if (line.empty()) in_key_table = false;
+    if (line.rfind("### `[", 0) == 0) {
+      table = line.substr(6, line.find("]`") - 6);
+      documented[table];
+    } else if (!table.empty() && in_key_table && line.rfind("| `", 0) == 0) {
+      documented[table].insert(line.substr(3, line.find('`', 3) - 3));
+    } else if (!table.empty() && line.find("The keys of `[material]` except `density`") != std::string::npos) {
+      documented[table].insert("(material except density)");
+    }
+  }
+  std::map<std::string, std::set<std::string>> parsed;
+  for (const auto& [t, keys] : scene_keys()) parsed[t] = std::set<std::string>(keys.begin(), keys.end());
+  ASSERT_TRUE(documented.count("wall_material"));
+  if (documented["wall_material"] == std::set<std::string>{"(material except density)"}) {
+    documented["wall_material"] = documented["material"];
+    documented["wall_material"].erase("density");
+  }
+  for (const auto& [t, keys] : parsed) {
+    ASSERT_TRUE(documented.count(t)) << "[" << t << "] has no section in apps/scenes/README.md";
+    for (const std::string& k : keys) EXPECT_TRUE(documented[t].count(k)) << t << "." << k << " is not documented";
+  }
+  for (const auto& [t, keys] : documented) {
+    ASSERT_TRUE(parsed.count(t)) << "apps/scenes/README.md documents [" << t << "], which the parser does not know";
+    for (const std::string& k : keys) EXPECT_TRUE(parsed[t].count(k)) << t << "." << k << " is documented but not parsed";
   }
 }
 
