@@ -7,7 +7,7 @@
 //        last row, the last good state saved as the checkpoint
 //   1    anything else: output or checkpoint file (IoError), other errors
 //   130  run stopped by SIGINT, 143 by SIGTERM (128 + signal): a checkpoint was written
-#include <granmix/engine_error.hpp>
+#include <granmix/guard.hpp>
 
 #include <driver/backend.hpp>
 #include <driver/run_analysis.hpp>

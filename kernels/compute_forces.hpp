@@ -27,7 +27,7 @@ template <class ExecSpace, class Normal, class R = simd::PackFor<ExecSpace>>
 void all_contacts(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                   const NeighborList<typename ExecSpace::memory_space>& list,
                   const WallList<typename ExecSpace::memory_space>& walls,
-                  const GuardViews<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
+                  const DeviceGuard<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
   using Pairs = ContactForces<ExecSpace, Normal, R>;
   using Walls = WallContacts<ExecSpace, Normal, R>;
   static_assert(kContactAlign % Pairs::W == 0, "contact arrays are padded to a multiple of the pack width");
@@ -35,7 +35,7 @@ void all_contacts(const ExecSpace& space, const ParticleStore<typename ExecSpace
   if (pair_batches + wall_batches == 0) return;
   Kokkos::parallel_for("granmix::Contacts", Kokkos::RangePolicy<ExecSpace>(space, 0, pair_batches + wall_batches),
                        PairAndWallBatches<Pairs, Walls>{
-                           Pairs{s.x, s.v, s.w, s.radius, s.gid, list, guard, params.particle, params.dt, params.guard_overlap},
+                           Pairs{s.x, s.v, s.w, s.radius, s.gid, list, guard, params.particle, params.dt},
                            Walls{s.x, s.v, s.w, s.radius, s.mass, s.gid, s.wall_history, walls, guard, params}, pair_batches});
 }
 
@@ -56,7 +56,7 @@ void compute_forces(const ExecSpace& space, const ParticleStore<typename ExecSpa
                     const WallList<typename ExecSpace::memory_space>& walls,
                     const VecView<typename ExecSpace::memory_space>& force,
                     const VecView<typename ExecSpace::memory_space>& torque,
-                    const GuardViews<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
+                    const DeviceGuard<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
   all_contacts<ExecSpace, Normal, R>(space, s, list, walls, guard, params);
   Kokkos::parallel_for("granmix::GatherForces", Kokkos::RangePolicy<ExecSpace>(space, 0, s.size()),
                        force_gather<ExecSpace>(s, list, walls, force, torque, params));

@@ -7,6 +7,7 @@
 //! has exactly one writer: no atomics, bitwise independent of the backend, the thread count
 //! and the pack width (each lane does the scalar path's operations in its order).
 #include <granmix/contact_law.hpp>
+#include <granmix/guard.hpp>
 #include <granmix/neighbor_list.hpp>
 #include <granmix/simd.hpp>
 
@@ -21,10 +22,9 @@ struct ContactForces {
   ScalarView<mem> radius;
   GidView<mem> gid;
   NeighborList<mem> list;
-  GuardViews<mem> guard;
+  DeviceGuard<mem> guard;  //!< h / r_eff beyond guard.limits.pair_overlap trips it
   ContactParams law;
   real dt = 0;
-  real overlap_limit = 1e300;  //!< h / r_eff beyond this trips the guard
 
   static int batches(int contacts) { return (contacts + W - 1) / W; }
 
@@ -47,7 +47,7 @@ struct ContactForces {
       const Vec3T<R> n = (1.0 / dist) * xij;
       const R h = sum_r - dist;
       const R r_eff = Ops::load(&list.r_eff(c0));
-      const simd::Mask<R> over = touching && h > overlap_limit * r_eff;
+      const simd::Mask<R> over = touching && h > guard.limits.pair_overlap * r_eff;
       if (simd::any(over)) report_overlaps(own, over, h, r_eff);
       // Both levers reach the same contact point, the middle of the overlap.
       const Vec3T<R> lever_i = -(ri - 0.5 * h) * n;
@@ -88,7 +88,7 @@ struct ContactForces {
   //! The rare path: each lane past the overlap limit reports its owner's id.
   KOKKOS_INLINE_FUNCTION void report_overlaps(const int* own, const simd::Mask<R>& over, const R& h, const R& r_eff) const {
     for (int l = 0; l < W; ++l)
-      if (Ops::lane(over, l)) guard.check_overlap(gid(own[l]), Ops::lane(h, l), Ops::lane(r_eff, l), overlap_limit);
+      if (Ops::lane(over, l)) guard.check_overlap(gid(own[l]), Ops::lane(h, l), Ops::lane(r_eff, l), guard.limits.pair_overlap);
   }
 };
 
@@ -99,13 +99,12 @@ void contact_forces(const ExecSpace& space, const VecView<typename ExecSpace::me
                     const ScalarView<typename ExecSpace::memory_space>& radius,
                     const GidView<typename ExecSpace::memory_space>& gid,
                     const NeighborList<typename ExecSpace::memory_space>& list,
-                    const GuardViews<typename ExecSpace::memory_space>& guard, const ContactParams& law, real dt,
-                    real overlap_limit) {
+                    const DeviceGuard<typename ExecSpace::memory_space>& guard, const ContactParams& law, real dt) {
   using K = ContactForces<ExecSpace, Normal, R>;
   static_assert(kContactAlign % K::W == 0, "contact arrays are padded to a multiple of the pack width");
   if (list.contacts == 0) return;
   Kokkos::parallel_for("granmix::ContactForces", Kokkos::RangePolicy<ExecSpace>(space, 0, K::batches(list.contacts)),
-                       K{x, v, w, radius, gid, list, guard, law, dt, overlap_limit});
+                       K{x, v, w, radius, gid, list, guard, law, dt});
 }
 
 }  // namespace granmix

@@ -33,9 +33,8 @@ struct GearCorrect {
   ParticleStore<mem> s;
   ForceSource forces;
   VecView<mem> x_at_build;
-  GuardViews<mem> guard;
+  DeviceGuard<mem> guard;
   GearFactors g;
-  Vec3 guard_lo, guard_hi;  //!< a corrected position outside this box trips the guard
   int n;
 
   //! Corrects (and predicts) the values j .. j + width(R) - 1 of the chunk that starts at flat
@@ -73,7 +72,7 @@ struct GearCorrect {
     // The chunk's forces, torques, masses and guard bounds, flat like the state (mass and
     // inertia repeated per component), read by the packs below.
     ChunkValues c;
-    c.fill(s, forces, guard_lo, guard_hi, begin, end);
+    c.fill(s, forces, guard.limits, begin, end);
     bool tripped = false;
     // Packs over the chunk's values, then the values of a partial last pack one by one.
     int j = j0;
@@ -82,7 +81,7 @@ struct GearCorrect {
     // The corrected |v|^2 (the speed guard) and, after the prediction, |x - x_at_build|^2.
     real speed2[kStepChunk], disp2[kStepChunk];
     sum_components(c.speed_sq, m, speed2);
-    const real max_speed_sq = guard.max_speed_sq;
+    const real max_speed_sq = guard.limits.speed_sq;
     for (int l = 0; l < m; ++l) tripped |= speed2[l] > max_speed_sq;
     if (tripped) report_tripped(s, guard, c, begin, end, speed2);
     real worst = 0;
@@ -106,11 +105,9 @@ struct GearCorrect {
 //! Corrects the current step with the forces of `forces` (a ForceSource).
 template <class ExecSpace, class ForceSource>
 void gear_correct(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s, const ForceSource& forces,
-                  const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g, const Vec3& guard_lo,
-                  const Vec3& guard_hi) {
+                  const DeviceGuard<typename ExecSpace::memory_space>& guard, const GearFactors& g) {
   Kokkos::parallel_for("granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
-                       GearCorrect<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, g,
-                                                           guard_lo, guard_hi, s.size()});
+                       GearCorrect<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, g, s.size()});
 }
 
 //! Corrects the current step with the forces of `forces` and predicts the next; returns the
@@ -118,11 +115,10 @@ void gear_correct(const ExecSpace& space, const ParticleStore<typename ExecSpace
 template <class ExecSpace, class ForceSource>
 real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                           const ForceSource& forces, const VecView<typename ExecSpace::memory_space>& x_at_build,
-                          const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g,
-                          const Vec3& guard_lo, const Vec3& guard_hi) {
+                          const DeviceGuard<typename ExecSpace::memory_space>& guard, const GearFactors& g) {
   real max_disp2 = 0;
   Kokkos::parallel_reduce("granmix::GearCorrectPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
-                          GearCorrect<ExecSpace, ForceSource>{s, forces, x_at_build, guard, g, guard_lo, guard_hi, s.size()},
+                          GearCorrect<ExecSpace, ForceSource>{s, forces, x_at_build, guard, g, s.size()},
                           Kokkos::Max<real>(max_disp2));
   return max_disp2;
 }
@@ -131,9 +127,8 @@ real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename E
 template <class ExecSpace>
 void gear_correct(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                   const VecView<typename ExecSpace::memory_space>& force, const VecView<typename ExecSpace::memory_space>& torque,
-                  const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g, const Vec3& guard_lo,
-                  const Vec3& guard_hi) {
-  gear_correct(space, s, StoredForces<typename ExecSpace::memory_space>{force, torque}, guard, g, guard_lo, guard_hi);
+                  const DeviceGuard<typename ExecSpace::memory_space>& guard, const GearFactors& g) {
+  gear_correct(space, s, StoredForces<typename ExecSpace::memory_space>{force, torque}, guard, g);
 }
 
 template <class ExecSpace>
@@ -141,10 +136,8 @@ real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename E
                           const VecView<typename ExecSpace::memory_space>& force,
                           const VecView<typename ExecSpace::memory_space>& torque,
                           const VecView<typename ExecSpace::memory_space>& x_at_build,
-                          const GuardViews<typename ExecSpace::memory_space>& guard, const GearFactors& g,
-                          const Vec3& guard_lo, const Vec3& guard_hi) {
-  return gear_correct_predict(space, s, StoredForces<typename ExecSpace::memory_space>{force, torque}, x_at_build, guard, g,
-                              guard_lo, guard_hi);
+                          const DeviceGuard<typename ExecSpace::memory_space>& guard, const GearFactors& g) {
+  return gear_correct_predict(space, s, StoredForces<typename ExecSpace::memory_space>{force, torque}, x_at_build, guard, g);
 }
 
 }  // namespace granmix

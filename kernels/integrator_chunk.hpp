@@ -5,6 +5,7 @@
 //! per value as one value at a time. Here: the chunk size, the chunk's gathered inputs (forces,
 //! masses, guard bounds) flat like the state, the per-particle sums of squared components, and
 //! the stability guard's checks and their rare report path.
+#include <granmix/guard.hpp>
 #include <granmix/particles.hpp>
 #include <granmix/simd.hpp>
 #include <granmix/types.hpp>
@@ -54,11 +55,12 @@ struct ChunkValues {
     simd::Ops<R>::store(checked_w + at, w);
   }
 
-  //! Gathers particles begin .. end - 1 from a ForceSource (forces(i, f, t)) and the store.
+  //! Gathers particles begin .. end - 1 from a ForceSource (forces(i, f, t)), the store and
+  //! the guard's box.
   template <class Mem, class ForceSource>
-  KOKKOS_FORCEINLINE_FUNCTION void fill(const ParticleStore<Mem>& s, const ForceSource& forces, const Vec3& guard_lo,
-                                        const Vec3& guard_hi, const int begin, const int end) {
-    const real lo3[3] = {guard_lo.x, guard_lo.y, guard_lo.z}, hi3[3] = {guard_hi.x, guard_hi.y, guard_hi.z};
+  KOKKOS_FORCEINLINE_FUNCTION void fill(const ParticleStore<Mem>& s, const ForceSource& forces, const GuardLimits& guard,
+                                        const int begin, const int end) {
+    const real lo3[3] = {guard.lo.x, guard.lo.y, guard.lo.z}, hi3[3] = {guard.hi.x, guard.hi.y, guard.hi.z};
     for (int l = 0; l < end - begin; ++l) {
       const int i = begin + l;
       Vec3 f, t;
@@ -78,7 +80,7 @@ struct ChunkValues {
 //! after the fact, from the values the trip test saw (c.checked_*, speed2: the store may
 //! already hold the next step's).
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void report_tripped(const ParticleStore<Mem>& s, const GuardViews<Mem>& guard, const ChunkValues& c,
+KOKKOS_INLINE_FUNCTION void report_tripped(const ParticleStore<Mem>& s, const DeviceGuard<Mem>& guard, const ChunkValues& c,
                                            const int begin, const int end, const real* speed2) {
   for (int i = begin; i < end; ++i) {
     bool finite = true, in = true;
@@ -87,17 +89,9 @@ KOKKOS_INLINE_FUNCTION void report_tripped(const ParticleStore<Mem>& s, const Gu
       finite = finite && is_finite(c.checked_x[at]) && is_finite(c.checked_v[at]) && is_finite(c.checked_w[at]);
       in = in && inside(c.checked_x[at], c.lo[at], c.hi[at]);
     }
-    if (!finite) {
-      Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorNonFinite));
-      Kokkos::atomic_fetch_max(&guard.offender(0), s.gid(i));
-    } else if (!in) {
-      Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorOutside));
-      Kokkos::atomic_fetch_max(&guard.offender(1), s.gid(i));
-    }
-    if (finite && speed2[i - begin] > guard.max_speed_sq) {
-      Kokkos::atomic_fetch_or(&guard.flags(), static_cast<int>(kErrorSpeed));
-      Kokkos::atomic_fetch_max(&guard.speed_offender(), s.gid(i));
-    }
+    if (!finite) guard.record_nonfinite(s.gid(i));
+    else if (!in) guard.record_outside(s.gid(i));
+    if (finite && speed2[i - begin] > guard.limits.speed_sq) guard.record_speed(s.gid(i));
   }
 }
 

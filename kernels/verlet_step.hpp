@@ -72,9 +72,8 @@ struct VerletFinish {
   ParticleStore<mem> s;
   ForceSource forces;
   VecView<mem> x_at_build;
-  GuardViews<mem> guard;
+  DeviceGuard<mem> guard;
   VerletFactors f;
-  Vec3 guard_lo, guard_hi;
   int n;
 
   template <bool StartNext, class R>
@@ -111,14 +110,14 @@ struct VerletFinish {
     const int begin = chunk * kStepChunk, end = begin + kStepChunk < n ? begin + kStepChunk : n;
     const int m = end - begin, j0 = 3 * begin, j1 = 3 * end;
     ChunkValues c;
-    c.fill(s, forces, guard_lo, guard_hi, begin, end);
+    c.fill(s, forces, guard.limits, begin, end);
     bool tripped = false;
     int j = j0;
     for (; j + W <= j1; j += W) tripped |= lanes<StartNext, Pack>(fl, j, j - j0, c);
     for (; j < j1; ++j) tripped |= lanes<StartNext, real>(fl, j, j - j0, c);
     real speed2[kStepChunk], disp2[kStepChunk];
     sum_components(c.speed_sq, m, speed2);
-    const real max_speed_sq = guard.max_speed_sq;
+    const real max_speed_sq = guard.limits.speed_sq;
     for (int l = 0; l < m; ++l) tripped |= speed2[l] > max_speed_sq;
     if (tripped) report_tripped(s, guard, c, begin, end, speed2);
     real worst = 0;
@@ -152,11 +151,9 @@ real verlet_start(const ExecSpace& space, const ParticleStore<typename ExecSpace
 //! Finishes the current step with the forces of `forces` (a ForceSource, gear_correct.hpp).
 template <class ExecSpace, class ForceSource>
 void verlet_finish(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s, const ForceSource& forces,
-                   const GuardViews<typename ExecSpace::memory_space>& guard, const VerletFactors& f, const Vec3& guard_lo,
-                   const Vec3& guard_hi) {
+                   const DeviceGuard<typename ExecSpace::memory_space>& guard, const VerletFactors& f) {
   Kokkos::parallel_for("granmix::VerletFinish", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
-                       VerletFinish<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, f,
-                                                            guard_lo, guard_hi, s.size()});
+                       VerletFinish<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, f, s.size()});
 }
 
 //! Finishes the current step and starts the next; returns the largest squared displacement
@@ -164,11 +161,10 @@ void verlet_finish(const ExecSpace& space, const ParticleStore<typename ExecSpac
 template <class ExecSpace, class ForceSource>
 real verlet_finish_start(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                          const ForceSource& forces, const VecView<typename ExecSpace::memory_space>& x_at_build,
-                         const GuardViews<typename ExecSpace::memory_space>& guard, const VerletFactors& f,
-                         const Vec3& guard_lo, const Vec3& guard_hi) {
+                         const DeviceGuard<typename ExecSpace::memory_space>& guard, const VerletFactors& f) {
   real max_disp2 = 0;
   Kokkos::parallel_reduce("granmix::VerletFinishStart", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
-                          VerletFinish<ExecSpace, ForceSource>{s, forces, x_at_build, guard, f, guard_lo, guard_hi, s.size()},
+                          VerletFinish<ExecSpace, ForceSource>{s, forces, x_at_build, guard, f, s.size()},
                           Kokkos::Max<real>(max_disp2));
   return max_disp2;
 }

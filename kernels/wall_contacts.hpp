@@ -8,6 +8,7 @@
 //! the scalar path's operations.
 #include <granmix/contact_law.hpp>
 #include <granmix/force_params.hpp>
+#include <granmix/guard.hpp>
 #include <granmix/simd.hpp>
 #include <granmix/wall_list.hpp>
 
@@ -23,7 +24,7 @@ struct WallContacts {
   GidView<mem> gid;
   WallHistoryView<mem> wall_history;
   WallList<mem> list;
-  GuardViews<mem> guard;
+  DeviceGuard<mem> guard;  //!< h / r beyond guard.limits.body_overlap trips it
   ForceParams p;
 
   static int batches(int contacts) { return (contacts + W - 1) / W; }
@@ -64,7 +65,7 @@ struct WallContacts {
     Vec3T<R> force{R(-0.0), R(-0.0), R(-0.0)}, torque = force;
     if (simd::any(touching)) {
       const R ri = Ops::load(r_l);
-      const simd::Mask<R> over = touching && h > p.guard_body_overlap * ri;
+      const simd::Mask<R> over = touching && h > guard.limits.body_overlap * ri;
       if (simd::any(over)) report_overlaps(i_l, over, h, ri);
       const Vec3T<R> n{Ops::load(n_l[0]), Ops::load(n_l[1]), Ops::load(n_l[2])};
       const Vec3T<R> lever = -(ri - 0.5 * h) * n;
@@ -94,7 +95,7 @@ struct WallContacts {
   //! The rare path: each lane past the overlap limit reports its particle's id.
   KOKKOS_INLINE_FUNCTION void report_overlaps(const int* index, const simd::Mask<R>& over, const R& h, const R& ri) const {
     for (int l = 0; l < W; ++l)
-      if (Ops::lane(over, l)) guard.check_overlap(gid(index[l]), Ops::lane(h, l), Ops::lane(ri, l), p.guard_body_overlap);
+      if (Ops::lane(over, l)) guard.check_overlap(gid(index[l]), Ops::lane(h, l), Ops::lane(ri, l), guard.limits.body_overlap);
   }
 };
 
@@ -102,7 +103,7 @@ struct WallContacts {
 template <class ExecSpace, class Normal, class R = simd::PackFor<ExecSpace>>
 void wall_contacts(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                    const WallList<typename ExecSpace::memory_space>& list,
-                   const GuardViews<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
+                   const DeviceGuard<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
   using K = WallContacts<ExecSpace, Normal, R>;
   static_assert(kContactAlign % K::W == 0, "candidate arrays are padded to a multiple of the pack width");
   if (list.contacts == 0) return;

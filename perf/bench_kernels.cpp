@@ -76,7 +76,6 @@ const HostSetup& host_setup(int replicas) {
     s->params.dt = w.config.dt;
     s->params.planes = w.config.planes;
     s->params.bar = sim.bar_state(sim.time());
-    s->params.guard_overlap = w.config.guard_overlap > 0 ? w.config.guard_overlap : 1e300;
     for (int i = 0; i < s->state.size(); ++i) s->rmax = std::max(s->rmax, s->state.radius(i));
     slot = std::move(s);
   }
@@ -96,8 +95,7 @@ struct Fixture {
   VecView<mem> force, torque, x_at_build;
   WallList<mem> walls, no_walls;
   Kokkos::View<int*, mem> perm, identity;
-  GuardViews<mem> guard;
-  Vec3 guard_lo{0, 0, 0}, guard_hi{0, 0, 0};
+  DeviceGuard<mem> guard;
   GearFactors gear;
   ForceParams params;
 
@@ -129,14 +127,8 @@ struct Fixture {
     torque = VecView<mem>("torque", n);
     x_at_build = VecView<mem>("x_at_build", n);
     Kokkos::deep_copy(x_at_build, state.x);
-    // The stability guard as Simulation sets it up (flags, offender ids, worst overlap, box).
-    guard.flags = Kokkos::View<int, mem>("guard_flags");
-    guard.offender = Kokkos::View<GlobalId[3], mem>("guard_offender");
-    guard.worst_overlap = Kokkos::View<real, mem>("guard_worst_overlap");
-    Kokkos::deep_copy(guard.offender, GlobalId(-1));
-    const Vec3 margin{h.config.guard_margin, h.config.guard_margin, h.config.guard_margin};
-    guard_lo = h.config.grid_lo - margin;
-    guard_hi = h.config.grid_hi + margin;
+    // The stability guard as Simulation sets it up (limits and record).
+    guard = DeviceGuard<mem>::make(guard_limits(h.config));
     gear = GearFactors::make(h.config.dt, GearSecondOrder6::velocity_forces(), GearFirstOrder6::standard());
     list.skin = list2.skin = h.config.skin;
     build_neighbors(space, list, cells, state.x, state.radius, state.mass, state.gid, n);
@@ -251,7 +243,7 @@ void BM_ContactBatches(benchmark::State& st) {
   auto list = f.list;
   for (auto _ : st) {
     contact_forces<Exec, Normal, R>(f.space, f.state.x, f.state.v, f.state.w, f.state.radius, f.state.gid, list, f.guard,
-                                    f.params.particle, f.params.dt, f.params.guard_overlap);
+                                    f.params.particle, f.params.dt);
     f.space.fence();
   }
   finish(st, f);
@@ -280,7 +272,7 @@ void BM_GearCorrect(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
   f.reset_gear();
   for (auto _ : st) {
-    gear_correct(f.space, f.gear_state, f.force, f.torque, f.guard, f.gear, f.guard_lo, f.guard_hi);
+    gear_correct(f.space, f.gear_state, f.force, f.torque, f.guard, f.gear);
     f.space.fence();
   }
   finish(st, f);
@@ -291,7 +283,7 @@ void BM_GearCorrectPredict(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
   f.reset_gear();
   for (auto _ : st)
-    benchmark::DoNotOptimize(gear_correct_predict(f.space, f.gear_state, f.force, f.torque, f.x_at_build, f.guard, f.gear, f.guard_lo, f.guard_hi));
+    benchmark::DoNotOptimize(gear_correct_predict(f.space, f.gear_state, f.force, f.torque, f.x_at_build, f.guard, f.gear));
   finish(st, f);
 }
 
@@ -301,7 +293,7 @@ void BM_GatherCorrectPredict(benchmark::State& st) {
   f.reset_gear();
   const auto forces = force_gather<Exec>(f.state, f.list, f.walls, f.force, f.torque, f.params);
   for (auto _ : st)
-    benchmark::DoNotOptimize(gear_correct_predict(f.space, f.gear_state, forces, f.x_at_build, f.guard, f.gear, f.guard_lo, f.guard_hi));
+    benchmark::DoNotOptimize(gear_correct_predict(f.space, f.gear_state, forces, f.x_at_build, f.guard, f.gear));
   finish(st, f);
 }
 

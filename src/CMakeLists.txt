@@ -1,4 +1,4 @@
-add_library(granmix_core simulation.cpp particles.cpp)
+add_library(granmix_core simulation.cpp particles.cpp guard.cpp)
 target_include_directories(granmix_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(granmix_core PUBLIC granmix::kokkos PRIVATE granmix_warnings)
 # Bitwise reproducibility across backends relies on no fused multiply-add contraction.

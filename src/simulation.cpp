@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <sstream>
 
 namespace granmix {
 
@@ -35,16 +34,7 @@ Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostParticle
   torque_ = VecView<mem>("granmix::torque", n);
   x_at_build_ = VecView<mem>("granmix::x_at_build", n);
   old_row_ = Kokkos::View<int*, mem>("granmix::old_row", n);
-  guard_.flags = Kokkos::View<int, mem>("granmix::guard::flags");
-  guard_.offender = Kokkos::View<GlobalId[3], mem>("granmix::guard::offender");
-  guard_.worst_overlap = Kokkos::View<real, mem>("granmix::guard::worst_overlap");
-  Kokkos::deep_copy(guard_.offender, GlobalId(-1));
-  guard_.speed_offender = Kokkos::View<GlobalId, mem>("granmix::guard::speed_offender");
-  Kokkos::deep_copy(guard_.speed_offender, GlobalId(-1));
-  if (config.guard_speed > 0) guard_.max_speed_sq = config.guard_speed * config.guard_speed;
-  const Vec3 margin{config.guard_margin, config.guard_margin, config.guard_margin};
-  guard_lo_ = config.grid_lo - margin;
-  guard_hi_ = config.grid_hi + margin;
+  guard_ = DeviceGuard<mem>::make(guard_limits(config));
   list_.skin = config.skin;
   set_dt(config.dt);
   rebuild(bar());
@@ -87,8 +77,6 @@ ForceParams Simulation<ExecSpace>::force_params(real t, real history_dt) const {
   p.dt = history_dt;
   p.planes = config_.planes;
   p.bar = bar_for_step(t);
-  p.guard_overlap = config_.guard_overlap > 0 ? config_.guard_overlap : 1e300;
-  p.guard_body_overlap = body_overlap_limit(config_.guard_overlap);
   return p;
 }
 
@@ -173,11 +161,11 @@ void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
     const auto forces = force_gather<ExecSpace>(state_, list_, walls_, force_, torque_, params);
     const bool last = k + 1 == n;
     if (verlet) {
-      if (!last) max_disp2 = verlet_finish_start(space_, state_, forces, x_at_build_, guard_, verlet_, guard_lo_, guard_hi_);
-      else verlet_finish(space_, state_, forces, guard_, verlet_, guard_lo_, guard_hi_);
+      if (!last) max_disp2 = verlet_finish_start(space_, state_, forces, x_at_build_, guard_, verlet_);
+      else verlet_finish(space_, state_, forces, guard_, verlet_);
     } else {
-      if (!last) max_disp2 = gear_correct_predict(space_, state_, forces, x_at_build_, guard_, gear_, guard_lo_, guard_hi_);
-      else gear_correct(space_, state_, forces, guard_, gear_, guard_lo_, guard_hi_);
+      if (!last) max_disp2 = gear_correct_predict(space_, state_, forces, x_at_build_, guard_, gear_);
+      else gear_correct(space_, state_, forces, guard_, gear_);
     }
     if (limited) drive_.force_x = bar_force_x();
     ++step_;
@@ -195,51 +183,18 @@ void Simulation<ExecSpace>::advance(std::int64_t n) {
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::check_errors() {
-  int flags = 0;
-  Kokkos::deep_copy(flags, guard_.flags);
-  if (flags == kErrorNone) return;
-  auto ids = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), guard_.offender);
-  real worst = 0;
-  Kokkos::deep_copy(worst, guard_.worst_overlap);
-  GlobalId speed_id = -1;
-  Kokkos::deep_copy(speed_id, guard_.speed_offender);
+  const GuardRecord record = guard_.read();
+  if (record.flags == kErrorNone) return;
   real speed = 0;
-  if (flags & kErrorSpeed) {
+  if (record.flags & kErrorSpeed) {
     const HostParticles h = host_state();
     for (int i = 0; i < h.size(); ++i)
-      if (h.gid(i) == speed_id) speed = std::sqrt(h.v(i, 0) * h.v(i, 0) + h.v(i, 1) * h.v(i, 1) + h.v(i, 2) * h.v(i, 2));
+      if (h.gid(i) == record.speed_id)
+        speed = std::sqrt(h.v(i, 0) * h.v(i, 0) + h.v(i, 1) * h.v(i, 1) + h.v(i, 2) * h.v(i, 2));
   }
-  std::ostringstream msg;
-  msg << "stability guard tripped within the " << last_advance_ << " steps before step " << step_ << " (t = " << time()
-      << " s, dt = " << config_.dt << " s):";
-  if (flags & kErrorNonFinite) msg << " non-finite position or velocity (NaN/Inf) of particle id " << ids(0) << ";";
-  if (flags & kErrorOutside) msg << " particle id " << ids(1) << " left the domain (beyond " << config_.guard_margin << " m);";
-  if (flags & kErrorOverlap)
-    msg << " overlap of " << worst << " x the reduced radius (limit " << config_.guard_overlap << ") at particle id "
-        << ids(2) << " (walls and bar: x the radius, limit " << body_overlap_limit(config_.guard_overlap)
-        << ");";
-  if (flags & kErrorSpeed)
-    msg << " particle id " << speed_id << " moves at " << speed << " m/s (limit " << config_.guard_speed << " m/s);";
-  // Overlap grows with the impact speed, not with dt, once dt resolves the contact; halving dt
-  // is the first remedy when the contact is under-resolved (see the time-step check).
-  const real suggested = 0.5 * config_.dt;
-  msg << " suggested dt <= " << suggested << " s";
-  EngineError e(msg.str(), flags);
-  e.nonfinite_id = ids(0);
-  e.outside_id = ids(1);
-  e.overlap_id = ids(2);
-  e.speed_id = speed_id;
-  e.worst_overlap = worst;
-  e.speed = speed;
-  e.suggested_dt = suggested;
-  e.step = step_;
-  e.time = time();
-  e.dt = config_.dt;
-  Kokkos::deep_copy(guard_.flags, 0);
-  Kokkos::deep_copy(guard_.offender, GlobalId(-1));
-  Kokkos::deep_copy(guard_.speed_offender, GlobalId(-1));
-  Kokkos::deep_copy(guard_.worst_overlap, 0.0);
-  throw e;
+  // The next advance() starts from a clear record.
+  guard_.clear();
+  throw guard_error(record, config_, last_advance_, step_, time(), speed);
 }
 
 template <class ExecSpace>

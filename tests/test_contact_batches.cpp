@@ -73,15 +73,14 @@ std::pair<ParticleStore<Mem>, WallList<Mem>> with_own_wall_outputs(const Particl
   return {c, w};
 }
 
+//! A guard with a clear record whose overlap limits are pair (particle contacts) and body
+//! (walls and bar).
 template <class Mem>
-GuardViews<Mem> fresh_guard() {
-  GuardViews<Mem> g;
-  g.flags = Kokkos::View<int, Mem>("flags");
-  g.offender = Kokkos::View<GlobalId[3], Mem>("offender");
-  g.worst_overlap = Kokkos::View<real, Mem>("worst");
-  g.speed_offender = Kokkos::View<GlobalId, Mem>("speed");
-  Kokkos::deep_copy(g.offender, GlobalId(-1));
-  return g;
+DeviceGuard<Mem> fresh_guard(real pair, real body) {
+  GuardLimits limits;
+  limits.pair_overlap = pair;
+  limits.body_overlap = body;
+  return DeviceGuard<Mem>::make(limits);
 }
 
 }  // namespace
@@ -124,11 +123,9 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
           auto batched = with_own_outputs(list), scalar = with_own_outputs(list);
           // A tight guard limit on one of the rounds: the rare path reports the same trips.
           const real limit = round == 3 ? 0.005 : c.guard_overlap;
-          auto guard_b = fresh_guard<mem>(), guard_s = fresh_guard<mem>();
-          contact_forces<Space, HookeNormal, Pack>(space, s.x, s.v, s.w, s.radius, s.gid, batched, guard_b, c.particle, c.dt,
-                                                   limit);
-          contact_forces<Space, HookeNormal, double>(space, s.x, s.v, s.w, s.radius, s.gid, scalar, guard_s, c.particle, c.dt,
-                                                     limit);
+          auto guard_b = fresh_guard<mem>(limit, kGuardOff), guard_s = fresh_guard<mem>(limit, kGuardOff);
+          contact_forces<Space, HookeNormal, Pack>(space, s.x, s.v, s.w, s.radius, s.gid, batched, guard_b, c.particle, c.dt);
+          contact_forces<Space, HookeNormal, double>(space, s.x, s.v, s.w, s.radius, s.gid, scalar, guard_s, c.particle, c.dt);
           space.fence();
           ASSERT_TRUE(bitwise_equal(batched.history, scalar.history, list.contacts)) << "seed " << seed << " round " << round;
           ASSERT_TRUE(bitwise_equal(batched.owner_result, scalar.owner_result, list.contacts)) << "seed " << seed << " round " << round;
@@ -141,10 +138,9 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
           guard_trips += flags != 0;
           // Hertz on the same contacts (its elastic law has a square root of its own).
           auto hertz_b = with_own_outputs(list), hertz_s = with_own_outputs(list);
-          contact_forces<Space, HertzNormal, Pack>(space, s.x, s.v, s.w, s.radius, s.gid, hertz_b, guard_b, c.particle, c.dt,
-                                                   c.guard_overlap);
-          contact_forces<Space, HertzNormal, double>(space, s.x, s.v, s.w, s.radius, s.gid, hertz_s, guard_s, c.particle,
-                                                     c.dt, c.guard_overlap);
+          guard_b.limits.pair_overlap = guard_s.limits.pair_overlap = c.guard_overlap;
+          contact_forces<Space, HertzNormal, Pack>(space, s.x, s.v, s.w, s.radius, s.gid, hertz_b, guard_b, c.particle, c.dt);
+          contact_forces<Space, HertzNormal, double>(space, s.x, s.v, s.w, s.radius, s.gid, hertz_s, guard_s, c.particle, c.dt);
           space.fence();
           ASSERT_TRUE(bitwise_equal(hertz_b.history, hertz_s.history, list.contacts));
           ASSERT_TRUE(bitwise_equal(hertz_b.owner_result, hertz_s.owner_result, list.contacts));
@@ -162,11 +158,11 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
           p.planes = c.planes;
           p.bar = sim.bar_state(sim.time());
           p.dt = c.dt;
-          p.guard_body_overlap = round == 3 ? 0.005 : body_overlap_limit(c.guard_overlap);
+          const real body_limit = round == 3 ? 0.005 : body_overlap_limit(c.guard_overlap);
           for (const bool hertz : {false, true}) {
             auto [sb, wb] = with_own_wall_outputs(s, walls);
             auto [ss, ws] = with_own_wall_outputs(s, walls);
-            auto wguard_b = fresh_guard<mem>(), wguard_s = fresh_guard<mem>();
+            auto wguard_b = fresh_guard<mem>(kGuardOff, body_limit), wguard_s = fresh_guard<mem>(kGuardOff, body_limit);
             if (hertz) {
               wall_contacts<Space, HertzNormal, Pack>(space, sb, wb, wguard_b, p);
               wall_contacts<Space, HertzNormal, double>(space, ss, ws, wguard_s, p);

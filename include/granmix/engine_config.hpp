@@ -35,15 +35,16 @@ struct EngineConfig {
   real skin = 1e-3;                          //!< Verlet skin [m]; the list is rebuilt at skin/2 displacement
   bool rebuild_every_step = false;           //!< for tests: ignore the skin criterion
   bool sort_on_rebuild = true;               //!< reorder storage by cell at each rebuild
-  //! Stability guard, checked on the device at every step: an overlap above this fraction
-  //! of the reduced radius, or a particle farther than guard_margin outside the binning
-  //! region, or a NaN/Inf, raises an EngineError at the end of the advance() call.
+  //! Stability guard (guard.hpp, which turns these into the kernels' GuardLimits; a limit that
+  //! is not positive is off), checked on the device at every step: an overlap above this
+  //! fraction of the reduced radius, or a particle farther than guard_margin outside the
+  //! binning region, or a NaN/Inf, raises an EngineError at the end of the advance() call.
   //! 2: up to it the contact point stays inside both spheres; the paper's scene with a rigid
   //! drive wedges particles between the bar and an end wall at 1.3-1.4 of the reduced radius
   //! (measured, apps/scenes/README.md); an unstable step overshoots any such bound within a few steps.
   //! Wall and bar contacts trip at min(guard_overlap, 1) of the radius: the centre at the face.
   real guard_overlap = 2.0;
-  real guard_margin = 0.05;  //!< [m]
+  real guard_margin = 0.05;  //!< [m]; always on
   //! A particle faster than this [m/s] after a corrector pass trips the guard (kErrorSpeed):
   //! the cheap per-step sign of an energy blow-up. 0 = off (the default here; a scene's
   //! [guard] max_speed sets it, see make_engine_config).

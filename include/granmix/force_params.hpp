@@ -5,7 +5,8 @@
 
 namespace granmix {
 
-//! Everything a force evaluation needs besides the particle state.
+//! Everything a force evaluation needs besides the particle state (and the guard's limits,
+//! which travel with the DeviceGuard, guard.hpp).
 struct ForceParams {
   ContactParams particle;  //!< particle-particle contacts
   ContactParams wall;      //!< particle-wall and particle-bar contacts
@@ -13,15 +14,6 @@ struct ForceParams {
   real dt = 0;
   PlaneWalls planes;
   BarState bar;
-  real guard_overlap = 1e300;  //!< overlap / reduced radius that trips the guard
-  real guard_body_overlap = 1e300;  //!< overlap / radius of a wall or bar contact that trips it
 };
-
-//! The wall and bar limit that goes with a pair limit (<= 0: the overlap check is off): at
-//! most 1 of the radius, where the centre reaches the plane or the bar's face and the particle
-//! is on its way through.
-inline real body_overlap_limit(real pair_limit) {
-  return pair_limit <= 0 ? 1e300 : (pair_limit < 1.0 ? pair_limit : 1.0);
-}
 
 }  // namespace granmix

@@ -10,9 +10,9 @@
 #include <granmix/bar_drive.hpp>
 #include <granmix/cell_list.hpp>
 #include <granmix/engine_config.hpp>
-#include <granmix/engine_error.hpp>
 #include <granmix/force_params.hpp>
 #include <granmix/gear.hpp>
+#include <granmix/guard.hpp>
 #include <granmix/neighbor_list.hpp>
 #include <granmix/pair_history.hpp>
 #include <granmix/particles.hpp>
@@ -34,7 +34,7 @@ class Simulation {
   //! (reset_clock(step)) and its bar's motion flag and drive (set_bar_moving, set_bar_drive).
   Simulation(const EngineConfig& config, const HostParticles& initial, StartMode mode = StartMode::fresh);
 
-  //! Runs n steps. Throws EngineError if a kernel raised a device error flag.
+  //! Runs n steps. Throws EngineError if the stability guard tripped (guard.hpp).
   void advance(std::int64_t n);
 
   std::int64_t step_count() const { return step_; }
@@ -116,8 +116,7 @@ class Simulation {
   mutable BarOrder<mem> bar_order_;        //!< the bar's candidates by gid, made on demand
   mutable std::int64_t bar_order_of_ = -1;  //!< the list build (rebuild count) bar_order_ was made for
   BarDrive drive_;
-  GuardViews<mem> guard_;
-  Vec3 guard_lo_{0, 0, 0}, guard_hi_{0, 0, 0};
+  DeviceGuard<mem> guard_;
   GearFactors gear_;
   VerletFactors verlet_;
   real rmax_ = 0;

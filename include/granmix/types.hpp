@@ -76,38 +76,4 @@ KOKKOS_INLINE_FUNCTION void store(const V& v, int i, const Vec3& a) {
   v(i, 2) = a.z;
 }
 
-//! Error bits a kernel raises in the device flag View; the host reads them once per check.
-enum ErrorFlag : int {
-  kErrorNone = 0,
-  kErrorNeighborOverflow = 1,  //!< a neighbor row exceeded its capacity (rebuild retries)
-  kErrorNonFinite = 2,         //!< NaN or Inf in a force or state
-  kErrorOutside = 4,           //!< a particle left the guard region (box, insertion column and margin)
-  kErrorOverlap = 8,           //!< an overlap above the guard fraction of the reduced radius
-  kErrorSpeed = 16,            //!< a particle faster than the guard's speed limit
-  kErrorEnergyJump = 32,       //!< host side (run driver): the bed's kinetic energy jumped between two rows
-};
-
-//! What the stability guard records on the device: error bits and, per kind, the largest
-//! offending particle id (a max is order-independent, so the report is deterministic).
-template <class MemSpace>
-struct GuardViews {
-  Kokkos::View<int, MemSpace> flags;
-  Kokkos::View<GlobalId[3], MemSpace> offender;  //!< [0] non-finite, [1] outside, [2] overlap; -1 none
-  Kokkos::View<real, MemSpace> worst_overlap;     //!< largest h / r_eff seen while tripped
-  Kokkos::View<GlobalId, MemSpace> speed_offender;  //!< largest id faster than the speed limit; -1 none
-  //! The corrector flags |v|^2 above this (a value, not a View: it travels with the functor).
-  //! 1e300 is "off" (a speed of 1e150 m/s), the default for code that sets up no limit.
-  real max_speed_sq = 1e300;
-
-  //! Records an overlap h beyond limit * radius (the rare path of the force kernels; the
-  //! division only happens there).
-  KOKKOS_INLINE_FUNCTION void check_overlap(const GlobalId id, const real h, const real radius, const real limit) const {
-    if (h > limit * radius) {
-      Kokkos::atomic_fetch_or(&flags(), static_cast<int>(kErrorOverlap));
-      Kokkos::atomic_fetch_max(&offender(2), id);
-      Kokkos::atomic_fetch_max(&worst_overlap(), h / radius);
-    }
-  }
-};
-
 }  // namespace granmix

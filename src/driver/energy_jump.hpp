@@ -7,7 +7,7 @@
 //! i.e. an rms speed of sqrt(2 |g| r_max), 0.55 m/s for the paper's particles: far above any
 //! stirred-bed motion, so waking from rest never trips), or 0.5 M (1 m/s)^2 without gravity
 //! (the characteristic speed's lower bound). energy_jump = guard.energy_jump; 0 = off.
-#include <granmix/engine_error.hpp>
+#include <granmix/guard.hpp>
 #include <granmix/particles.hpp>
 
 #include <scene/scene.hpp>

@@ -23,8 +23,8 @@
 //! Intervals are rounded to whole steps (schedule.hpp).
 //!
 //! Stability guard (README.md, "Stability guard and exit codes"): the engine's device checks
-//! (overlap, speed, domain, NaN: EngineError) and, at each /timeseries row, the host's
-//! energy-jump check (energy_jump.hpp). On a trip the row at the tripped state is not written;
+//! (overlap, speed, domain, NaN: EngineError, include/granmix/guard.hpp) and, at each
+//! /timeseries row, the host's energy-jump check (energy_jump.hpp). On a trip the row at the tripped state is not written;
 //! the output is flushed up to its last row, the last good state (the engine state at that
 //! last row, with its pair history) is written as the checkpoint, so that `--restart` from it
 //! works, and the EngineError is rethrown with the checkpoint named in its message. A trip

@@ -102,7 +102,8 @@ struct AnalysisSpec {
   double exclude_stroke_ends = 0;
 };
 
-//! The stability guard's limits (apps/scenes/README.md, [guard]).
+//! The stability guard's limits (apps/scenes/README.md, [guard]); max_speed and energy_jump are
+//! off at 0, as EngineConfig's limits are (include/granmix/guard.hpp).
 struct GuardSpec {
   double max_overlap = 2.0;     //!< trip above this fraction of the reduced radius
   bool max_speed_auto = true;   //!< max_speed = "auto": kMaxSpeedFactor * characteristic_speed()
