@@ -1,11 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The GoogleTest main of every suite (test_main.cpp: the granmix binary's process-wide settings,
+# Kokkos around the tests, a suite's hooks from test_main.hpp), compiled once. Its folder is an
+# include root of every suite that links it ("test_main.hpp").
+add_library(granmix_test_main OBJECT test_main.cpp)
+target_include_directories(granmix_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(granmix_test_main PUBLIC granmix::kokkos GTest::gtest PRIVATE granmix_warnings)
+target_compile_options(granmix_test_main PRIVATE -O0)
+
 # Kernel tests: one body per file, compiled once; the executable runs on the backend chosen
-# at run time (--backend=serial|openmp), and CTest runs it on Serial and on OpenMP at 1 and 2
-# threads (see granmix_add_backend_tests).
+# at run time (--backend=serial|openmp, read by backend.cpp's hooks), and CTest runs it on
+# Serial and on OpenMP at 1 and 2 threads (see granmix_add_backend_tests).
 add_executable(granmix_kernel_tests
-  unit_test_main.cpp
+  backend.cpp
   test_contact_law.cpp
   test_bar_geometry.cpp
   test_impacts.cpp
@@ -20,14 +28,15 @@ add_executable(granmix_kernel_tests
   test_contact_batches.cpp
   test_wall_list.cpp
 )
-target_link_libraries(granmix_kernel_tests PRIVATE granmix_core GTest::gtest granmix_warnings)
+# granmix_driver: the backend's name and its dispatch (src/driver/dispatch_backend.hpp).
+target_link_libraries(granmix_kernel_tests PRIVATE granmix_test_main granmix_core granmix_driver GTest::gtest granmix_warnings)
 # The files whose tests drive the engine through Simulation (compiled once, in src/, at the
 # build's level) and check its results in a few host loops are compiled at -O0, as the host
 # suites are (below); the files that instantiate kernels themselves (contact batches,
 # neighbors, float index) or integrate a reference (impacts) keep the build's level.
 set_source_files_properties(test_contact_law.cpp test_bar_geometry.cpp test_gear.cpp test_verlet.cpp
                             test_determinism.cpp test_restart.cpp test_bar_drive.cpp test_guard.cpp
-                            test_wall_list.cpp unit_test_main.cpp
+                            test_wall_list.cpp backend.cpp
                             PROPERTIES COMPILE_OPTIONS -O0)
 if(GRANMIX_SANITIZE)
   # These files instantiate the step loop's kernels themselves, and the linker keeps one copy

@@ -1,23 +1,19 @@
 #pragma once
-// Runs a test body on the backend chosen on the command line (--backend=serial|openmp).
-#include <Kokkos_Core.hpp>
+// Runs a test body on the backend chosen on the command line (--backend=serial|openmp; the
+// kernel suite's hook of the shared main reads it, backend.cpp), through the project's one
+// dispatch from a Backend to its execution space (src/driver/dispatch_backend.hpp).
+#include "driver/dispatch_backend.hpp"
 
-#include <string>
+#include <utility>
 
 namespace granmix::test {
 
-//! Set by unit_test_main from --backend=...
-extern std::string backend;
+//! The backend of this run of the kernel suite (serial unless --backend says otherwise).
+extern Backend backend;
 
 template <class F>
 void on_backend(F&& f) {
-#ifdef KOKKOS_ENABLE_OPENMP
-  if (backend == "openmp") {
-    f(Kokkos::OpenMP());
-    return;
-  }
-#endif
-  f(Kokkos::Serial());
+  dispatch_backend(backend, std::forward<F>(f));
 }
 
 }  // namespace granmix::test

@@ -10,7 +10,7 @@ add_executable(granmix_analysis_tests
   test_analyze_job.cpp
 )
 # granmix_driver: `granmix analyze` (run_analysis.hpp) on synthetic files.
-target_link_libraries(granmix_analysis_tests PRIVATE granmix_analysis granmix_driver GTest::gtest GTest::gtest_main granmix_warnings)
+target_link_libraries(granmix_analysis_tests PRIVATE granmix_test_main granmix_analysis granmix_driver GTest::gtest granmix_warnings)
 # Scratch files go to the build folder.
 target_compile_definitions(granmix_analysis_tests PRIVATE GRANMIX_ANALYSIS_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(granmix_analysis_tests TEST_PREFIX "analysis." DISCOVERY_TIMEOUT 60

@@ -4,13 +4,10 @@
 # `granmix analyze`, checkpoint/restart (bitwise continuation, SIGINT/SIGTERM, kill -9), the
 # binary's whole output files across threads, backends and rebuild schedules (same_file.py).
 # All names start with "app.".
-# The GoogleTest main (no per-target macros) and the helpers are compiled once for the three
-# app executables (main.cpp also for the hard tests) instead of once per executable: 5 objects
-# fewer per build (measured: main.cpp 1.9 s of CPU, app_test_support.cpp 2.0-2.2 s in Release,
-# 1.9 s and 3.5-4.3 s with ASan+UBSan).
-add_library(granmix_app_test_main OBJECT main.cpp)
+# The helpers are compiled once for the three app executables instead of once per executable
+# (measured: app_test_support.cpp 2.0-2.2 s of CPU in Release, 3.5-4.3 s with ASan+UBSan); the
+# GoogleTest main is the shared one (tests/test_main.cpp), compiled once for every suite.
 add_library(granmix_app_test_support OBJECT app_test_support.cpp)
-target_link_libraries(granmix_app_test_main PRIVATE granmix_driver granmix_analysis GTest::gtest granmix_warnings)
 add_executable(granmix_app_tests
   test_cli.cpp
   test_run_output.cpp
@@ -27,7 +24,7 @@ add_executable(granmix_app_settle_tests test_settle.cpp)
 # (beside another test, its 2-thread runs wait at every barrier on a descheduled thread).
 add_executable(granmix_app_determinism_tests test_cli_determinism.cpp)
 foreach(exe granmix_app_tests granmix_app_settle_tests granmix_app_determinism_tests)
-  target_link_libraries(${exe} PRIVATE granmix_app_test_main granmix_app_test_support)
+  target_link_libraries(${exe} PRIVATE granmix_test_main granmix_app_test_support)
 endforeach()
 # (The helpers' object library gets the same macros as the executables.)
 foreach(exe granmix_app_test_support granmix_app_tests granmix_app_settle_tests granmix_app_determinism_tests)
@@ -48,6 +45,6 @@ set_tests_properties(app.settle PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_
 add_test(NAME app.cli_determinism COMMAND granmix_app_determinism_tests)
 set_tests_properties(app.cli_determinism PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1" TIMEOUT 600
                      PROCESSORS 2)
-foreach(target granmix_app_test_main granmix_app_test_support granmix_app_tests granmix_app_settle_tests granmix_app_determinism_tests)
+foreach(target granmix_app_test_support granmix_app_tests granmix_app_settle_tests granmix_app_determinism_tests)
   granmix_host_test_options(${target})
 endforeach()

@@ -5,7 +5,7 @@
 # the scene's documented ranges allow (1e308, 1e-308, ...) must end with 0, 2 or 3: no crash,
 # no hang, no internal failure or sanitizer report (exit 1).
 add_executable(granmix_fuzz_tests fuzz_cli.cpp)
-target_link_libraries(granmix_fuzz_tests PRIVATE GTest::gtest GTest::gtest_main granmix_warnings)
+target_link_libraries(granmix_fuzz_tests PRIVATE granmix_test_main GTest::gtest granmix_warnings)
 add_dependencies(granmix_fuzz_tests granmix)
 target_compile_definitions(granmix_fuzz_tests PRIVATE
   GRANMIX_EXE="$<TARGET_FILE:granmix>"

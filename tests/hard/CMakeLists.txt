@@ -3,14 +3,14 @@
 # stability limit. Each runs the granmix binary as a child process (the app tests' helpers);
 # the whole suite takes a few minutes on 2 cores (measured time in .ci/run's comment).
 # GRANMIX_HARD_REDUCED=1 shrinks the two largest cases (for the sanitizer build).
-# tests/app's GoogleTest main (compiled once there); the helpers are compiled here, with this
-# folder's scratch path.
+# The shared GoogleTest main (tests/test_main.cpp); the app tests' helpers are compiled here,
+# with this folder's scratch path.
 add_executable(granmix_hard_tests
   ${PROJECT_SOURCE_DIR}/tests/app/app_test_support.cpp
   test_hard.cpp
 )
 target_include_directories(granmix_hard_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
-target_link_libraries(granmix_hard_tests PRIVATE granmix_app_test_main granmix_driver granmix_analysis GTest::gtest granmix_warnings)
+target_link_libraries(granmix_hard_tests PRIVATE granmix_test_main granmix_driver granmix_analysis GTest::gtest granmix_warnings)
 add_dependencies(granmix_hard_tests granmix)
 target_compile_definitions(granmix_hard_tests PRIVATE
   GRANMIX_EXE="$<TARGET_FILE:granmix>"

@@ -1,7 +1,6 @@
 # granmix_io tests: write/read round trips, an independent h5py + XML check of the file and
 # its XDMF sidecar, a kill -9 crash test, error reporting and append (restart) mode.
 add_executable(granmix_io_tests
-  io_test_main.cpp
   io_test_support.cpp
   test_append.cpp
   test_crash.cpp
@@ -11,7 +10,7 @@ add_executable(granmix_io_tests
   test_snapshot.cpp
   test_xdmf_frames.cpp
 )
-target_link_libraries(granmix_io_tests PRIVATE granmix_io GTest::gtest granmix_warnings)
+target_link_libraries(granmix_io_tests PRIVATE granmix_test_main granmix_io GTest::gtest granmix_warnings)
 
 # The independent reader: Debian's python3-h5py lives under /usr/bin/python3 (a pyenv or venv
 # python found first on PATH usually lacks it). Without h5py those checks are skipped, except

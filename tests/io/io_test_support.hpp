@@ -50,7 +50,7 @@ int run_h5py_check(const std::string& path, int snapshots, int n, int rows, bool
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& bytes);
 
-//! Entry of the crash-test child process (see io_test_main.cpp): writes three snapshots and
+//! Entry of the crash-test child process (see test_crash.cpp): writes three snapshots and
 //! more rows, reports on ready_fd, and waits to be killed.
 int crash_child_main(const std::string& path, int ready_fd);
 

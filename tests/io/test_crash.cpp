@@ -1,12 +1,15 @@
 //! kill -9 of a writer process: the file stays readable up to the last flush, and append
 //! continues it.
 #include "io_test_support.hpp"
+#include "test_main.hpp"
 
 #include <io/reader.hpp>
 
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdlib>
+#include <cstring>
 
 #include <poll.h>
 #include <sys/wait.h>
@@ -14,6 +17,18 @@
 
 namespace granmix::iotest {
 namespace {
+
+//! The shared main's first hook: `--crash-child PATH FD` runs the writer instead of the tests
+//! (a fresh process, started by fork + exec so that no OpenMP or HDF5 state is shared with
+//! the parent).
+int crash_child_hook(int argc, char** argv) {
+  if (argc == 4 && std::strcmp(argv[1], "--crash-child") == 0) {
+    Kokkos::initialize();
+    return crash_child_main(argv[2], std::atoi(argv[3]));
+  }
+  return -1;
+}
+[[maybe_unused]] const bool hooked = test::set_main_hooks({crash_child_hook, nullptr});
 
 //! Starts `this_executable --crash-child path fd` and waits (60 s at most) until it reports ready.
 pid_t start_crash_child(const std::string& path, bool* ready) {

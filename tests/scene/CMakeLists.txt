@@ -1,13 +1,12 @@
 # Host-only tests of the scene layer (parsing, validation, writer, bed preparation, engine config).
 add_executable(granmix_scene_tests
-  main.cpp
   test_parse.cpp
   test_validation.cpp
   test_bed.cpp
   test_engine_config.cpp
   test_ensemble.cpp
 )
-target_link_libraries(granmix_scene_tests PRIVATE granmix_scene GTest::gtest granmix_warnings)
+target_link_libraries(granmix_scene_tests PRIVATE granmix_test_main granmix_scene GTest::gtest granmix_warnings)
 # The tests read the shipped scenes and write scratch files in the build folder.
 target_compile_definitions(granmix_scene_tests PRIVATE
   GRANMIX_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/scenes"

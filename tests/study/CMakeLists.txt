@@ -15,7 +15,7 @@ add_executable(granmix_study_tests
   ${PROJECT_SOURCE_DIR}/tests/app/app_test_support.cpp
 )
 target_include_directories(granmix_study_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
-target_link_libraries(granmix_study_tests PRIVATE granmix_study GTest::gtest GTest::gtest_main granmix_warnings)
+target_link_libraries(granmix_study_tests PRIVATE granmix_test_main granmix_study GTest::gtest granmix_warnings)
 add_dependencies(granmix_study_tests granmix)
 target_compile_definitions(granmix_study_tests PRIVATE
   GRANMIX_EXE="$<TARGET_FILE:granmix>"
