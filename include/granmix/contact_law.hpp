@@ -1,13 +1,16 @@
 #pragma once
 //! The paper's contact laws as pure inline functions, separate from any neighbor loop.
 //!
-//! Normal force (paper eqs. 2-3, with NOTES.md item 1 for Hertz):
+//! Normal force (paper eqs. 2-3):
 //!   Hooke: F_n = k_n r_ij h n - m_ij gamma_n v_n
-//!   Hertz: F_n = k_n h sqrt(r_ij h) n - m_ij gamma_n v_n   (dimensionally consistent form)
-//! Tangential force (paper eq. 4, NOTES.md item 5): trial F_t = -gamma_t m_ij v_t - k_t sqrt(r_ij h) delta_t,
-//! capped at mu |F_n|; at the cap delta_t is shrunk (never grown) until the spring alone is within the cap.
+//!   Hertz: F_n = k_n h sqrt(r_ij h) n - m_ij gamma_n v_n   (dimensionally consistent form: the
+//!          paper prints k_n r h sqrt(r h), which has units of N m)
+//! Tangential force (paper eq. 4): trial F_t = -gamma_t m_ij v_t - k_t sqrt(r_ij h) delta_t,
+//! capped at mu |F_n|; at the cap (which the paper leaves open) delta_t is shrunk (never grown)
+//! until the spring alone is within the cap.
 //! delta_t grows by v_t dt per step (a new contact's first step optionally by v_t times the time since its touch).
-//! k_n = (4/3) E / (2 (1 - nu)),  k_t = (8/3) G / (2 - nu)  (G is its own input, NOTES.md item 4).
+//! k_n = (4/3) E / (2 (1 - nu)),  k_t = (8/3) G / (2 - nu)  (G is its own input: the paper's
+//! Table 1 gives E = 1e7 Pa, nu = 0.2 and G = 3e6 Pa, not E / (2 (1 + nu)) = 4.17e6 Pa).
 //!
 //! Every expression is written so that swapping i and j (n -> -n, v_rel -> -v_rel,
 //! delta -> -delta) negates the results exactly in IEEE arithmetic: a full neighbor list then
@@ -80,8 +83,8 @@ KOKKOS_FORCEINLINE_FUNCTION ContactForceT<R> evaluate_contact(const ContactParam
   // Keep the history in the current tangent plane, preserving its length: d = f (delta - s n)
   // with s = delta.n and f = sqrt(|delta|^2 / (|delta|^2 - s^2)) = 1 / sqrt(1 - x), x = s^2 / |delta|^2.
   // The normal turns little per step, so x is tiny in a lasting contact; there the series
-  // 1 + x/2 + 3x^2/8 (error 5x^3/16 < 1e-16 for x < 1e-5) replaces the square root, which was
-  // the longest dependency chain of the contact loop (profile in perf/RESULTS.md).
+  // 1 + x/2 + 3x^2/8 (error 5x^3/16 < 1e-16 for x < 1e-5) replaces the square root, the
+  // longest dependency chain of the contact loop where it runs (profile in perf/RESULTS.md).
   const R delta_len2 = norm2(delta);
   const R s = dot(delta, n);
   Vec3T<R> d = delta - s * n;

@@ -33,7 +33,7 @@ struct NeighborList {
   Kokkos::View<GlobalId*, MemSpace> partner_gid;  //!< global id of the partner
   Kokkos::View<int*, MemSpace> partner_slot;     //!< the contact's slot in the partner's reverse row
   //! Reduced radius and mass of the pair, set when the list is built: they change only with the
-  //! pair, and two divisions per contact and step were a measured share of the contact loop.
+  //! pair, and keeping them saves the contact loop two divisions per contact and step.
   Kokkos::View<real*, MemSpace> r_eff, m_eff;
   //! Tangential displacement per contact, seen from the owner (one column per component, so a
   //! batch loads each component of consecutive contacts in one go).

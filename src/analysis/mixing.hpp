@@ -6,7 +6,7 @@
 //!   v'_i    = v_i - V_i
 //!   Pi_n(t) = sqrt( (1/N) sum_i v'_{n,i}^2 ),  Pi = sqrt(Pi_x^2 + Pi_y^2 + Pi_z^2)
 //!   P_B,n   = sqrt( (1/(t2 - t1)) int_{t1}^{t2} Pi_n(t)^2 dt ),  P_B = sqrt(sum_n P_B,n^2)
-//! P_B is the RMS over time of Pi_n (NOTES.md item 2: the paper's second equality, with
+//! P_B is the RMS over time of Pi_n (the paper's first form; its second equality, with
 //! int Pi dt, is a misprint). Units follow the input (m/s in, m/s out).
 #include <cstddef>
 #include <vector>

@@ -3,7 +3,7 @@
 //! r1 <= r <= r2, the packed-bed height H_PB, and <Y> = <y> / H_PB for the "small" (lowest
 //! 20% of the radius range) and "large" (highest 20%) particles and for all of them.
 //!
-//! H_PB (the paper leaves it open; NOTES.md): the footprint of the box (the two horizontal
+//! H_PB (the paper leaves it open): the footprint of the box (the two horizontal
 //! axes, x and z in the paper's scene) is cut into columns of edge >= `column`
 //! (floor(extent / column) per axis, at least one); a column's height is the highest top
 //! (centre height + r) of the particles whose centre lies in it, measured from the floor;

@@ -56,7 +56,7 @@ struct ParticlesSpec {
 struct SurfaceMaterial {
   double youngs_modulus = 0;      //!< E [Pa]
   double poisson_ratio = 0;       //!< nu
-  double shear_modulus = 0;       //!< G [Pa], its own input (NOTES.md item 4)
+  double shear_modulus = 0;       //!< G [Pa], its own input (the paper's Table 1 is not E / (2 (1 + nu)))
   double damping_normal = 0;      //!< gamma_n [1/s]
   double damping_tangential = 0;  //!< gamma_t [1/s]
   double friction = 0;            //!< mu
@@ -72,7 +72,7 @@ struct IntegratorSpec {
 };
 
 //! What the run does with a time step that is large against the contact and Rayleigh times
-//! (time_step_check.hpp): refuse it (exit 2), only warn, or not check at all.
+//! (check_time_step, engine_config.hpp): refuse it (exit 2), only warn, or not check at all.
 enum class DtCheck { refuse, warn, off };
 
 struct TimeSpec {

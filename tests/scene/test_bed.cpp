@@ -71,7 +71,7 @@ TEST(Bed, PaperSceneInsertion) {
     in_bar += std::hypot(p.x(i, 0) - qx, p.x(i, 1) - qy) < p.radius(i);
   }
   EXPECT_EQ(in_bar, 0);
-  // 1600 particles do not fit the box loosely: a column above it (NOTES.md), but the box is used first.
+  // 1600 particles do not fit the box loosely: a column above it, but the box is used first.
   EXPECT_GT(bed.extent.height, 0.4);
   int in_box = 0;
   for (int i = 0; i < p.size(); ++i) in_box += p.x(i, 1) + p.radius(i) <= 0.4;

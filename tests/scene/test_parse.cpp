@@ -329,7 +329,7 @@ TEST(SceneBuiltin, DefaultSceneIsPaperToml) {
 }
 
 TEST(SceneBuiltin, PaperValues) {
-  // Table 1 and the NOTES.md defaults.
+  // Table 1 and the defaults for what the paper leaves open (apps/scenes/README.md).
   const Scene s = default_scene();
   EXPECT_EQ(s.domain.max, (std::array<double, 3>{0.2, 0.4, 0.2}));
   EXPECT_EQ(s.domain.walls, (std::array<bool, 6>{true, true, true, false, true, true}));

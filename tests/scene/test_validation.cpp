@@ -144,7 +144,8 @@ TEST(SceneValidation, MessageNamesKeyValueAndRule) {
 }
 
 TEST(SceneValidation, FlushBarIsLegal) {
-  // The hard case of NOTES.md: flush with the left wall, and flush with the right one at the end of the stroke.
+  // The hard case (apps/scenes/README.md, "[stirrer]"): flush with the left wall, and flush with
+  // the right one at the end of the stroke.
   EXPECT_NO_THROW(default_scene({"stirrer.start=[0.0,0.0]"}));
   EXPECT_NO_THROW(default_scene({"stirrer.start=[0.06,0.0]"}));
   EXPECT_NO_THROW(default_scene({"stirrer.stroke=0"}));
