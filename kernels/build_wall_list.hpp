@@ -7,7 +7,7 @@
 //! a checkpoint before its clock is set), which the rebuild trigger then replaces.
 #include <granmix/wall_list.hpp>
 
-#include "build_neighbors.hpp"  // exclusive_scan_counts
+#include <kernels/build_neighbors.hpp>  // exclusive_scan_counts
 
 namespace granmix {
 

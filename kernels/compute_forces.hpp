@@ -5,9 +5,9 @@
 //! the Gear corrector (gear_correct.hpp, with force_gather() as its force source), so a step is
 //! two launches; compute_forces() runs both passes into force and torque Views (the priming
 //! step, tests and benchmarks).
-#include "contact_forces.hpp"
-#include "gather_forces.hpp"
-#include "wall_contacts.hpp"
+#include <kernels/contact_forces.hpp>
+#include <kernels/gather_forces.hpp>
+#include <kernels/wall_contacts.hpp>
 
 namespace granmix {
 

@@ -4,7 +4,7 @@
 //! also predicts the next step while the values are in registers (the same operations in the
 //! same order as a separate corrector and predictor, so results are identical; the state is
 //! read and written once per step instead of twice).
-#include "gear_predict.hpp"
+#include <kernels/gear_predict.hpp>
 
 namespace granmix {
 

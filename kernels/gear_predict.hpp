@@ -6,7 +6,7 @@
 #include <granmix/particles.hpp>
 #include <granmix/simd.hpp>
 
-#include "integrator_chunk.hpp"
+#include <kernels/integrator_chunk.hpp>
 
 namespace granmix {
 

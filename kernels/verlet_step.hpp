@@ -17,7 +17,7 @@
 #include <granmix/simd.hpp>
 #include <granmix/verlet.hpp>
 
-#include "integrator_chunk.hpp"
+#include <kernels/integrator_chunk.hpp>
 
 namespace granmix {
 

@@ -16,9 +16,7 @@ target_link_libraries(granmix_bench_scene PRIVATE granmix_perf_common CLI11::CLI
 
 if(benchmark_FOUND)
   add_executable(granmix_bench_kernels bench_kernels.cpp)
-  # The kernels are headers under kernels/ (included as "kernels/<name>.hpp").
-  target_include_directories(granmix_bench_kernels PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(granmix_bench_kernels PRIVATE granmix_perf_common benchmark::benchmark granmix_warnings)
+  target_link_libraries(granmix_bench_kernels PRIVATE granmix_perf_common granmix_kernels benchmark::benchmark granmix_warnings)
 else()
   message(WARNING "granmix: Google Benchmark not found (libbenchmark-dev): granmix_bench_kernels is not built")
 endif()

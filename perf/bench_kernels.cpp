@@ -25,14 +25,14 @@
 #endif
 #include "common/bench_common.hpp"
 
-#include "kernels/bin_particles.hpp"
-#include "kernels/build_neighbors.hpp"
-#include "kernels/build_wall_list.hpp"
-#include "kernels/compute_forces.hpp"
-#include "kernels/gear_correct.hpp"
-#include "kernels/gear_predict.hpp"
-#include "kernels/permute_particles.hpp"
-#include "kernels/remap_history.hpp"
+#include <kernels/bin_particles.hpp>
+#include <kernels/build_neighbors.hpp>
+#include <kernels/build_wall_list.hpp>
+#include <kernels/compute_forces.hpp>
+#include <kernels/gear_correct.hpp>
+#include <kernels/gear_predict.hpp>
+#include <kernels/permute_particles.hpp>
+#include <kernels/remap_history.hpp>
 
 #include <benchmark/benchmark.h>
 

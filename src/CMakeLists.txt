@@ -1,6 +1,11 @@
+# The kernels (kernels/, headers only) are included as <kernels/name.hpp>: the project root is
+# their include root, given to the engine and to the kernel tests and benchmarks that run them.
+add_library(granmix_kernels INTERFACE)
+target_include_directories(granmix_kernels INTERFACE ${PROJECT_SOURCE_DIR})
+
 add_library(granmix_core simulation.cpp particles.cpp guard.cpp)
 target_include_directories(granmix_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(granmix_core PUBLIC granmix::kokkos PRIVATE granmix_warnings)
+target_link_libraries(granmix_core PUBLIC granmix::kokkos PRIVATE granmix_kernels granmix_warnings)
 # Bitwise reproducibility across backends relies on no fused multiply-add contraction.
 # (Vectorized and scalar code then round identically, whatever -march gives.)
 target_compile_options(granmix_core PUBLIC -ffp-contract=off)

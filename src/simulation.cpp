@@ -1,17 +1,17 @@
 // The engine driver and its explicit instantiations for every enabled backend.
 #include <granmix/simulation.hpp>
 
-#include "../kernels/bar_force.hpp"
-#include "../kernels/bin_particles.hpp"
-#include "../kernels/build_neighbors.hpp"
-#include "../kernels/build_wall_list.hpp"
-#include "../kernels/compute_forces.hpp"
-#include "../kernels/gear_correct.hpp"
-#include "../kernels/gear_predict.hpp"
-#include "../kernels/max_overlap.hpp"
-#include "../kernels/permute_particles.hpp"
-#include "../kernels/remap_history.hpp"
-#include "../kernels/verlet_step.hpp"
+#include <kernels/bar_force.hpp>
+#include <kernels/bin_particles.hpp>
+#include <kernels/build_neighbors.hpp>
+#include <kernels/build_wall_list.hpp>
+#include <kernels/compute_forces.hpp>
+#include <kernels/gear_correct.hpp>
+#include <kernels/gear_predict.hpp>
+#include <kernels/max_overlap.hpp>
+#include <kernels/permute_particles.hpp>
+#include <kernels/remap_history.hpp>
+#include <kernels/verlet_step.hpp>
 
 #include <algorithm>
 #include <cmath>

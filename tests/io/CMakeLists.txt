@@ -1,5 +1,6 @@
 # granmix_io tests: write/read round trips, an independent h5py + XML check of the file and
-# its XDMF sidecar, a kill -9 crash test, error reporting and append (restart) mode.
+# its XDMF sidecar, a kill -9 crash test, error reporting and append (restart) mode: one CTest
+# test, io.all.
 add_executable(granmix_io_tests
   io_test_support.cpp
   test_append.cpp
@@ -28,6 +29,6 @@ target_compile_definitions(granmix_io_tests PRIVATE
   GRANMIX_IO_PYTHON="${granmix_io_python}"
   GRANMIX_IO_CHECK_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/check_output.py")
 
-add_test(NAME granmix_io_tests COMMAND granmix_io_tests)
-set_tests_properties(granmix_io_tests PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+add_test(NAME io.all COMMAND granmix_io_tests)
+set_tests_properties(io.all PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 granmix_host_test_options(granmix_io_tests)

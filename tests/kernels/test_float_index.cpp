@@ -2,8 +2,8 @@
 // range), and the cell binning of particles that have flown off to such coordinates.
 #include <granmix/float_index.hpp>
 #include <granmix/walls.hpp>
+#include <kernels/bin_particles.hpp>
 
-#include "../kernels/bin_particles.hpp"
 #include "backend.hpp"
 #include "helpers.hpp"
 

@@ -1,8 +1,9 @@
 // Binning and neighbor list against brute force; history across rebuilds and reordering.
-#include "../kernels/bin_particles.hpp"
-#include "../kernels/build_neighbors.hpp"
 #include "backend.hpp"
 #include "helpers.hpp"
+
+#include <kernels/bin_particles.hpp>
+#include <kernels/build_neighbors.hpp>
 
 #include <gtest/gtest.h>
 

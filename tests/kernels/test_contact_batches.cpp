@@ -3,10 +3,11 @@
 // partner receive, guard trips) and of every wall and bar contact (history, result, guard
 // trips), on stirred polydisperse beds through rebuilds, with contacts in every lane position
 // and partial last batches.
-#include "../kernels/contact_forces.hpp"
-#include "../kernels/wall_contacts.hpp"
 #include "backend.hpp"
 #include "helpers.hpp"
+
+#include <kernels/contact_forces.hpp>
+#include <kernels/wall_contacts.hpp>
 
 #include <gtest/gtest.h>
 
