@@ -42,15 +42,7 @@ Result run_granmix(const std::vector<std::string>& args, const std::string& cwd)
   const std::string base = std::string(GRANMIX_APP_SCRATCH) + "/capture-" + std::to_string(::getpid()) + "-" +
                            std::to_string(++calls);
   const std::string out_path = base + ".out", err_path = base + ".err";
-  std::vector<std::string> argv_text{GRANMIX_EXE};
-  argv_text.insert(argv_text.end(), args.begin(), args.end());
-  const int out_fd = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const int err_fd = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (out_fd < 0 || err_fd < 0) throw std::runtime_error("cannot create " + base + ".out/.err");
-  const pid_t pid = testspawn::spawn_child(argv_text, cwd, out_fd, err_fd);
-  ::close(out_fd);
-  ::close(err_fd);
-  if (pid < 0) throw std::runtime_error("cannot start " + argv_text[0] + " in " + cwd);
+  const int pid = spawn_granmix(args, cwd, out_path, err_path);
   int status = 0;
   ::waitpid(pid, &status, 0);
   Result r;
