@@ -46,6 +46,17 @@ if(GRANMIX_SANITIZE)
                                                     -fno-sanitize-recover=undefined,float-cast-overflow)
   target_link_options(granmix_warnings INTERFACE -fsanitize=address,undefined,float-cast-overflow)
 endif()
+# In the instrumented build the host files that parse input, orchestrate a run or write files
+# (work once per input, row or snapshot, no loop over the particles per step) are compiled at
+# -O0: under ASan+UBSan the optimiser was most of their compile time (CPU seconds, 2026-12-17:
+# apps/granmix.cpp 47.6 at -O2 against 18.9, 31 such files 220 against 131), and their speed is
+# not what the tests wait for. The kernels, the analysis, the bed's builders and the energy
+# sums keep the build's level. Each folder names its files.
+function(granmix_sanitized_at_O0)
+  if(GRANMIX_SANITIZE)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -O0)
+  endif()
+endfunction()
 
 add_subdirectory(src)
 add_subdirectory(apps)

@@ -60,40 +60,16 @@ struct ParticleStore {
 
   int size() const { return static_cast<int>(x.extent(0)); }
 
-  //! Resizes every field, keeping the leading min(old, new) entries.
-  void resize(int n) {
-    for_each_field([n](const std::string& name, auto& view) {
-      using V = std::decay_t<decltype(view)>;
-      if (view.data() == nullptr && view.extent(0) == 0) {
-        view = V(Kokkos::view_alloc(std::string("granmix::particles::") + name), n);
-      } else {
-        Kokkos::resize(view, n);
-      }
-    });
-  }
+  //! Resizes every field, keeping the leading min(old, new) entries. Defined, with copy_store,
+  //! in src/particles.cpp for the memory spaces of the enabled backends: Kokkos::resize and
+  //! deep_copy instantiate Kokkos's copy kernels for every rank and layout (600 KB of code in
+  //! an instrumented object), which every file that makes a store would otherwise compile again.
+  void resize(int n);
 };
 
 //! Deep copy of a store into another memory space (a new allocation, never an alias).
 template <class DstSpace, class SrcSpace>
-ParticleStore<DstSpace> copy_store(const ParticleStore<SrcSpace>& src) {
-  ParticleStore<DstSpace> dst(src.size());
-  auto dst_fields = [&dst](auto&& g) { dst.for_each_field(g); };
-  // Pair the two field lists up by walking them in the same order.
-  int index = 0;
-  src.for_each_field([&](const std::string&, const auto& sview) {
-    int k = 0;
-    dst_fields([&](const std::string&, auto& dview) {
-      using S = std::decay_t<decltype(sview)>;
-      using D = std::decay_t<decltype(dview)>;
-      if constexpr (std::is_same_v<typename S::data_type, typename D::data_type>) {
-        if (k == index) Kokkos::deep_copy(dview, sview);
-      }
-      ++k;
-    });
-    ++index;
-  });
-  return dst;
-}
+ParticleStore<DstSpace> copy_store(const ParticleStore<SrcSpace>& src);
 
 //! The host copy of the particles: initial states, beds, snapshots and checkpoints.
 using HostParticles = ParticleStore<Kokkos::HostSpace>;

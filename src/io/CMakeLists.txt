@@ -12,6 +12,7 @@ add_library(granmix_io STATIC
   summary.cpp
   xdmf.cpp
 )
+granmix_sanitized_at_O0(h5_util.cpp output_file.cpp output_truncation.cpp reader.cpp snapshot_h5.cpp xdmf.cpp)
 # Headers are included as <io/...>.
 target_include_directories(granmix_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # A checkpoint records the bed extent (scene/bed_extent.hpp, a plain struct: no link to granmix_scene).

@@ -10,6 +10,8 @@ add_library(granmix_study STATIC
   slurm_script.cpp
   study_job.cpp
 )
+granmix_sanitized_at_O0(slurm_settings.cpp study_file.cpp run_claim.cpp process_pool.cpp plot_script.cpp slurm_script.cpp
+                        study_job.cpp)
 target_include_directories(granmix_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granmix_study PUBLIC granmix_driver PRIVATE granmix_warnings)
 # Where the plot script is: the source tree (a build used in place) and the install prefix.

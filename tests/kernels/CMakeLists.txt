@@ -23,12 +23,24 @@ add_executable(granmix_kernel_tests
 # (src/driver/dispatch_backend.hpp).
 target_link_libraries(granmix_kernel_tests PRIVATE granmix_kernels granmix_test_main granmix_core granmix_driver GTest::gtest
                                                    granmix_warnings)
+# The test files are compiled as two unity sources (CMake's UNITY_BUILD, grouped): each file
+# alone compiled the same Kokkos and engine headers and their instantiations again (measured,
+# instrumented build, CPU seconds: the ten files that drive the engine 85.5 s apart, 31.5 s as
+# one source; the three that instantiate the step loop's kernels 70.6 s apart, 57.0 s as one).
+# A file-local name is then shared with the rest of its group: constants common to the tests
+# go to helpers.hpp. backend.cpp (the suite's hooks) stays alone.
+set_target_properties(granmix_kernel_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(test_contact_law.cpp test_bar_geometry.cpp test_impacts.cpp test_gear.cpp test_verlet.cpp
+                            test_determinism.cpp test_restart.cpp test_bar_drive.cpp test_guard.cpp test_wall_list.cpp
+                            PROPERTIES UNITY_GROUP engine_driving)
+set_source_files_properties(test_neighbors.cpp test_float_index.cpp test_contact_batches.cpp
+                            PROPERTIES UNITY_GROUP kernel_instantiating)
 if(GRANMIX_SANITIZE)
-  # These files instantiate the step loop's kernels themselves, and the linker keeps one copy
-  # of each instantiation (the first object's, not src/simulation.cpp's): without the same
-  # flag as there (src/CMakeLists.txt) the whole entry ran the slow copies.
-  set_source_files_properties(test_contact_batches.cpp test_neighbors.cpp test_float_index.cpp
-                              PROPERTIES COMPILE_OPTIONS -fno-sanitize-address-use-after-scope)
+  # Some of these files instantiate the step loop's kernels themselves, and the linker keeps
+  # one copy of each instantiation (the first object's, not src/simulation.cpp's): without the
+  # same flag as there (src/CMakeLists.txt) the whole entry ran the slow copies. The whole
+  # suite takes it (the unity sources mix the files).
+  target_compile_options(granmix_kernel_tests PRIVATE -fno-sanitize-address-use-after-scope)
 endif()
 
 # One executable, three entries: the same bodies on each backend and thread count.

@@ -9,6 +9,8 @@
 
 namespace granmix::test {
 
+constexpr real kPi = 3.14159265358979323846;
+
 struct Ball {
   Vec3 x, v, w;
   real r;

@@ -10,9 +10,7 @@
 using namespace granmix;
 using namespace granmix::test;
 
-
 namespace {
-const real kPi = 3.14159265358979323846;
 
 // A sphere resting on the floor under gravity: while it stays in contact, the Hooke law
 // makes its height an undamped harmonic oscillator, y = y_eq + A cos(omega t).

@@ -16,7 +16,6 @@ using namespace granmix;
 using namespace granmix::test;
 
 namespace {
-const real kPi = 3.14159265358979323846;
 
 struct ImpactRecord {
   int first_contact_step = -1, last_contact_step = -1;
