@@ -32,40 +32,36 @@ int info(int threads) {
   return 0;
 }
 
-int main_or_throw(int argc, char** argv) {
-  CLI::App app{"granmix: DEM simulation of a granular bed stirred by a moving bar"};
-  app.set_version_flag("--version", granmix::granmix_version());
-  app.require_subcommand(1);
-
-  granmix::RunOptions run_options;
+//! `granmix run`: its options fill o.
+CLI::App* add_run_command(CLI::App& app, granmix::RunOptions& o) {
   CLI::App* run = app.add_subcommand("run", "Run a scene: settle the bed, then stir it, writing an HDF5 file");
-  run->add_option("scene", run_options.scene_file, "Scene file (TOML); none: the built-in paper scene");
-  run->add_option("--set", run_options.overrides, "Override a scene key, e.g. --set time.duration=5 (repeatable)")
+  run->add_option("scene", o.scene_file, "Scene file (TOML); none: the built-in paper scene");
+  run->add_option("--set", o.overrides, "Override a scene key, e.g. --set time.duration=5 (repeatable)")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false)
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  run->add_option("--initial", run_options.initial_file,
+  run->add_option("--initial", o.initial_file,
                   "Start from the last snapshot of this granmix .h5 file (no settling)");
-  run->add_option("--initial-checkpoint", run_options.initial_checkpoint,
+  run->add_option("--initial-checkpoint", o.initial_checkpoint,
                   "Start a new run at t = 0 from this checkpoint's state with its contact history (the bed a "
                   "--settle-only run leaves in <stem>.checkpoint.h5); re-settles first, for at most time.resettle, when "
                   "the scene changes the forces on the bed at rest")
       ->type_name("CKPT")
       ->excludes(run->get_option("--initial"));
-  run->add_option("-o,--output", run_options.output_file, "Output file (replaces output.file)")
+  run->add_option("-o,--output", o.output_file, "Output file (replaces output.file)")
       ->check([](const std::string& path) { return path.empty() ? std::string("must not be empty") : std::string(); });
-  run->add_option("--threads", run_options.threads, "OpenMP threads (default: Kokkos's, i.e. OMP_NUM_THREADS or all cores)")
+  run->add_option("--threads", o.threads, "OpenMP threads (default: Kokkos's, i.e. OMP_NUM_THREADS or all cores)")
       ->check(CLI::Range(1, 4096));
-  run->add_option("--backend", run_options.backend, "Kokkos backend (default: openmp when built in)")
+  run->add_option("--backend", o.backend, "Kokkos backend (default: openmp when built in)")
       ->check(CLI::IsMember({"serial", "openmp"}));
   // disable_flag_override: a flag takes no value (CLI11 would read --quiet=5 as "on").
-  run->add_flag("--settle-only", run_options.settle_only,
+  run->add_flag("--settle-only", o.settle_only,
                 "Only settle: write the t = 0 snapshot and row, then stop (the same as --set time.duration=0)")
       ->disable_flag_override();
-  run->add_flag("-q,--quiet", run_options.quiet, "No progress lines")->disable_flag_override();
+  run->add_flag("-q,--quiet", o.quiet, "No progress lines")->disable_flag_override();
   CLI::Option* restart_opt =
-      run->add_option("--restart", run_options.restart_file,
+      run->add_option("--restart", o.restart_file,
                       "Continue the run of this checkpoint (<output stem>.checkpoint.h5) up to time.duration "
                       "(--set time.duration=T to go further); without -o it continues the output beside it")
           ->type_name("CKPT");
@@ -84,23 +80,38 @@ int main_or_throw(int argc, char** argv) {
       "time.dt_check), 3 the stability guard tripped ([guard]: overlap, speed, energy jump, particle\n"
       "out of the domain, NaN; the output holds the rows before the trip and the checkpoint the last\n"
       "good state), 1 other failures (output or checkpoint file), 130/143 stopped by SIGINT/SIGTERM.");
+  return run;
+}
 
-  granmix::AnalyzeOptions analyze_options;
+//! `granmix analyze`'s options as given; given() applies those that were.
+struct AnalyzeCommand {
+  granmix::AnalyzeOptions options;
   std::vector<double> window;
-  double rv = 0;
+  double rv = 0, exclude_stroke_ends = 0;
+  CLI::Option *window_opt = nullptr, *rv_opt = nullptr, *exclude_opt = nullptr;
+
+  granmix::AnalyzeOptions given() const {
+    granmix::AnalyzeOptions o = options;
+    if (*window_opt) o.window = std::array<double, 2>{window[0], window[1]};
+    if (*rv_opt) o.rv = rv;
+    if (*exclude_opt) o.exclude_stroke_ends = exclude_stroke_ends;
+    return o;
+  }
+};
+
+CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
   CLI::App* analyze = app.add_subcommand(
       "analyze", "Mixing and segregation of a granmix output file: Pi, <Y>, H_PB per snapshot and P_B; "
                  "stores /analysis and /summary in the file");
-  analyze->add_option("file", analyze_options.file, "granmix output file (.h5)")->required();
-  CLI::Option* window_opt =
-      analyze->add_option("--window", window, "P_B time window [s] (default: the scene's analysis.window)")
+  analyze->add_option("file", c.options.file, "granmix output file (.h5)")->required();
+  c.window_opt =
+      analyze->add_option("--window", c.window, "P_B time window [s] (default: the scene's analysis.window)")
           ->type_name("T1 T2")
           ->expected(2);
-  CLI::Option* rv_opt =
-      analyze->add_option("--rv", rv, "Averaging radius R_V [m] (default: the scene's analysis.rv)")->type_name("R");
-  double exclude_stroke_ends = 0;
-  CLI::Option* exclude_opt =
-      analyze->add_option("--exclude-stroke-ends", exclude_stroke_ends,
+  c.rv_opt =
+      analyze->add_option("--rv", c.rv, "Averaging radius R_V [m] (default: the scene's analysis.rv)")->type_name("R");
+  c.exclude_opt =
+      analyze->add_option("--exclude-stroke-ends", c.exclude_stroke_ends,
                           "Also P_B from the /timeseries rows with [t_k - H, t_k + H] left out around each stroke end "
                           "t_k = k period / 2 of the bar's schedule, beside the full P_B; H in [0, period / 4) "
                           "(default: the scene's analysis.exclude_stroke_ends; 0 there: not computed)")
@@ -110,49 +121,77 @@ int main_or_throw(int argc, char** argv) {
       "recomputed from the snapshots goes beside it as P_B_snapshots, ..., and P_B without the stroke ends as\n"
       "P_B_without_stroke_ends, ... (README.md, \"Layout of the output file\").\n"
       "Exit codes: 0 success, 2 unreadable file or bad option, 1 the results cannot be written.");
+  return analyze;
+}
 
-  int info_threads = 0;
+CLI::App* add_info_command(CLI::App& app, int& threads) {
   CLI::App* info_cmd = app.add_subcommand("info", "Versions, Kokkos backends and thread count");
-  info_cmd->add_option("--threads", info_threads, "OpenMP threads to start")->check(CLI::Range(1, 4096));
+  info_cmd->add_option("--threads", threads, "OpenMP threads to start")->check(CLI::Range(1, 4096));
+  return info_cmd;
+}
 
-  std::vector<std::string> plot_files;
-  std::string plot_dir;
-  std::vector<double> plot_times;
+struct PlotCommand {
+  std::vector<std::string> files;
+  std::string dir;
+  std::vector<double> times;
+};
+
+CLI::App* add_plot_command(CLI::App& app, PlotCommand& c) {
   CLI::App* plot = app.add_subcommand("plot", "Figures of granmix output files (apps/scripts/plot.py): pi.png, Y.png, particles_<stem>.png");
-  plot->add_option("files", plot_files, "granmix output files (.h5)")->required();
-  plot->add_option("-o,--output", plot_dir, "Folder for the PNGs (created)")->required();
-  plot->add_option("--times", plot_times, "Times of the particle views [s] (nearest snapshot)")->expected(1, 64);
+  plot->add_option("files", c.files, "granmix output files (.h5)")->required();
+  plot->add_option("-o,--output", c.dir, "Folder for the PNGs (created)")->required();
+  plot->add_option("--times", c.times, "Times of the particle views [s] (nearest snapshot)")->expected(1, 64);
   plot->footer("Needs /usr/bin/python3 with h5py, numpy, matplotlib ($GRANMIX_PYTHON, $GRANMIX_PLOT_SCRIPT change the paths). Exit codes: 0 success, 1 no Python/script or the script failed, 2 bad command line.");
+  return plot;
+}
 
-  granmix::study::StudyOptions study_options;
+CLI::App* add_study_command(CLI::App& app, granmix::study::StudyOptions& o) {
   CLI::App* study = app.add_subcommand("study", "A study (apps/studies/README.md): settle one bed, run every case from it, summary.csv and figures");
-  study->add_option("study_file", study_options.study_file, "Study file (TOML)")->required();
-  study->add_option("-o,--output", study_options.out_dir, "Output folder (default: study_<name>)");
-  study->add_option("--jobs", study_options.jobs, "Runs at a time (child processes)")->check(CLI::Range(1, 4096));
-  study->add_option("--threads-per-job", study_options.threads_per_job, "OpenMP threads of each run")->check(CLI::Range(1, 4096));
-  study->add_option("--set", study_options.overrides, "Override a scene key of the settle and every run, e.g. --set time.duration=10")
+  study->add_option("study_file", o.study_file, "Study file (TOML)")->required();
+  study->add_option("-o,--output", o.out_dir, "Output folder (default: study_<name>)");
+  study->add_option("--jobs", o.jobs, "Runs at a time (child processes)")->check(CLI::Range(1, 4096));
+  study->add_option("--threads-per-job", o.threads_per_job, "OpenMP threads of each run")->check(CLI::Range(1, 4096));
+  study->add_option("--set", o.overrides, "Override a scene key of the settle and every run, e.g. --set time.duration=10")
       ->type_name("KEY=VALUE")->allow_extra_args(false)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  study->add_option("--emit-slurm", study_options.emit_slurm,
+  study->add_option("--emit-slurm", o.emit_slurm,
                     "Write a Slurm script instead of running (bash FILE or sbatch FILE: a settle job, an array of the unfinished runs, a collect job)")
       ->type_name("FILE");
-  study->add_option("--slurm", study_options.slurm,
+  study->add_option("--slurm", o.slurm,
                     "A Slurm site setting of --emit-slurm, after the study file's [slurm]: time, memory, partition, account, "
                     "setup (a shell line; repeatable), e.g. --slurm time=02:00:00")
       ->type_name("KEY=VALUE")->allow_extra_args(false)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  study->add_flag("--no-figures", study_options.no_figures, "Skip the plot script")->disable_flag_override();
-  study->add_flag("--settle-only", study_options.settle_only, "Only settle the bed (the Slurm settle job)")->disable_flag_override();
-  study->add_option("--only", study_options.only, "Only this run (a name or an alias), from the settled bed (a Slurm array task)")
+  study->add_flag("--no-figures", o.no_figures, "Skip the plot script")->disable_flag_override();
+  study->add_flag("--settle-only", o.settle_only, "Only settle the bed (the Slurm settle job)")->disable_flag_override();
+  study->add_option("--only", o.only, "Only this run (a name or an alias), from the settled bed (a Slurm array task)")
       ->type_name("NAME");
-  study->add_flag("--collect-only", study_options.collect_only,
+  study->add_flag("--collect-only", o.collect_only,
                   "Run nothing: summary.csv and the figures of the finished runs, and which runs are unfinished")
       ->disable_flag_override();
-  study->add_flag("--print-unfinished", study_options.print_unfinished,
+  study->add_flag("--print-unfinished", o.print_unfinished,
                   "Print 'settle' or 'settled', the array indices of the runs neither finished nor running, 'runs HASH' of the run names "
                   "(the Slurm script's submit step)")
       ->disable_flag_override();
   study->footer("Exit codes: 0 every run finished (--only: that run; --settle-only: the bed) and the figures were drawn, 1 a run, "
                 "the bed or the figures failed or a run is unfinished (--collect-only), 2 bad study file or option, 130/143 "
                 "stopped (run again to resume).");
+  return study;
+}
+
+int main_or_throw(int argc, char** argv) {
+  CLI::App app{"granmix: DEM simulation of a granular bed stirred by a moving bar"};
+  app.set_version_flag("--version", granmix::granmix_version());
+  app.require_subcommand(1);
+
+  granmix::RunOptions run_options;
+  AnalyzeCommand analyze_command;
+  int info_threads = 0;
+  PlotCommand plot_command;
+  granmix::study::StudyOptions study_options;
+  CLI::App* run = add_run_command(app, run_options);
+  CLI::App* analyze = add_analyze_command(app, analyze_command);
+  CLI::App* info_cmd = add_info_command(app, info_threads);
+  CLI::App* plot = add_plot_command(app, plot_command);
+  CLI::App* study = add_study_command(app, study_options);
 
   // CLI11 reports a mistyped command, or an option before any command, only as "a subcommand
   // is required"; name it instead.
@@ -177,14 +216,9 @@ int main_or_throw(int argc, char** argv) {
     return 2;
   }
   if (*info_cmd) return info(info_threads);
-  if (*plot) return granmix::study::plot_files(plot_files, plot_dir, plot_times);
+  if (*plot) return granmix::study::plot_files(plot_command.files, plot_command.dir, plot_command.times);
   if (*study) return granmix::study::run_study(study_options, std::cout);
-  if (*analyze) {
-    if (*window_opt) analyze_options.window = std::array<double, 2>{window[0], window[1]};
-    if (*rv_opt) analyze_options.rv = rv;
-    if (*exclude_opt) analyze_options.exclude_stroke_ends = exclude_stroke_ends;
-    return granmix::analyze_job(analyze_options, std::cout);
-  }
+  if (*analyze) return granmix::analyze_job(analyze_command.given(), std::cout);
   return granmix::run_job(run_options);
 }
 

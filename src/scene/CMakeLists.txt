@@ -11,6 +11,7 @@ configure_file(paper_scene_text.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/pap
 add_library(granmix_scene STATIC
   scene_parse.cpp
   scene_write.cpp
+  scene_keys.cpp
   bed.cpp
   bed_csv.cpp
   engine_config.cpp

@@ -3,6 +3,7 @@
 // is reported as a typo, not as a missing key), then types, ranges and combinations.
 #include "input_error.hpp"
 #include "scene.hpp"
+#include "scene_keys.hpp"
 #include "toml_text.hpp"
 
 #include <algorithm>
@@ -24,25 +25,16 @@ struct TableSchema {
   std::vector<const char*> keys;
 };
 
+//! The tables and their keys, in the format's order (from the key table, scene_keys.hpp).
 const std::vector<TableSchema>& schema() {
-  static const std::vector<TableSchema> s = {
-      {"domain", {"min", "max", "walls"}},
-      {"stirrer", {"size", "start", "stroke", "period", "max_force"}},
-      {"particles", {"count", "radius_min", "radius_max", "distribution", "seed", "file"}},
-      {"material",
-       {"density", "youngs_modulus", "poisson_ratio", "shear_modulus", "damping_normal", "damping_tangential",
-        "friction"}},
-      {"wall_material",
-       {"youngs_modulus", "poisson_ratio", "shear_modulus", "damping_normal", "damping_tangential", "friction"}},
-      {"contact", {"normal", "tangential_start"}},
-      {"integrator", {"scheme", "skin"}},
-      {"time", {"dt", "dt_safety", "dt_check", "duration", "settle", "resettle"}},
-      {"physics", {"gravity"}},
-      {"output", {"file", "snapshot_interval", "timeseries_interval", "checkpoint_interval"}},
-      {"analysis", {"rv", "window", "exclude_stroke_ends"}},
-      {"guard", {"max_overlap", "max_speed", "energy_jump"}},
-      {"ensemble", {"velocity_perturbation", "member"}},
-  };
+  static const std::vector<TableSchema> s = [] {
+    std::vector<TableSchema> tables;
+    for (const scene_detail::SceneKey& k : scene_detail::scene_key_table()) {
+      if (tables.empty() || std::string_view(tables.back().name) != k.table) tables.push_back({k.table, {}});
+      tables.back().keys.push_back(k.key);
+    }
+    return tables;
+  }();
   return s;
 }
 

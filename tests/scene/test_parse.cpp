@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace granmix::test {
 namespace {
@@ -275,21 +276,62 @@ TEST(SceneRoundTrip, FileBedNoBarAutoDt) {
   EXPECT_EQ(back.particles.file, "beds/a \"quoted\" name.csv");
 }
 
-TEST(SceneRoundTrip, EqualityNoticesEveryChange) {
-  // The comparison is what the round trip tests rely on: it must see a change anywhere.
-  const Scene base = default_scene();
-  for (const char* o : {"domain.max=[0.2,0.4,0.3]", "domain.walls=[\"x-\"]", "stirrer.period=21", "particles.seed=2",
-                        "particles.distribution=uniform_volume", "material.shear_modulus=3.1e6",
-                        "wall_material.friction=0.6", "contact.normal=hertz", "integrator.skin=0.002", "time.dt=auto",
-                        "time.dt_safety=0.1", "time.settle=0", "physics.gravity=[0,-9.81,0]", "output.file=x.h5",
-                        "output.checkpoint_interval=5", "analysis.window=[0,50]", "analysis.rv=0.02",
-                        "time.dt_check=warn", "guard.max_overlap=0.4", "guard.max_speed=0", "guard.energy_jump=0",
-                        "ensemble.velocity_perturbation=1e-9", "ensemble.member=3", "contact.tangential_start=touch"}) {
-    EXPECT_FALSE(default_scene({o}) == base) << o;
+// "table.key" -> the value text of its line, from a resolved scene's text.
+std::map<std::string, std::string> written_keys(const std::string& toml) {
+  std::map<std::string, std::string> keys;
+  std::istringstream in(toml);
+  std::string line, table;
+  while (std::getline(in, line)) {
+    if (line.size() > 2 && line.front() == '[') table = line.substr(1, line.size() - 2);
+    const auto eq = line.find(" = ");
+    if (eq != std::string::npos && line.front() != '#') keys[table + "." + line.substr(0, eq)] = line.substr(eq + 3);
   }
+  return keys;
+}
+
+TEST(SceneRoundTrip, EqualityAndTheWriterNoticeEveryKey) {
+  // The comparison is what the round trip tests rely on, and the writer is what a run stores:
+  // a change of any key must make the scenes differ and change that key's line. One valid
+  // change per key of the format (a key added without one here fails the first check).
+  const std::map<std::string, std::string> change = {
+      {"domain.min", "[-0.01,0,0]"}, {"domain.max", "[0.2,0.4,0.3]"}, {"domain.walls", "[\"x-\"]"},
+      {"stirrer.size", "[0.04,0.06]"}, {"stirrer.start", "[0.031,0]"}, {"stirrer.stroke", "0.09"},
+      {"stirrer.period", "21"}, {"stirrer.max_force", "300"}, {"particles.count", "1500"},
+      {"particles.radius_min", "0.006"}, {"particles.radius_max", "0.014"},
+      {"particles.distribution", "uniform_volume"}, {"particles.seed", "2"}, {"particles.file", "bed.csv"},
+      {"material.density", "800"}, {"material.youngs_modulus", "2e7"}, {"material.poisson_ratio", "0.3"},
+      {"material.shear_modulus", "3.1e6"}, {"material.damping_normal", "90"}, {"material.damping_tangential", "90"},
+      {"material.friction", "0.4"}, {"wall_material.youngs_modulus", "2e7"}, {"wall_material.poisson_ratio", "0.3"},
+      {"wall_material.shear_modulus", "3.1e6"}, {"wall_material.damping_normal", "90"},
+      {"wall_material.damping_tangential", "90"}, {"wall_material.friction", "0.6"}, {"contact.normal", "hertz"},
+      {"contact.tangential_start", "touch"}, {"integrator.scheme", "verlet"}, {"integrator.skin", "0.002"},
+      {"time.dt", "auto"}, {"time.dt_safety", "0.1"}, {"time.dt_check", "warn"}, {"time.duration", "30"},
+      {"time.settle", "1"}, {"time.resettle", "0.25"}, {"physics.gravity", "[0,-9.81,0]"}, {"output.file", "x.h5"},
+      {"output.snapshot_interval", "2"}, {"output.timeseries_interval", "0.02"}, {"output.checkpoint_interval", "5"},
+      {"analysis.rv", "0.02"}, {"analysis.window", "[0,50]"}, {"analysis.exclude_stroke_ends", "0.5"},
+      {"guard.max_overlap", "0.4"}, {"guard.max_speed", "0"}, {"guard.energy_jump", "0"},
+      {"ensemble.velocity_perturbation", "1e-9"}, {"ensemble.member", "3"}};
+  const Scene base = default_scene();
+  const auto base_lines = written_keys(to_toml(base));
+  std::size_t keys = 0;
+  for (const auto& [table, names] : scene_keys()) {
+    for (const std::string& name : names) {
+      const std::string key = table + "." + name;
+      ++keys;
+      const auto it = change.find(key);
+      ASSERT_NE(it, change.end()) << key << ": no change for this key in the test";
+      const Scene changed = default_scene({key + "=" + it->second});
+      EXPECT_FALSE(changed == base) << key;
+      const auto lines = written_keys(to_toml(changed));
+      ASSERT_TRUE(lines.count(key)) << key << " not written:\n" << to_toml(changed);
+      EXPECT_TRUE(!base_lines.count(key) || base_lines.at(key) != lines.at(key)) << key << " = " << lines.at(key);
+    }
+  }
+  EXPECT_EQ(keys, change.size()) << "a change for a key the format does not have";
   Scene no_bar = base;
   no_bar.stirrer.reset();
   EXPECT_FALSE(no_bar == base);
+  EXPECT_EQ(written_keys(to_toml(no_bar)).count("stirrer.size"), 0u);
 }
 
 TEST(SceneRoundTrip, GuardAndTimeStepCheck) {
