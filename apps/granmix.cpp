@@ -41,12 +41,12 @@ CLI::App* add_run_command(CLI::App& app, granmix::RunOptions& o) {
       ->allow_extra_args(false)
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  run->add_option("--initial", o.initial_file,
-                  "Start from the last snapshot of this granmix .h5 file (no settling)");
-  run->add_option("--initial-checkpoint", o.initial_checkpoint,
-                  "Start a new run at t = 0 from this checkpoint's state with its contact history (the bed a "
-                  "--settle-only run leaves in <stem>.checkpoint.h5); re-settles first, for at most time.resettle, when "
-                  "the scene changes the forces on the bed at rest")
+  run->add_option("--initial", o.initial_file, "Start from the last snapshot of this granmix .h5 file (no settling)");
+  run->add_option(
+         "--initial-checkpoint", o.initial_checkpoint,
+         "Start a new run at t = 0 from this checkpoint's state with its contact history (the bed a "
+         "--settle-only run leaves in <stem>.checkpoint.h5); re-settles first, for at most time.resettle, when "
+         "the scene changes the forces on the bed at rest")
       ->type_name("CKPT")
       ->excludes(run->get_option("--initial"));
   run->add_option("-o,--output", o.output_file, "Output file (replaces output.file)")
@@ -100,21 +100,22 @@ struct AnalyzeCommand {
 };
 
 CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
-  CLI::App* analyze = app.add_subcommand(
-      "analyze", "Mixing and segregation of a granmix output file: Pi, <Y>, H_PB per snapshot and P_B; "
-                 "stores /analysis and /summary in the file");
+  CLI::App* analyze =
+      app.add_subcommand("analyze",
+                         "Mixing and segregation of a granmix output file: Pi, <Y>, H_PB per snapshot and P_B; "
+                         "stores /analysis and /summary in the file");
   analyze->add_option("file", c.options.file, "granmix output file (.h5)")->required();
-  c.window_opt =
-      analyze->add_option("--window", c.window, "P_B time window [s] (default: the scene's analysis.window)")
-          ->type_name("T1 T2")
-          ->expected(2);
+  c.window_opt = analyze->add_option("--window", c.window, "P_B time window [s] (default: the scene's analysis.window)")
+                     ->type_name("T1 T2")
+                     ->expected(2);
   c.rv_opt =
       analyze->add_option("--rv", c.rv, "Averaging radius R_V [m] (default: the scene's analysis.rv)")->type_name("R");
   c.exclude_opt =
-      analyze->add_option("--exclude-stroke-ends", c.exclude_stroke_ends,
-                          "Also P_B from the /timeseries rows with [t_k - H, t_k + H] left out around each stroke end "
-                          "t_k = k period / 2 of the bar's schedule, beside the full P_B; H in [0, period / 4) "
-                          "(default: the scene's analysis.exclude_stroke_ends; 0 there: not computed)")
+      analyze
+          ->add_option("--exclude-stroke-ends", c.exclude_stroke_ends,
+                       "Also P_B from the /timeseries rows with [t_k - H, t_k + H] left out around each stroke end "
+                       "t_k = k period / 2 of the bar's schedule, beside the full P_B; H in [0, period / 4) "
+                       "(default: the scene's analysis.exclude_stroke_ends; 0 there: not computed)")
           ->type_name("H");
   analyze->footer(
       "The run's own P_B (from its /timeseries rows, written at the end of the run) stays in /summary; the P_B\n"
@@ -137,43 +138,65 @@ struct PlotCommand {
 };
 
 CLI::App* add_plot_command(CLI::App& app, PlotCommand& c) {
-  CLI::App* plot = app.add_subcommand("plot", "Figures of granmix output files (apps/scripts/plot.py): pi.png, Y.png, particles_<stem>.png");
+  CLI::App* plot = app.add_subcommand(
+      "plot", "Figures of granmix output files (apps/scripts/plot.py): pi.png, Y.png, particles_<stem>.png");
   plot->add_option("files", c.files, "granmix output files (.h5)")->required();
   plot->add_option("-o,--output", c.dir, "Folder for the PNGs (created)")->required();
   plot->add_option("--times", c.times, "Times of the particle views [s] (nearest snapshot)")->expected(1, 64);
-  plot->footer("Needs /usr/bin/python3 with h5py, numpy, matplotlib ($GRANMIX_PYTHON, $GRANMIX_PLOT_SCRIPT change the paths). Exit codes: 0 success, 1 no Python/script or the script failed, 2 bad command line.");
+  plot->footer(
+      "Needs /usr/bin/python3 with h5py, numpy, matplotlib ($GRANMIX_PYTHON, $GRANMIX_PLOT_SCRIPT change the paths). "
+      "Exit codes: 0 success, 1 no Python/script or the script failed, 2 bad command line.");
   return plot;
 }
 
 CLI::App* add_study_command(CLI::App& app, granmix::study::StudyOptions& o) {
-  CLI::App* study = app.add_subcommand("study", "A study (apps/studies/README.md): settle one bed, run every case from it, summary.csv and figures");
+  CLI::App* study = app.add_subcommand(
+      "study", "A study (apps/studies/README.md): settle one bed, run every case from it, summary.csv and figures");
   study->add_option("study_file", o.study_file, "Study file (TOML)")->required();
   study->add_option("-o,--output", o.out_dir, "Output folder (default: study_<name>)");
   study->add_option("--jobs", o.jobs, "Runs at a time (child processes)")->check(CLI::Range(1, 4096));
   study->add_option("--threads-per-job", o.threads_per_job, "OpenMP threads of each run")->check(CLI::Range(1, 4096));
-  study->add_option("--set", o.overrides, "Override a scene key of the settle and every run, e.g. --set time.duration=10")
-      ->type_name("KEY=VALUE")->allow_extra_args(false)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  study->add_option("--emit-slurm", o.emit_slurm,
-                    "Write a Slurm script instead of running (bash FILE or sbatch FILE: a settle job, an array of the unfinished runs, a collect job)")
+  study
+      ->add_option("--set", o.overrides,
+                   "Override a scene key of the settle and every run, e.g. --set time.duration=10")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  study
+      ->add_option("--emit-slurm", o.emit_slurm,
+                   "Write a Slurm script instead of running (bash FILE or sbatch FILE: a settle job, an array of the "
+                   "unfinished runs, a collect job)")
       ->type_name("FILE");
-  study->add_option("--slurm", o.slurm,
-                    "A Slurm site setting of --emit-slurm, after the study file's [slurm]: time, memory, partition, account, "
-                    "setup (a shell line; repeatable), e.g. --slurm time=02:00:00")
-      ->type_name("KEY=VALUE")->allow_extra_args(false)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  study
+      ->add_option(
+          "--slurm", o.slurm,
+          "A Slurm site setting of --emit-slurm, after the study file's [slurm]: time, memory, partition, account, "
+          "setup (a shell line; repeatable), e.g. --slurm time=02:00:00")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   study->add_flag("--no-figures", o.no_figures, "Skip the plot script")->disable_flag_override();
-  study->add_flag("--settle-only", o.settle_only, "Only settle the bed (the Slurm settle job)")->disable_flag_override();
+  study->add_flag("--settle-only", o.settle_only, "Only settle the bed (the Slurm settle job)")
+      ->disable_flag_override();
   study->add_option("--only", o.only, "Only this run (a name or an alias), from the settled bed (a Slurm array task)")
       ->type_name("NAME");
-  study->add_flag("--collect-only", o.collect_only,
-                  "Run nothing: summary.csv and the figures of the finished runs, and which runs are unfinished")
+  study
+      ->add_flag("--collect-only", o.collect_only,
+                 "Run nothing: summary.csv and the figures of the finished runs, and which runs are unfinished")
       ->disable_flag_override();
-  study->add_flag("--print-unfinished", o.print_unfinished,
-                  "Print 'settle' or 'settled', the array indices of the runs neither finished nor running, 'runs HASH' of the run names "
-                  "(the Slurm script's submit step)")
+  study
+      ->add_flag("--print-unfinished", o.print_unfinished,
+                 "Print 'settle' or 'settled', the array indices of the runs neither finished nor running, 'runs HASH' "
+                 "of the run names "
+                 "(the Slurm script's submit step)")
       ->disable_flag_override();
-  study->footer("Exit codes: 0 every run finished (--only: that run; --settle-only: the bed) and the figures were drawn, 1 a run, "
-                "the bed or the figures failed or a run is unfinished (--collect-only), 2 bad study file or option, 130/143 "
-                "stopped (run again to resume).");
+  study->footer(
+      "Exit codes: 0 every run finished (--only: that run; --settle-only: the bed) and the figures were drawn, 1 a "
+      "run, "
+      "the bed or the figures failed or a run is unfinished (--collect-only), 2 bad study file or option, 130/143 "
+      "stopped (run again to resume).");
   return study;
 }
 
@@ -197,7 +220,8 @@ int main_or_throw(int argc, char** argv) {
   // is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !run->check_name(argv[1]) && !info_cmd->check_name(argv[1]) &&
       !analyze->check_name(argv[1]) && !plot->check_name(argv[1]) && !study->check_name(argv[1])) {
-    std::cerr << "granmix: unknown command '" << argv[1] << "' (commands: run, analyze, plot, study, info; see granmix --help)\n";
+    std::cerr << "granmix: unknown command '" << argv[1]
+              << "' (commands: run, analyze, plot, study, info; see granmix --help)\n";
     return 2;
   }
   if (argc > 1 && argv[1][0] == '-') {

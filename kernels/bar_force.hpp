@@ -54,7 +54,8 @@ void run_serial_pass(const ExecSpace& space, const char* name, const Functor& f)
 //! Lists the bar's candidates of `walls` by increasing gid into `order` (after a list build).
 template <class ExecSpace>
 void order_bar_candidates(const ExecSpace& space, const WallList<typename ExecSpace::memory_space>& walls,
-                          const GidView<typename ExecSpace::memory_space>& gid, BarOrder<typename ExecSpace::memory_space>& order) {
+                          const GidView<typename ExecSpace::memory_space>& gid,
+                          BarOrder<typename ExecSpace::memory_space>& order) {
   using mem = typename ExecSpace::memory_space;
   if (!order.count.data()) {
     order.count = Kokkos::View<int, mem>("granmix::bar_order::count");

@@ -61,7 +61,8 @@ void bin_particles(const ExecSpace& space, CellList<typename ExecSpace::memory_s
   Kokkos::deep_copy(space, cells.cell_count, 0);
 
   K k{grid, x, cells.cell_of, cells.cell_count, cells.cell_start, cells.cell_count, cells.particles};
-  Kokkos::parallel_for("granmix::BinParticles::assign", Kokkos::RangePolicy<ExecSpace, typename K::TagAssign>(space, 0, n), k);
+  Kokkos::parallel_for("granmix::BinParticles::assign",
+                       Kokkos::RangePolicy<ExecSpace, typename K::TagAssign>(space, 0, n), k);
 
   auto count = cells.cell_count;
   auto start = cells.cell_start;
@@ -75,8 +76,10 @@ void bin_particles(const ExecSpace& space, CellList<typename ExecSpace::memory_s
         }
         sum += here;
       });
-  Kokkos::parallel_for("granmix::BinParticles::fill", Kokkos::RangePolicy<ExecSpace, typename K::TagFill>(space, 0, n), k);
-  Kokkos::parallel_for("granmix::BinParticles::order", Kokkos::RangePolicy<ExecSpace, typename K::TagOrder>(space, 0, nc), k);
+  Kokkos::parallel_for("granmix::BinParticles::fill", Kokkos::RangePolicy<ExecSpace, typename K::TagFill>(space, 0, n),
+                       k);
+  Kokkos::parallel_for("granmix::BinParticles::order",
+                       Kokkos::RangePolicy<ExecSpace, typename K::TagOrder>(space, 0, nc), k);
 }
 
 }  // namespace granmix

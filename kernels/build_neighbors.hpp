@@ -49,8 +49,10 @@ struct BuildNeighbors {
             if (gj == gi) continue;
             const real cut = ri + radius(j) + skin;
             if (norm2(xi - load(x, j)) < cut * cut) {
-              if (gj > gi) upper(j);
-              else lower(j);
+              if (gj > gi)
+                upper(j);
+              else
+                lower(j);
             }
           }
         }
@@ -68,7 +70,8 @@ struct BuildNeighbors {
   //! Row lengths into row_start(i), reverse row lengths into rev_start(i) (scanned afterwards).
   KOKKOS_INLINE_FUNCTION void operator()(TagCount, const int i) const {
     int up = 0, low = 0;
-    for_each_candidate(i, [&](int) { ++up; }, [&](int) { ++low; });
+    for_each_candidate(
+        i, [&](int) { ++up; }, [&](int) { ++low; });
     list.row_start(i) = up;
     list.rev_start(i) = low;
   }
@@ -119,8 +122,10 @@ struct BuildNeighbors {
       int lo = list.row_start(o), hi = list.row_start(o + 1) - 1;
       while (lo < hi) {
         const int mid = (lo + hi) / 2;
-        if (list.partner_gid(mid) < gi) lo = mid + 1;
-        else hi = mid;
+        if (list.partner_gid(mid) < gi)
+          lo = mid + 1;
+        else
+          hi = mid;
       }
       list.partner_slot(lo) = m;  // the pair is in the owner's row: the cutoff is symmetric
     }
@@ -149,7 +154,8 @@ int exclusive_scan_counts(const ExecSpace& space, const Kokkos::View<int*, typen
 //! history is allocated alongside but not filled (remap_history does that).
 template <class ExecSpace>
 void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::memory_space>& list,
-                     const CellList<typename ExecSpace::memory_space>& cells, const VecView<typename ExecSpace::memory_space>& x,
+                     const CellList<typename ExecSpace::memory_space>& cells,
+                     const VecView<typename ExecSpace::memory_space>& x,
                      const ScalarView<typename ExecSpace::memory_space>& radius,
                      const ScalarView<typename ExecSpace::memory_space>& mass,
                      const GidView<typename ExecSpace::memory_space>& gid, int n) {
@@ -160,7 +166,8 @@ void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::me
     list.rev_start = Kokkos::View<int*, mem>("granmix::neighbors::rev_start", n + 1);
   }
   K k{cells.grid, x, radius, mass, gid, cells.cell_of, cells.cell_start, cells.particles, list, list.skin};
-  Kokkos::parallel_for("granmix::BuildNeighbors::count", Kokkos::RangePolicy<ExecSpace, typename K::TagCount>(space, 0, n), k);
+  Kokkos::parallel_for("granmix::BuildNeighbors::count",
+                       Kokkos::RangePolicy<ExecSpace, typename K::TagCount>(space, 0, n), k);
   const int contacts = exclusive_scan_counts(space, list.row_start, n, "granmix::BuildNeighbors::row_scan");
   exclusive_scan_counts(space, list.rev_start, n, "granmix::BuildNeighbors::rev_scan");  // the same total
 
@@ -180,14 +187,16 @@ void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::me
         Kokkos::View<real* [kPairResultWidth], Kokkos::LayoutLeft, mem>("granmix::neighbors::owner_result", cap);
     list.rev_capacity = cap + 1;  // the last slot takes the masked tail lanes' writes
     list.rev_owner = Kokkos::View<int*, mem>("granmix::neighbors::rev_owner", list.rev_capacity);
-    list.received =
-        Kokkos::View<real* [kPairResultWidth], Kokkos::LayoutRight, mem>("granmix::neighbors::received", list.rev_capacity);
+    list.received = Kokkos::View<real* [kPairResultWidth], Kokkos::LayoutRight, mem>("granmix::neighbors::received",
+                                                                                     list.rev_capacity);
     k.list = list;
   }
   list.contacts = contacts;
   k.list.contacts = contacts;
-  Kokkos::parallel_for("granmix::BuildNeighbors::fill", Kokkos::RangePolicy<ExecSpace, typename K::TagFill>(space, 0, n), k);
-  Kokkos::parallel_for("granmix::BuildNeighbors::slots", Kokkos::RangePolicy<ExecSpace, typename K::TagSlots>(space, 0, n), k);
+  Kokkos::parallel_for("granmix::BuildNeighbors::fill",
+                       Kokkos::RangePolicy<ExecSpace, typename K::TagFill>(space, 0, n), k);
+  Kokkos::parallel_for("granmix::BuildNeighbors::slots",
+                       Kokkos::RangePolicy<ExecSpace, typename K::TagSlots>(space, 0, n), k);
 
   // The tail of the last batch: harmless contacts (particle 0 with itself, never touching
   // since the batch masks lanes past `contacts`) whose partner writes go to the spare slot.
@@ -196,7 +205,8 @@ void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::me
     const NeighborList<mem> l = list;
     const int spare = list.rev_capacity - 1;
     Kokkos::parallel_for(
-        "granmix::BuildNeighbors::pad", Kokkos::RangePolicy<ExecSpace>(space, contacts, padded_end), KOKKOS_LAMBDA(const int c) {
+        "granmix::BuildNeighbors::pad", Kokkos::RangePolicy<ExecSpace>(space, contacts, padded_end),
+        KOKKOS_LAMBDA(const int c) {
           l.owner(c) = 0;
           l.partner(c) = 0;
           l.partner_gid(c) = -1;

@@ -13,11 +13,12 @@ namespace granmix {
 
 template <class ExecSpace>
 void build_wall_list(const ExecSpace& space, WallList<typename ExecSpace::memory_space>& list,
-                     const VecView<typename ExecSpace::memory_space>& x, const ScalarView<typename ExecSpace::memory_space>& radius,
-                     const PlaneWalls& planes,
+                     const VecView<typename ExecSpace::memory_space>& x,
+                     const ScalarView<typename ExecSpace::memory_space>& radius, const PlaneWalls& planes,
                      const BarState& bar, const bool with_bar, const real skin, const int n) {
   using mem = typename ExecSpace::memory_space;
-  if (static_cast<int>(list.row_start.extent(0)) < n + 1) list.row_start = Kokkos::View<int*, mem>("granmix::walls::row_start", n + 1);
+  if (static_cast<int>(list.row_start.extent(0)) < n + 1)
+    list.row_start = Kokkos::View<int*, mem>("granmix::walls::row_start", n + 1);
   const auto start = list.row_start;
   Kokkos::parallel_for(
       "granmix::BuildWallList::count", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(const int i) {
@@ -57,7 +58,8 @@ void build_wall_list(const ExecSpace& space, WallList<typename ExecSpace::memory
   const int padded_end = (contacts + kContactAlign - 1) / kContactAlign * kContactAlign;
   if (padded_end > contacts) {
     Kokkos::parallel_for(
-        "granmix::BuildWallList::pad", Kokkos::RangePolicy<ExecSpace>(space, contacts, padded_end), KOKKOS_LAMBDA(const int c) {
+        "granmix::BuildWallList::pad", Kokkos::RangePolicy<ExecSpace>(space, contacts, padded_end),
+        KOKKOS_LAMBDA(const int c) {
           particle(c) = 0;
           slot(c) = 0;
         });

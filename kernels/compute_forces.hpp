@@ -18,8 +18,10 @@ struct PairAndWallBatches {
   Walls walls;
   int pair_batches;
   KOKKOS_INLINE_FUNCTION void operator()(const int b) const {
-    if (b < pair_batches) pairs(b);
-    else walls(b - pair_batches);
+    if (b < pair_batches)
+      pairs(b);
+    else
+      walls(b - pair_batches);
   }
 };
 
@@ -33,10 +35,11 @@ void all_contacts(const ExecSpace& space, const ParticleStore<typename ExecSpace
   static_assert(kContactAlign % Pairs::W == 0, "contact arrays are padded to a multiple of the pack width");
   const int pair_batches = Pairs::batches(list.contacts), wall_batches = Walls::batches(walls.contacts);
   if (pair_batches + wall_batches == 0) return;
-  Kokkos::parallel_for("granmix::Contacts", Kokkos::RangePolicy<ExecSpace>(space, 0, pair_batches + wall_batches),
-                       PairAndWallBatches<Pairs, Walls>{
-                           Pairs{s.x, s.v, s.w, s.radius, s.gid, list, guard, params.particle, params.dt},
-                           Walls{s.x, s.v, s.w, s.radius, s.mass, s.gid, s.wall_history, walls, guard, params}, pair_batches});
+  Kokkos::parallel_for(
+      "granmix::Contacts", Kokkos::RangePolicy<ExecSpace>(space, 0, pair_batches + wall_batches),
+      PairAndWallBatches<Pairs, Walls>{
+          Pairs{s.x, s.v, s.w, s.radius, s.gid, list, guard, params.particle, params.dt},
+          Walls{s.x, s.v, s.w, s.radius, s.mass, s.gid, s.wall_history, walls, guard, params}, pair_batches});
 }
 
 //! The gather as a functor (force and torque are where its own pass stores; the fused corrector
@@ -46,7 +49,8 @@ GatherForces<ExecSpace> force_gather(const ParticleStore<typename ExecSpace::mem
                                      const NeighborList<typename ExecSpace::memory_space>& list,
                                      const WallList<typename ExecSpace::memory_space>& walls,
                                      const VecView<typename ExecSpace::memory_space>& force,
-                                     const VecView<typename ExecSpace::memory_space>& torque, const ForceParams& params) {
+                                     const VecView<typename ExecSpace::memory_space>& torque,
+                                     const ForceParams& params) {
   return {s.mass, list, walls, force, torque, params.gravity};
 }
 

@@ -38,7 +38,8 @@ struct ContactForces {
     const R dist2 = norm2(xij);
     const R sum_r = ri + rj;
     const int live = list.contacts - c0;  // lanes at or past it are the padded tail
-    const simd::Mask<R> touching = Ops::make([&](const int l) { return l < live ? 1.0 : 0.0; }) > 0.5 && dist2 < sum_r * sum_r;
+    const simd::Mask<R> touching =
+        Ops::make([&](const int l) { return l < live ? 1.0 : 0.0; }) > 0.5 && dist2 < sum_r * sum_r;
 
     Vec3T<R> delta{Ops::load(&list.history(c0, 0)), Ops::load(&list.history(c0, 1)), Ops::load(&list.history(c0, 2))};
     Vec3T<R> force{R(-0.0), R(-0.0), R(-0.0)}, torque_i = force, torque_j{R(0.0), R(0.0), R(0.0)};
@@ -53,8 +54,9 @@ struct ContactForces {
       const Vec3T<R> lever_i = -(ri - 0.5 * h) * n;
       const Vec3T<R> lever_j = (rj - 0.5 * h) * n;
       const Vec3T<R> v_rel = (simd::gather<R>(v, own) + cross(simd::gather<R>(w, own), lever_i)) -
-                               (simd::gather<R>(v, par) + cross(simd::gather<R>(w, par), lever_j));
-      const ContactForceT<R> c = evaluate_contact<Normal>(law, h, n, r_eff, Ops::load(&list.m_eff(c0)), v_rel, delta, dt);
+                             (simd::gather<R>(v, par) + cross(simd::gather<R>(w, par), lever_j));
+      const ContactForceT<R> c =
+          evaluate_contact<Normal>(law, h, n, r_eff, Ops::load(&list.m_eff(c0)), v_rel, delta, dt);
       force = simd::select(touching, c.force, force);
       torque_i = simd::select(touching, cross(lever_i, c.tangential), torque_i);
       torque_j = simd::select(touching, cross(lever_j, -c.tangential), torque_j);
@@ -84,18 +86,20 @@ struct ContactForces {
     }
   }
 
-
   //! The rare path: each lane past the overlap limit reports its owner's id.
-  KOKKOS_INLINE_FUNCTION void report_overlaps(const int* own, const simd::Mask<R>& over, const R& h, const R& r_eff) const {
+  KOKKOS_INLINE_FUNCTION void report_overlaps(const int* own, const simd::Mask<R>& over, const R& h,
+                                              const R& r_eff) const {
     for (int l = 0; l < W; ++l)
-      if (Ops::lane(over, l)) guard.check_overlap(gid(own[l]), Ops::lane(h, l), Ops::lane(r_eff, l), guard.limits.pair_overlap);
+      if (Ops::lane(over, l))
+        guard.check_overlap(gid(own[l]), Ops::lane(h, l), Ops::lane(r_eff, l), guard.limits.pair_overlap);
   }
 };
 
 //! Launches the batched contact kernel with pack R over all contacts of `list`.
 template <class ExecSpace, class Normal, class R = simd::PackFor<ExecSpace>>
 void contact_forces(const ExecSpace& space, const VecView<typename ExecSpace::memory_space>& x,
-                    const VecView<typename ExecSpace::memory_space>& v, const VecView<typename ExecSpace::memory_space>& w,
+                    const VecView<typename ExecSpace::memory_space>& v,
+                    const VecView<typename ExecSpace::memory_space>& w,
                     const ScalarView<typename ExecSpace::memory_space>& radius,
                     const GidView<typename ExecSpace::memory_space>& gid,
                     const NeighborList<typename ExecSpace::memory_space>& list,

@@ -48,7 +48,8 @@ struct GearCorrect {
     gear_correct_column(t, gl.gx, Ops::load(c.force + at) / Ops::load(c.mass + at) - t.q[2]);
     gear_correct_column(r, gl.gw, Ops::load(c.torque + at) / Ops::load(c.inertia + at) - r.q[1]);
     // A NaN position also fails the inside test; report_tripped tells the two apart.
-    const auto ok = inside(t.q[0], Ops::load(c.lo + at), Ops::load(c.hi + at)) && is_finite(t.q[1]) && is_finite(r.q[0]);
+    const auto ok =
+        inside(t.q[0], Ops::load(c.lo + at), Ops::load(c.hi + at)) && is_finite(t.q[1]) && is_finite(r.q[0]);
     Ops::store(c.speed_sq + at, t.q[1] * t.q[1]);
     c.keep_checked(at, t.q[0], t.q[1], r.q[0]);
     if (PredictNext) {
@@ -104,10 +105,12 @@ struct GearCorrect {
 
 //! Corrects the current step with the forces of `forces` (a ForceSource).
 template <class ExecSpace, class ForceSource>
-void gear_correct(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s, const ForceSource& forces,
-                  const DeviceGuard<typename ExecSpace::memory_space>& guard, const GearFactors& g) {
-  Kokkos::parallel_for("granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
-                       GearCorrect<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, g, s.size()});
+void gear_correct(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
+                  const ForceSource& forces, const DeviceGuard<typename ExecSpace::memory_space>& guard,
+                  const GearFactors& g) {
+  Kokkos::parallel_for(
+      "granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
+      GearCorrect<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, g, s.size()});
 }
 
 //! Corrects the current step with the forces of `forces` and predicts the next; returns the
@@ -117,16 +120,17 @@ real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename E
                           const ForceSource& forces, const VecView<typename ExecSpace::memory_space>& x_at_build,
                           const DeviceGuard<typename ExecSpace::memory_space>& guard, const GearFactors& g) {
   real max_disp2 = 0;
-  Kokkos::parallel_reduce("granmix::GearCorrectPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
-                          GearCorrect<ExecSpace, ForceSource>{s, forces, x_at_build, guard, g, s.size()},
-                          Kokkos::Max<real>(max_disp2));
+  Kokkos::parallel_reduce(
+      "granmix::GearCorrectPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
+      GearCorrect<ExecSpace, ForceSource>{s, forces, x_at_build, guard, g, s.size()}, Kokkos::Max<real>(max_disp2));
   return max_disp2;
 }
 
 //! The same with the forces and torques in Views.
 template <class ExecSpace>
 void gear_correct(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
-                  const VecView<typename ExecSpace::memory_space>& force, const VecView<typename ExecSpace::memory_space>& torque,
+                  const VecView<typename ExecSpace::memory_space>& force,
+                  const VecView<typename ExecSpace::memory_space>& torque,
                   const DeviceGuard<typename ExecSpace::memory_space>& guard, const GearFactors& g) {
   gear_correct(space, s, StoredForces<typename ExecSpace::memory_space>{force, torque}, guard, g);
 }
@@ -137,7 +141,8 @@ real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename E
                           const VecView<typename ExecSpace::memory_space>& torque,
                           const VecView<typename ExecSpace::memory_space>& x_at_build,
                           const DeviceGuard<typename ExecSpace::memory_space>& guard, const GearFactors& g) {
-  return gear_correct_predict(space, s, StoredForces<typename ExecSpace::memory_space>{force, torque}, x_at_build, guard, g);
+  return gear_correct_predict(space, s, StoredForces<typename ExecSpace::memory_space>{force, torque}, x_at_build,
+                              guard, g);
 }
 
 }  // namespace granmix

@@ -50,7 +50,8 @@ KOKKOS_FORCEINLINE_FUNCTION GearColumnT<R> load_column(const ParticleStore<Mem>&
   return c;
 }
 template <class R, class Mem>
-KOKKOS_FORCEINLINE_FUNCTION void store_column(const ParticleStore<Mem>& s, bool rotation, int j, const GearColumnT<R>& c) {
+KOKKOS_FORCEINLINE_FUNCTION void store_column(const ParticleStore<Mem>& s, bool rotation, int j,
+                                              const GearColumnT<R>& c) {
   const VecView<Mem>* f[6];
   gear_fields(s, rotation, f);
   for (int k = 0; k < 6; ++k) simd::Ops<R>::store(f[k]->data() + j, c.q[k]);

@@ -58,8 +58,8 @@ struct ChunkValues {
   //! Gathers particles begin .. end - 1 from a ForceSource (forces(i, f, t)), the store and
   //! the guard's box.
   template <class Mem, class ForceSource>
-  KOKKOS_FORCEINLINE_FUNCTION void fill(const ParticleStore<Mem>& s, const ForceSource& forces, const GuardLimits& guard,
-                                        const int begin, const int end) {
+  KOKKOS_FORCEINLINE_FUNCTION void fill(const ParticleStore<Mem>& s, const ForceSource& forces,
+                                        const GuardLimits& guard, const int begin, const int end) {
     const real lo3[3] = {guard.lo.x, guard.lo.y, guard.lo.z}, hi3[3] = {guard.hi.x, guard.hi.y, guard.hi.z};
     for (int l = 0; l < end - begin; ++l) {
       const int i = begin + l;
@@ -80,8 +80,8 @@ struct ChunkValues {
 //! after the fact, from the values the trip test saw (c.checked_*, speed2: the store may
 //! already hold the next step's).
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void report_tripped(const ParticleStore<Mem>& s, const DeviceGuard<Mem>& guard, const ChunkValues& c,
-                                           const int begin, const int end, const real* speed2) {
+KOKKOS_INLINE_FUNCTION void report_tripped(const ParticleStore<Mem>& s, const DeviceGuard<Mem>& guard,
+                                           const ChunkValues& c, const int begin, const int end, const real* speed2) {
   for (int i = begin; i < end; ++i) {
     bool finite = true, in = true;
     for (int d = 0; d < 3; ++d) {
@@ -89,8 +89,10 @@ KOKKOS_INLINE_FUNCTION void report_tripped(const ParticleStore<Mem>& s, const De
       finite = finite && is_finite(c.checked_x[at]) && is_finite(c.checked_v[at]) && is_finite(c.checked_w[at]);
       in = in && inside(c.checked_x[at], c.lo[at], c.hi[at]);
     }
-    if (!finite) guard.record_nonfinite(s.gid(i));
-    else if (!in) guard.record_outside(s.gid(i));
+    if (!finite)
+      guard.record_nonfinite(s.gid(i));
+    else if (!in)
+      guard.record_outside(s.gid(i));
     if (finite && speed2[i - begin] > guard.limits.speed_sq) guard.record_speed(s.gid(i));
   }
 }

@@ -39,8 +39,8 @@ struct MaxOverlap {
 
 template <class ExecSpace>
 real max_overlap_ratio(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
-                       const NeighborList<typename ExecSpace::memory_space>& list, const PlaneWalls& planes, bool with_bar,
-                       const BarState& bar) {
+                       const NeighborList<typename ExecSpace::memory_space>& list, const PlaneWalls& planes,
+                       bool with_bar, const BarState& bar) {
   real worst = 0;
   Kokkos::parallel_reduce("granmix::MaxOverlap", Kokkos::RangePolicy<ExecSpace>(space, 0, s.size()),
                           MaxOverlap<ExecSpace>{s.x, s.radius, list.row_start, list.partner, planes, with_bar, bar},

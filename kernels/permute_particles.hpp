@@ -31,11 +31,13 @@ void permute_view(const ExecSpace& space, V& view, const Kokkos::View<int*, type
     const int w = std::min(kPermuteBlock, m - a0);
     Kokkos::parallel_for(
         "granmix::PermuteParticles", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(const int i) {
-          for (int c = 0; c < w; ++c) tmp[static_cast<std::size_t>(i) * w + c] = data[static_cast<std::size_t>(perm(i)) * m + a0 + c];
+          for (int c = 0; c < w; ++c)
+            tmp[static_cast<std::size_t>(i) * w + c] = data[static_cast<std::size_t>(perm(i)) * m + a0 + c];
         });
     Kokkos::parallel_for(
         "granmix::PermuteParticles::back", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(const int i) {
-          for (int c = 0; c < w; ++c) data[static_cast<std::size_t>(i) * m + a0 + c] = tmp[static_cast<std::size_t>(i) * w + c];
+          for (int c = 0; c < w; ++c)
+            data[static_cast<std::size_t>(i) * m + a0 + c] = tmp[static_cast<std::size_t>(i) * w + c];
         });
   }
 }

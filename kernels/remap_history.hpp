@@ -18,7 +18,8 @@ void keep_history(const ExecSpace& space, const NeighborList<typename ExecSpace:
     carry.row_start = Kokkos::View<int*, mem>("granmix::carry::row_start", n + 1);
   if (carry.partner_gid.extent(0) < list.partner_gid.extent(0)) {
     carry.partner_gid = Kokkos::View<GlobalId*, mem>("granmix::carry::partner_gid", list.partner_gid.extent(0));
-    carry.history = Kokkos::View<real* [3], Kokkos::LayoutLeft, mem>("granmix::carry::history", list.partner_gid.extent(0));
+    carry.history =
+        Kokkos::View<real* [3], Kokkos::LayoutLeft, mem>("granmix::carry::history", list.partner_gid.extent(0));
   }
   const auto from = list;
   const auto to = carry;

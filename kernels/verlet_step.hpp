@@ -24,8 +24,8 @@ namespace granmix {
 //! The start of a step (half kick and drift) for the values j .. j + width(R) - 1; returns the
 //! squared displacements since x_at_build per value (in u2).
 template <class R, class Mem>
-KOKKOS_FORCEINLINE_FUNCTION void verlet_kick_drift(const ParticleStore<Mem>& s, const VerletFactors& f, const real* x_built,
-                                                   const int j, real* u2) {
+KOKKOS_FORCEINLINE_FUNCTION void verlet_kick_drift(const ParticleStore<Mem>& s, const VerletFactors& f,
+                                                   const real* x_built, const int j, real* u2) {
   using Ops = simd::Ops<R>;
   const R v = Ops::load(s.v.data() + j) + f.half_dt * Ops::load(s.d2x.data() + j);
   const R x = Ops::load(s.x.data() + j) + f.dt * v;
@@ -150,10 +150,12 @@ real verlet_start(const ExecSpace& space, const ParticleStore<typename ExecSpace
 
 //! Finishes the current step with the forces of `forces` (a ForceSource, gear_correct.hpp).
 template <class ExecSpace, class ForceSource>
-void verlet_finish(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s, const ForceSource& forces,
-                   const DeviceGuard<typename ExecSpace::memory_space>& guard, const VerletFactors& f) {
-  Kokkos::parallel_for("granmix::VerletFinish", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
-                       VerletFinish<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, f, s.size()});
+void verlet_finish(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
+                   const ForceSource& forces, const DeviceGuard<typename ExecSpace::memory_space>& guard,
+                   const VerletFactors& f) {
+  Kokkos::parallel_for(
+      "granmix::VerletFinish", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
+      VerletFinish<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, f, s.size()});
 }
 
 //! Finishes the current step and starts the next; returns the largest squared displacement

@@ -93,9 +93,11 @@ struct WallContacts {
   }
 
   //! The rare path: each lane past the overlap limit reports its particle's id.
-  KOKKOS_INLINE_FUNCTION void report_overlaps(const int* index, const simd::Mask<R>& over, const R& h, const R& ri) const {
+  KOKKOS_INLINE_FUNCTION void report_overlaps(const int* index, const simd::Mask<R>& over, const R& h,
+                                              const R& ri) const {
     for (int l = 0; l < W; ++l)
-      if (Ops::lane(over, l)) guard.check_overlap(gid(index[l]), Ops::lane(h, l), Ops::lane(ri, l), guard.limits.body_overlap);
+      if (Ops::lane(over, l))
+        guard.check_overlap(gid(index[l]), Ops::lane(h, l), Ops::lane(ri, l), guard.limits.body_overlap);
   }
 };
 

@@ -119,10 +119,10 @@ struct Fixture {
     Kokkos::deep_copy(perm, Kokkos::subview(cells.particles, std::make_pair(0, n)));
     identity = Kokkos::View<int*, mem>("identity", n);
     const auto id = identity;
-    Kokkos::parallel_for(Kokkos::RangePolicy<Exec>(space, 0, n), KOKKOS_LAMBDA(const int i) { id(i) = i; });
+    Kokkos::parallel_for(
+        Kokkos::RangePolicy<Exec>(space, 0, n), KOKKOS_LAMBDA(const int i) { id(i) = i; });
     force = VecView<mem>("force", n);
-    build_wall_list(space, walls, state.x, state.radius, params.planes, params.bar, h.config.has_bar,
-                    h.config.skin, n);
+    build_wall_list(space, walls, state.x, state.radius, params.planes, params.bar, h.config.has_bar, h.config.skin, n);
     no_walls.row_start = Kokkos::View<int*, mem>("no_walls_row_start", n + 1);
     torque = VecView<mem>("torque", n);
     x_at_build = VecView<mem>("x_at_build", n);
@@ -242,8 +242,8 @@ void BM_ContactBatches(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
   auto list = f.list;
   for (auto _ : st) {
-    contact_forces<Exec, Normal, R>(f.space, f.state.x, f.state.v, f.state.w, f.state.radius, f.state.gid, list, f.guard,
-                                    f.params.particle, f.params.dt);
+    contact_forces<Exec, Normal, R>(f.space, f.state.x, f.state.v, f.state.w, f.state.radius, f.state.gid, list,
+                                    f.guard, f.params.particle, f.params.dt);
     f.space.fence();
   }
   finish(st, f);
@@ -283,7 +283,8 @@ void BM_GearCorrectPredict(benchmark::State& st) {
   auto& f = fixture<Exec>(static_cast<int>(st.range(0)));
   f.reset_gear();
   for (auto _ : st)
-    benchmark::DoNotOptimize(gear_correct_predict(f.space, f.gear_state, f.force, f.torque, f.x_at_build, f.guard, f.gear));
+    benchmark::DoNotOptimize(
+        gear_correct_predict(f.space, f.gear_state, f.force, f.torque, f.x_at_build, f.guard, f.gear));
   finish(st, f);
 }
 
@@ -374,10 +375,14 @@ int main(int argc, char** argv) {
   std::string backends = "serial,openmp";
   std::vector<char*> rest;
   for (int a = 0; a < argc; ++a) {
-    if (std::strncmp(argv[a], "--threads=", 10) == 0) threads = std::atoi(argv[a] + 10);
-    else if (std::strcmp(argv[a], "--no-hertz") == 0) hertz = false;
-    else if (std::strncmp(argv[a], "--backends=", 11) == 0) backends = argv[a] + 11;
-    else rest.push_back(argv[a]);
+    if (std::strncmp(argv[a], "--threads=", 10) == 0)
+      threads = std::atoi(argv[a] + 10);
+    else if (std::strcmp(argv[a], "--no-hertz") == 0)
+      hertz = false;
+    else if (std::strncmp(argv[a], "--backends=", 11) == 0)
+      backends = argv[a] + 11;
+    else
+      rest.push_back(argv[a]);
   }
   int kargc = 1;
   char* kargv[] = {argv[0], nullptr};

@@ -146,11 +146,12 @@ int run(const Options& o) {
   const int threads = std::is_same_v<Exec, Kokkos::Serial> ? 1 : Exec().concurrency();
 
   if (o.format == "json") {
-    std::cout << std::setprecision(8) << "{\"code\": \"granmix\", \"law\": \"" << o.law << "\", \"scheme\": \"" << o.scheme << "\", \"backend\": \"" << o.backend
-              << "\", \"threads\": " << threads << ", \"replicas\": " << o.replicas << ", \"particles\": " << n
-              << ", \"dt\": " << w.config.dt << ", \"steps\": " << o.steps << ", \"warmup\": " << o.warmup
-              << ", \"repeat\": " << o.repeat << ", \"bar\": \"" << o.bar << "\", \"wall_s\": " << json_list(wall)
-              << ", \"cpu_s\": " << json_list(cpu) << ", \"us_per_particle_step\": " << json_list(per)
+    std::cout << std::setprecision(8) << "{\"code\": \"granmix\", \"law\": \"" << o.law << "\", \"scheme\": \""
+              << o.scheme << "\", \"backend\": \"" << o.backend << "\", \"threads\": " << threads
+              << ", \"replicas\": " << o.replicas << ", \"particles\": " << n << ", \"dt\": " << w.config.dt
+              << ", \"steps\": " << o.steps << ", \"warmup\": " << o.warmup << ", \"repeat\": " << o.repeat
+              << ", \"bar\": \"" << o.bar << "\", \"wall_s\": " << json_list(wall) << ", \"cpu_s\": " << json_list(cpu)
+              << ", \"us_per_particle_step\": " << json_list(per)
               << ", \"median_us_per_particle_step\": " << median(per) << ", \"rebuilds\": " << json_list(rebuilds)
               << ", \"neighbor_capacity\": " << sim.neighbor_capacity() << ", \"engine_view_bytes\": " << engine_bytes
               << ", \"engine_view_bytes_per_particle\": " << static_cast<double>(engine_bytes) / n
@@ -162,9 +163,10 @@ int run(const Options& o) {
     }
     std::cout << "}, \"rss_delta_bytes_per_particle\": " << static_cast<double>(rss_after - rss_before) / n
               << ", \"rss_bytes\": " << rss_bytes() << ", \"peak_rss_bytes\": " << peak_rss_bytes()
-              << ", \"kinetic_energy_end_J\": " << ke << ", \"settle\": {\"from_cache\": "
-              << (w.settle.from_cache ? "true" : "false") << ", \"time_s\": " << w.settle.sim_time
-              << ", \"energy_J\": " << w.settle.energy << ", \"path\": \"" << w.settle.path << "\"}"
+              << ", \"kinetic_energy_end_J\": " << ke
+              << ", \"settle\": {\"from_cache\": " << (w.settle.from_cache ? "true" : "false")
+              << ", \"time_s\": " << w.settle.sim_time << ", \"energy_J\": " << w.settle.energy << ", \"path\": \""
+              << w.settle.path << "\"}"
               << ", \"loadavg_start\": \"" << load_start << "\", \"loadavg_end\": \"" << load_average() << "\"";
     if (o.kernel_timers) {
       std::cout << ", \"kernels\": [";
@@ -180,8 +182,8 @@ int run(const Options& o) {
     }
     std::cout << "}\n";
   } else {
-    std::cout << "granmix_bench_scene: " << o.law << ", " << o.scheme << ", " << o.backend << " x " << threads << ", " << n << " particles ("
-              << o.replicas << " replica(s)), dt " << w.config.dt << ", bar " << o.bar << "\n"
+    std::cout << "granmix_bench_scene: " << o.law << ", " << o.scheme << ", " << o.backend << " x " << threads << ", "
+              << n << " particles (" << o.replicas << " replica(s)), dt " << w.config.dt << ", bar " << o.bar << "\n"
               << "  load average at start: " << load_start << ", at end: " << load_average() << "\n";
     for (int r = 0; r < o.repeat; ++r)
       std::cout << "  segment " << r << ": " << o.steps << " steps in " << wall[r] << " s (cpu " << cpu[r] << " s), "
@@ -190,11 +192,12 @@ int run(const Options& o) {
               << "  memory: engine Views " << static_cast<double>(engine_bytes) / n << " B/particle (";
     for (const auto& [g, b] : groups) std::cout << g << " " << static_cast<double>(b) / n << " ";
     std::cout << "), neighbor capacity " << sim.neighbor_capacity() << ", RSS delta "
-              << static_cast<double>(rss_after - rss_before) / n << " B/particle, peak RSS " << peak_rss_bytes() / 1048576
-              << " MiB\n";
+              << static_cast<double>(rss_after - rss_before) / n << " B/particle, peak RSS "
+              << peak_rss_bytes() / 1048576 << " MiB\n";
     if (o.kernel_timers) {
       std::vector<std::pair<std::string, KernelTime>> sorted(kernels.begin(), kernels.end());
-      std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second.seconds > b.second.seconds; });
+      std::sort(sorted.begin(), sorted.end(),
+                [](const auto& a, const auto& b) { return a.second.seconds > b.second.seconds; });
       double covered = 0;
       std::cout << "  kernel                                   calls   seconds  ns/particle-step  share\n";
       for (const auto& [name, k] : sorted) {
@@ -245,7 +248,8 @@ int main(int argc, char** argv) {
 #ifdef KOKKOS_ENABLE_OPENMP
     if (o.backend == "openmp") {
       if (Kokkos::OpenMP().concurrency() != o.threads) {
-        std::cerr << "asked for " << o.threads << " OpenMP threads, Kokkos runs " << Kokkos::OpenMP().concurrency() << "\n";
+        std::cerr << "asked for " << o.threads << " OpenMP threads, Kokkos runs " << Kokkos::OpenMP().concurrency()
+                  << "\n";
         rc = 2;
       } else {
         rc = run<Kokkos::OpenMP>(o);

@@ -132,12 +132,15 @@ int main(int argc, char** argv) {
   int k_ref = 4000;
   app.add_option("--law", law_name, "normal contact law")->check(CLI::IsMember({"hooke", "hertz"}));
   app.add_option("--scheme", scheme_name, "time integration scheme")->check(CLI::IsMember({"gear6", "verlet"}));
-  app.add_option("--tangential-start", start_name, "a new contact's first tangential increment (contact.tangential_start)")
+  app.add_option("--tangential-start", start_name,
+                 "a new contact's first tangential increment (contact.tangential_start)")
       ->check(CLI::IsMember({"step", "touch"}));
   app.add_option("--speed", setup.speed, "approach speed [m/s]")->check(CLI::PositiveNumber);
-  app.add_option("--tangential-ratio", setup.tangential_ratio, "relative tangential speed / approach speed (0: head-on)")
+  app.add_option("--tangential-ratio", setup.tangential_ratio,
+                 "relative tangential speed / approach speed (0: head-on)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--radius", setup.radius, "sphere radius [m] (the paper's smallest: 0.005)")->check(CLI::PositiveNumber);
+  app.add_option("--radius", setup.radius, "sphere radius [m] (the paper's smallest: 0.005)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--k", k_list, "dt = t_c / k for each k (comma-separated)");
   app.add_option("--k-ref", k_ref, "reference run at dt = t_c / k_ref")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
@@ -157,14 +160,21 @@ int main(int argc, char** argv) {
     const double tc = setup.law == NormalLaw::hooke ? contact_time::hooke(p.kn, r_eff, m_eff, p.gamma_n)
                                                     : contact_time::hertz(p.kn, r_eff, m_eff, speed);
     const ImpactResult ref = impact(setup, m, tc / k_ref, 0.5);
-    std::printf("# %s %s impact (%s, tangential_start %s), r = %g m, v = %g m/s, tangential %g v, t_c = %.6e s (engine formula)\n",
-                law_name.c_str(), oblique ? "oblique" : "head-on", scheme_name.c_str(), start_name.c_str(), radius, speed,
-                setup.tangential_ratio, tc);
-    std::printf("# reference dt = t_c/%d: e = %.8f, duration = %.8e s, max overlap / r_eff = %.8f, e_t = %.8f, spin = %.8f\n",
-                k_ref, ref.restitution, ref.duration, ref.max_overlap / r_eff, ref.tangential_restitution, ref.spin);
-    std::printf("# %d onset phases per k: mean of each quantity, largest relative errors (e_t: absolute, in units of the incoming tangential speed)\n", kPhases);
-    std::printf("k,dt,restitution,restitution_rel_error,duration,duration_rel_error,max_overlap_over_r_eff,"
-                "max_overlap_rel_error,tangential_restitution,tangential_restitution_error,spin,spin_rel_error\n");
+    std::printf(
+        "# %s %s impact (%s, tangential_start %s), r = %g m, v = %g m/s, tangential %g v, t_c = %.6e s (engine "
+        "formula)\n",
+        law_name.c_str(), oblique ? "oblique" : "head-on", scheme_name.c_str(), start_name.c_str(), radius, speed,
+        setup.tangential_ratio, tc);
+    std::printf(
+        "# reference dt = t_c/%d: e = %.8f, duration = %.8e s, max overlap / r_eff = %.8f, e_t = %.8f, spin = %.8f\n",
+        k_ref, ref.restitution, ref.duration, ref.max_overlap / r_eff, ref.tangential_restitution, ref.spin);
+    std::printf(
+        "# %d onset phases per k: mean of each quantity, largest relative errors (e_t: absolute, in units of the "
+        "incoming tangential speed)\n",
+        kPhases);
+    std::printf(
+        "k,dt,restitution,restitution_rel_error,duration,duration_rel_error,max_overlap_over_r_eff,"
+        "max_overlap_rel_error,tangential_restitution,tangential_restitution_error,spin,spin_rel_error\n");
     const auto rel = [](double a, double b) { return std::fabs(a / b - 1); };
     for (const int k : parse_list(k_list)) {
       // The tangential columns stay NaN for a head-on impact.

@@ -22,7 +22,8 @@ EngineError guard_error(const GuardRecord& r, const EngineConfig& config, std::i
   std::ostringstream msg;
   msg << "stability guard tripped within the " << steps << " steps before step " << step << " (t = " << t
       << " s, dt = " << config.dt << " s):";
-  if (r.flags & kErrorNonFinite) msg << " non-finite position or velocity (NaN/Inf) of particle id " << r.nonfinite_id << ";";
+  if (r.flags & kErrorNonFinite)
+    msg << " non-finite position or velocity (NaN/Inf) of particle id " << r.nonfinite_id << ";";
   if (r.flags & kErrorOutside)
     msg << " particle id " << r.outside_id << " left the domain (beyond " << config.guard_margin << " m);";
   if (r.flags & kErrorOverlap)

@@ -20,7 +20,8 @@
 namespace granmix {
 
 template <class ExecSpace>
-Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostParticles& initial, StartMode mode) : config_(config) {
+Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostParticles& initial, StartMode mode)
+    : config_(config) {
   if (!(config.dt > 0)) throw std::invalid_argument("granmix::Simulation: dt must be positive");
   if (!(config.skin >= 0)) throw std::invalid_argument("granmix::Simulation: skin must be non-negative");
   const int n = initial.size();
@@ -62,8 +63,8 @@ real Simulation<ExecSpace>::bar_force_x() const {
 template <class ExecSpace>
 void Simulation<ExecSpace>::set_dt(real dt) {
   config_.dt = dt;
-  const GearSecondOrder6 second =
-      config_.gear == GearVariant::velocity_forces ? GearSecondOrder6::velocity_forces() : GearSecondOrder6::position_forces();
+  const GearSecondOrder6 second = config_.gear == GearVariant::velocity_forces ? GearSecondOrder6::velocity_forces()
+                                                                               : GearSecondOrder6::position_forces();
   gear_ = GearFactors::make(dt, second, GearFirstOrder6::standard());
   verlet_ = VerletFactors::make(dt);
 }
@@ -83,15 +84,18 @@ ForceParams Simulation<ExecSpace>::force_params(real t, real history_dt) const {
 template <class ExecSpace>
 template <class Normal>
 void Simulation<ExecSpace>::evaluate_forces(real t, real history_dt) {
-  compute_forces<ExecSpace, Normal>(space_, state_, list_, walls_, force_, torque_, guard_, force_params(t, history_dt));
+  compute_forces<ExecSpace, Normal>(space_, state_, list_, walls_, force_, torque_, guard_,
+                                    force_params(t, history_dt));
 }
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::prime() {
   // Accelerations consistent with the initial state, without advancing the history (dt = 0).
   const real t = time();
-  if (config_.law == NormalLaw::hooke) evaluate_forces<HookeNormal>(t, 0.0);
-  else evaluate_forces<HertzNormal>(t, 0.0);
+  if (config_.law == NormalLaw::hooke)
+    evaluate_forces<HookeNormal>(t, 0.0);
+  else
+    evaluate_forces<HertzNormal>(t, 0.0);
   const auto s = state_;
   const auto f = force_, tq = torque_;
   Kokkos::parallel_for(
@@ -119,7 +123,8 @@ void Simulation<ExecSpace>::rebuild(const BarState& bar) {
   } else {
     const auto row = old_row_;
     Kokkos::parallel_for(
-        "granmix::Simulation::identity", Kokkos::RangePolicy<ExecSpace>(space_, 0, n), KOKKOS_LAMBDA(const int i) { row(i) = i; });
+        "granmix::Simulation::identity", Kokkos::RangePolicy<ExecSpace>(space_, 0, n),
+        KOKKOS_LAMBDA(const int i) { row(i) = i; });
   }
   build_neighbors(space_, list_, cells_, state_.x, state_.radius, state_.mass, state_.gid, n);
   remap_history(space_, carry_, list_, old_row_, n);
@@ -148,7 +153,8 @@ void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
   // Between calls the state is at a whole step (Gear: corrected; Verlet: kicked); inside, the
   // last pass of each step also starts the next one (Gear: predicts; Verlet: kicks and drifts).
   const bool verlet = config_.scheme == TimeScheme::verlet;
-  real max_disp2 = verlet ? verlet_start(space_, state_, x_at_build_, verlet_) : gear_predict(space_, state_, x_at_build_, gear_);
+  real max_disp2 =
+      verlet ? verlet_start(space_, state_, x_at_build_, verlet_) : gear_predict(space_, state_, x_at_build_, gear_);
   const bool limited = bar_force_limited();
   for (std::int64_t k = 0; k < n; ++k) {
     const real t_next = static_cast<real>(step_ + 1) * config_.dt;
@@ -161,11 +167,15 @@ void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
     const auto forces = force_gather<ExecSpace>(state_, list_, walls_, force_, torque_, params);
     const bool last = k + 1 == n;
     if (verlet) {
-      if (!last) max_disp2 = verlet_finish_start(space_, state_, forces, x_at_build_, guard_, verlet_);
-      else verlet_finish(space_, state_, forces, guard_, verlet_);
+      if (!last)
+        max_disp2 = verlet_finish_start(space_, state_, forces, x_at_build_, guard_, verlet_);
+      else
+        verlet_finish(space_, state_, forces, guard_, verlet_);
     } else {
-      if (!last) max_disp2 = gear_correct_predict(space_, state_, forces, x_at_build_, guard_, gear_);
-      else gear_correct(space_, state_, forces, guard_, gear_);
+      if (!last)
+        max_disp2 = gear_correct_predict(space_, state_, forces, x_at_build_, guard_, gear_);
+      else
+        gear_correct(space_, state_, forces, guard_, gear_);
     }
     if (limited) drive_.force_x = bar_force_x();
     ++step_;
@@ -175,8 +185,10 @@ void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::advance(std::int64_t n) {
-  if (config_.law == NormalLaw::hooke) advance_impl<HookeNormal>(n);
-  else advance_impl<HertzNormal>(n);
+  if (config_.law == NormalLaw::hooke)
+    advance_impl<HookeNormal>(n);
+  else
+    advance_impl<HertzNormal>(n);
   last_advance_ = n;
   check_errors();
 }
@@ -239,7 +251,8 @@ void Simulation<ExecSpace>::import_history(const PairHistory& h) {
     const int i = it->second;
     int k = start(i);
     while (k < start(i + 1) && pgid(k) != other) ++k;
-    if (k == start(i + 1)) throw std::invalid_argument("granmix::import_history: contact partner not in the neighbor list");
+    if (k == start(i + 1))
+      throw std::invalid_argument("granmix::import_history: contact partner not in the neighbor list");
     for (int d = 0; d < 3; ++d) hist(k, d) = flip ? -h.delta[3 * r + d] : h.delta[3 * r + d];
   }
   Kokkos::deep_copy(list_.history, hist);

@@ -32,9 +32,9 @@ struct EngineConfig {
   //! schedule puts it whatever the particles push back.
   std::optional<real> bar_max_force;
   Vec3 grid_lo{0, 0, 0}, grid_hi{1, 1, 1};  //!< binning region; particles outside share border cells
-  real skin = 1e-3;                          //!< Verlet skin [m]; the list is rebuilt at skin/2 displacement
-  bool rebuild_every_step = false;           //!< for tests: ignore the skin criterion
-  bool sort_on_rebuild = true;               //!< reorder storage by cell at each rebuild
+  real skin = 1e-3;                         //!< Verlet skin [m]; the list is rebuilt at skin/2 displacement
+  bool rebuild_every_step = false;          //!< for tests: ignore the skin criterion
+  bool sort_on_rebuild = true;              //!< reorder storage by cell at each rebuild
   //! Stability guard (guard.hpp, which turns these into the kernels' GuardLimits; a limit that
   //! is not positive is off), checked on the device at every step: an overlap above this
   //! fraction of the reduced radius, or a particle farther than guard_margin outside the

@@ -14,8 +14,12 @@ namespace granmix {
 //! on velocity, as DEM damping and friction do.
 struct GearSecondOrder6 {
   real c[6];
-  static GearSecondOrder6 position_forces() { return {{3.0 / 16.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0}}; }
-  static GearSecondOrder6 velocity_forces() { return {{3.0 / 20.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0}}; }
+  static GearSecondOrder6 position_forces() {
+    return {{3.0 / 16.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0}};
+  }
+  static GearSecondOrder6 velocity_forces() {
+    return {{3.0 / 20.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0}};
+  }
 };
 
 //! Six-value set for a first-order equation (angular velocity: dw/dt = T / I).

@@ -73,9 +73,9 @@ struct GuardRecord {
 template <class MemSpace>
 struct DeviceGuard {
   GuardLimits limits;
-  Kokkos::View<int, MemSpace> flags;              //!< ErrorFlag bits
-  Kokkos::View<GlobalId[3], MemSpace> offender;   //!< [0] non-finite, [1] outside, [2] overlap; -1 none
-  Kokkos::View<real, MemSpace> worst_overlap;     //!< largest h / r_eff seen while tripped
+  Kokkos::View<int, MemSpace> flags;                //!< ErrorFlag bits
+  Kokkos::View<GlobalId[3], MemSpace> offender;     //!< [0] non-finite, [1] outside, [2] overlap; -1 none
+  Kokkos::View<real, MemSpace> worst_overlap;       //!< largest h / r_eff seen while tripped
   Kokkos::View<GlobalId, MemSpace> speed_offender;  //!< largest id faster than the speed limit; -1 none
 
   //! A guard with these limits and a clear record (host).
@@ -114,7 +114,8 @@ struct DeviceGuard {
 
   //! Records an overlap h beyond limit * radius (the rare path of the force kernels; the
   //! division only happens there).
-  KOKKOS_INLINE_FUNCTION void check_overlap(const GlobalId id, const real h, const real radius, const real limit) const {
+  KOKKOS_INLINE_FUNCTION void check_overlap(const GlobalId id, const real h, const real radius,
+                                            const real limit) const {
     if (h > limit * radius) {
       Kokkos::atomic_fetch_or(&flags(), static_cast<int>(kErrorOverlap));
       Kokkos::atomic_fetch_max(&offender(2), id);

@@ -28,10 +28,10 @@ struct NeighborList {
 
   // Per contact, in row order; arrays hold `capacity` entries, a multiple of the widest SIMD
   // pack, so that a batch never reads past them (the tail lanes are masked off).
-  Kokkos::View<int*, MemSpace> owner;            //!< local index of the contact's owner i
-  Kokkos::View<int*, MemSpace> partner;          //!< local index of its partner j
+  Kokkos::View<int*, MemSpace> owner;             //!< local index of the contact's owner i
+  Kokkos::View<int*, MemSpace> partner;           //!< local index of its partner j
   Kokkos::View<GlobalId*, MemSpace> partner_gid;  //!< global id of the partner
-  Kokkos::View<int*, MemSpace> partner_slot;     //!< the contact's slot in the partner's reverse row
+  Kokkos::View<int*, MemSpace> partner_slot;      //!< the contact's slot in the partner's reverse row
   //! Reduced radius and mass of the pair, set when the list is built: they change only with the
   //! pair, and keeping them saves the contact loop two divisions per contact and step.
   Kokkos::View<real*, MemSpace> r_eff, m_eff;
@@ -49,10 +49,10 @@ struct NeighborList {
   //! partner's is its negative) and the torque on the partner [3..5]; +0.0 when not touching.
   Kokkos::View<real* [kPairResultWidth], Kokkos::LayoutRight, MemSpace> received;
 
-  int contacts = 0;   //!< number of contacts (row_start(n))
-  int capacity = 0;   //!< allocated contacts (high-water mark, rounded up to kContactAlign)
+  int contacts = 0;  //!< number of contacts (row_start(n))
+  int capacity = 0;  //!< allocated contacts (high-water mark, rounded up to kContactAlign)
   int rev_capacity = 0;
-  real skin = 0;      //!< added to r_i + r_j for the cutoff
+  real skin = 0;  //!< added to r_i + r_j for the cutoff
 };
 
 //! What a rebuild keeps of the old list: its rows' offsets, partner ids and histories (the

@@ -79,7 +79,8 @@ struct Ops<NativePack> {
   KOKKOS_FORCEINLINE_FUNCTION static bool lane(const mask& m, int l) { return m[l]; }
 };
 
-KOKKOS_FORCEINLINE_FUNCTION NativePack select(const NativePack::mask_type& m, const NativePack& a, const NativePack& b) {
+KOKKOS_FORCEINLINE_FUNCTION NativePack select(const NativePack::mask_type& m, const NativePack& a,
+                                              const NativePack& b) {
   NativePack r = b;
   stdx::where(m, r) = a;
   return r;

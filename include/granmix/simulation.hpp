@@ -113,7 +113,7 @@ class Simulation {
   Kokkos::View<int*, mem> old_row_;
   Kokkos::View<real*, mem> permute_scratch_;  //!< the sort's buffer, kept between rebuilds
   WallList<mem> walls_;
-  mutable BarOrder<mem> bar_order_;        //!< the bar's candidates by gid, made on demand
+  mutable BarOrder<mem> bar_order_;         //!< the bar's candidates by gid, made on demand
   mutable std::int64_t bar_order_of_ = -1;  //!< the list build (rebuild count) bar_order_ was made for
   BarDrive drive_;
   DeviceGuard<mem> guard_;

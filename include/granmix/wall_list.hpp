@@ -33,15 +33,15 @@ template <class MemSpace>
 struct BarOrder {
   Kokkos::View<int*, MemSpace> candidate;  //!< wall-list indices of the bar's candidates, by increasing gid
   Kokkos::View<int, MemSpace> count;
-  Kokkos::View<real, MemSpace> force_x;    //!< the last sum (device side)
+  Kokkos::View<real, MemSpace> force_x;  //!< the last sum (device side)
 };
 
 //! Whether the particle at xi with radius ri is a candidate of `slot`: within the skin of an
 //! active plane, or of the bar's box (a per-axis test, a superset of the distance test). With
 //! every particle and the bar moving less than half the skin before the next build, a pair
 //! that is no candidate cannot touch.
-KOKKOS_INLINE_FUNCTION bool wall_candidate(const PlaneWalls& planes, const BarState& bar, const bool with_bar, const int slot,
-                                           const Vec3& xi, const real ri, const real skin) {
+KOKKOS_INLINE_FUNCTION bool wall_candidate(const PlaneWalls& planes, const BarState& bar, const bool with_bar,
+                                           const int slot, const Vec3& xi, const real ri, const real skin) {
   if (slot < kPlaneSlots) return planes.active[slot] && ri - planes.distance(slot, xi) > -skin;
   return with_bar && bar.may_touch(xi, ri + skin);
 }

@@ -27,8 +27,8 @@ struct PlaneWalls {
 
 //! Closest-point query result against a convex body.
 struct BodyContact {
-  Vec3 normal;     //!< unit vector from the body toward the sphere centre
-  real distance;   //!< signed distance of the centre from the body surface (negative inside)
+  Vec3 normal;    //!< unit vector from the body toward the sphere centre
+  real distance;  //!< signed distance of the centre from the body surface (negative inside)
 };
 
 //! An axis-aligned box body (the stirrer bar) at one instant: bounds and rigid velocity.
@@ -83,10 +83,10 @@ struct BarState {
 //! Prescribed motion of the bar: its left face moves as a triangle wave along x,
 //! from start_x to start_x + stroke in half a period and back.
 struct BarMotion {
-  Vec3 size{0, 0, 0};   //!< extent along x, y, z
-  Vec3 origin{0, 0, 0}; //!< lower corner at t = 0 (the leftmost position)
-  real stroke = 0;      //!< travel along x [m]
-  real period = 1;      //!< full back-and-forth period [s]
+  Vec3 size{0, 0, 0};    //!< extent along x, y, z
+  Vec3 origin{0, 0, 0};  //!< lower corner at t = 0 (the leftmost position)
+  real stroke = 0;       //!< travel along x [m]
+  real period = 1;       //!< full back-and-forth period [s]
 
   //! Where the schedule puts the left face at time t, as an offset from origin.x along x, and
   //! its velocity there.

@@ -113,7 +113,8 @@ void write_info(const std::string& path, const SettleInfo& info, NormalLaw law, 
   out << "{\"law\": \"" << to_string(law) << "\", \"particles\": " << n << ", \"settle_time_s\": " << info.sim_time
       << ", \"energy_J\": " << info.energy << ", \"threshold_J\": " << info.threshold
       << ", \"at_rest\": " << (info.at_rest ? "true" : "false") << ", \"wall_seconds\": " << info.wall_seconds
-      << ", \"started_from\": \"" << (info.start_path.empty() ? "make_initial_bed(paper scene)" : info.start_path) << "\"}\n";
+      << ", \"started_from\": \"" << (info.start_path.empty() ? "make_initial_bed(paper scene)" : info.start_path)
+      << "\"}\n";
 }
 
 bool read_info(const std::string& path, SettleInfo& info) {
@@ -178,8 +179,9 @@ HostParticles settled_paper_bed(NormalLaw law, const std::string& cache_dir, Set
   const auto chunk = static_cast<std::int64_t>(std::llround(0.01 / config.dt));
   std::int64_t done = 0;
   int quiet = 0;
-  if (log) *log << "settling the paper bed (" << to_string(law) << ", " << start.size() << " particles, up to "
-                << scene.time.settle << " s) into " << info.path << " ..." << std::endl;
+  if (log)
+    *log << "settling the paper bed (" << to_string(law) << ", " << start.size() << " particles, up to "
+         << scene.time.settle << " s) into " << info.path << " ..." << std::endl;
   while (done < total) {
     const std::int64_t n = std::min(chunk, total - done);
     sim.advance(n);
@@ -200,8 +202,9 @@ HostParticles settled_paper_bed(NormalLaw law, const std::string& cache_dir, Set
   write_bed_csv(tmp, settled);
   std::filesystem::rename(tmp, info.path);
   write_info(base + ".json", info, law, settled.size());
-  if (log) *log << "settled: t = " << info.sim_time << " s, energy " << info.energy << " J (threshold " << info.threshold
-                << " J), " << info.wall_seconds << " s of wall time" << std::endl;
+  if (log)
+    *log << "settled: t = " << info.sim_time << " s, energy " << info.energy << " J (threshold " << info.threshold
+         << " J), " << info.wall_seconds << " s of wall time" << std::endl;
   // Read it back, so that a first run and a cached run start from the same bits.
   HostParticles p = read_bed_csv(info.path, reading_scene(scene));
   if (info_out) *info_out = info;
@@ -264,9 +267,9 @@ void on_dealloc(const Kokkos::Tools::SpaceHandle, const char*, const void* ptr, 
 // Kernel timers.
 using Clock = std::chrono::steady_clock;
 std::map<std::string, KernelTime>* g_kernels = nullptr;
-std::vector<std::string>* g_names = nullptr;           // id -> name
+std::vector<std::string>* g_names = nullptr;            // id -> name
 std::map<std::string, std::uint64_t>* g_ids = nullptr;  // name -> id
-std::vector<Clock::time_point>* g_open = nullptr;      // start times, a stack
+std::vector<Clock::time_point>* g_open = nullptr;       // start times, a stack
 Clock::time_point g_copy_start;
 bool g_copy_open = false;
 
@@ -350,6 +353,8 @@ void reset_kernel_timers() {
   if (g_kernels) g_kernels->clear();
 }
 
-std::map<std::string, KernelTime> kernel_times() { return g_kernels ? *g_kernels : std::map<std::string, KernelTime>{}; }
+std::map<std::string, KernelTime> kernel_times() {
+  return g_kernels ? *g_kernels : std::map<std::string, KernelTime>{};
+}
 
 }  // namespace granmix::perf

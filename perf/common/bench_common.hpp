@@ -44,9 +44,9 @@ struct SettleInfo {
 };
 
 //! The paper bed settled under gravity with the bar at rest (Hooke: from make_initial_bed of the
-//! paper scene; Hertz: from the settled Hooke bed, see bench_common.cpp), for up to time.settle (2 s) or until the kinetic energy stays below
-//! 1e-6 M |g| r_max at two checks 0.01 s apart (the rule of granmix run). Settled once per law
-//! and per text of paper.toml, then read from cache_dir/settled_paper_<law>_<hash>.csv.
+//! paper scene; Hertz: from the settled Hooke bed, see bench_common.cpp), for up to time.settle (2 s) or until the
+//! kinetic energy stays below 1e-6 M |g| r_max at two checks 0.01 s apart (the rule of granmix run). Settled once per
+//! law and per text of paper.toml, then read from cache_dir/settled_paper_<law>_<hash>.csv.
 HostParticles settled_paper_bed(NormalLaw law, const std::string& cache_dir, SettleInfo* info, std::ostream* log);
 
 //! Everything a benchmark run needs: scene (replicated), bed (replicated, settled), config.

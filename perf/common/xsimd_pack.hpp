@@ -28,11 +28,14 @@ struct Ops<XsimdPack> {
   }
   KOKKOS_FORCEINLINE_FUNCTION static XsimdPack load(const double* p) { return XsimdPack::load_unaligned(p); }
   KOKKOS_FORCEINLINE_FUNCTION static void store(double* p, const XsimdPack& v) { v.store_unaligned(p); }
-  KOKKOS_FORCEINLINE_FUNCTION static double lane(const XsimdPack& v, int l) { return v.get(static_cast<std::size_t>(l)); }
+  KOKKOS_FORCEINLINE_FUNCTION static double lane(const XsimdPack& v, int l) {
+    return v.get(static_cast<std::size_t>(l));
+  }
   KOKKOS_FORCEINLINE_FUNCTION static bool lane(const mask& m, int l) { return m.get(static_cast<std::size_t>(l)); }
 };
 
-KOKKOS_FORCEINLINE_FUNCTION XsimdPack select(const XsimdPack::batch_bool_type& m, const XsimdPack& a, const XsimdPack& b) {
+KOKKOS_FORCEINLINE_FUNCTION XsimdPack select(const XsimdPack::batch_bool_type& m, const XsimdPack& a,
+                                             const XsimdPack& b) {
   return xsimd::select(m, a, b);
 }
 KOKKOS_FORCEINLINE_FUNCTION bool any(const XsimdPack::batch_bool_type& m) { return xsimd::any(m); }

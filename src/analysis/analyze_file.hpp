@@ -32,8 +32,8 @@ struct AnalysisSeries {
 };
 
 struct AnalysisResult {
-  AnalysisParams params;              //!< what the measures used (rv, radius range, columns)
-  std::array<double, 2> window{0, 0}; //!< the requested P_B window [s]
+  AnalysisParams params;               //!< what the measures used (rv, radius range, columns)
+  std::array<double, 2> window{0, 0};  //!< the requested P_B window [s]
   AnalysisSeries series;
   TimeAverage summary;
 };

@@ -172,8 +172,8 @@ TimeAverage time_averaged(const std::vector<double>& t, const std::vector<double
     }
   }
   TimeAverage out;
-  out.samples = static_cast<std::size_t>(
-      std::count_if(t.begin(), t.end(), [&](double s) { return s >= t1 && s <= t2; }));
+  out.samples =
+      static_cast<std::size_t>(std::count_if(t.begin(), t.end(), [&](double s) { return s >= t1 && s <= t2; }));
   if (out.samples < 2) {
     throw std::invalid_argument("time_averaged: the window [" + std::to_string(t1) + ", " + std::to_string(t2) +
                                 "] s holds " + std::to_string(out.samples) + " sample(s), at least 2 are needed");

@@ -40,7 +40,7 @@ struct BedFootprint {
   double floor = 0;                //!< floor coordinate along up_axis
   std::array<double, 2> lo{0, 0};  //!< footprint bounds on the other two axes, in increasing axis order
   std::array<double, 2> hi{0, 0};
-  double column = 0;               //!< column edge target [m] (at least this wide)
+  double column = 0;  //!< column edge target [m] (at least this wide)
 };
 
 //! H_PB of one state (x: 3 per particle, row-major): the median column height (above).

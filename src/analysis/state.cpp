@@ -25,9 +25,8 @@ AnalysisParams analysis_params(const Scene& scene, const std::vector<double>& ra
   const auto& g = scene.gravity;
   int up = 1;
   if (g[0] != 0 || g[1] != 0 || g[2] != 0) {
-    up = static_cast<int>(std::max_element(g.begin(), g.end(), [](double a, double b) {
-                            return std::abs(a) < std::abs(b);
-                          }) - g.begin());
+    up = static_cast<int>(
+        std::max_element(g.begin(), g.end(), [](double a, double b) { return std::abs(a) < std::abs(b); }) - g.begin());
     if (g[up] > 0) throw std::invalid_argument("analysis_params: gravity must point down its dominant axis");
   }
   p.bed.up_axis = up;
@@ -67,10 +66,10 @@ StateAnalysis analyze_state(const std::vector<double>& x, const std::vector<doub
 
 const std::vector<StateMeasure>& state_measures() {
   static const std::vector<StateMeasure> measures = {
-      {"Pi", "m/s", &StateAnalysis::Pi},          {"Pi_x", "m/s", &StateAnalysis::Pi_x},
-      {"Pi_y", "m/s", &StateAnalysis::Pi_y},      {"Pi_z", "m/s", &StateAnalysis::Pi_z},
-      {"Y_small", "1", &StateAnalysis::Y_small},  {"Y_large", "1", &StateAnalysis::Y_large},
-      {"Y_all", "1", &StateAnalysis::Y_all},      {"H_PB", "m", &StateAnalysis::H_PB}};
+      {"Pi", "m/s", &StateAnalysis::Pi},         {"Pi_x", "m/s", &StateAnalysis::Pi_x},
+      {"Pi_y", "m/s", &StateAnalysis::Pi_y},     {"Pi_z", "m/s", &StateAnalysis::Pi_z},
+      {"Y_small", "1", &StateAnalysis::Y_small}, {"Y_large", "1", &StateAnalysis::Y_large},
+      {"Y_all", "1", &StateAnalysis::Y_all},     {"H_PB", "m", &StateAnalysis::H_PB}};
   return measures;
 }
 

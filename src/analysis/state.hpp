@@ -19,10 +19,10 @@ struct Scene;
 namespace granmix::analysis {
 
 struct AnalysisParams {
-  double rv = 0.03;                 //!< R_V [m]
+  double rv = 0.03;                       //!< R_V [m]
   double radius_min = 0, radius_max = 0;  //!< the radius range the classes are cut from [m]
-  double class_fraction = 0.2;      //!< small / large = lowest / highest fraction of the range
-  BedFootprint bed;                 //!< H_PB columns, up axis and floor
+  double class_fraction = 0.2;            //!< small / large = lowest / highest fraction of the range
+  BedFootprint bed;                       //!< H_PB columns, up axis and floor
 };
 
 //! Parameters from a scene: rv = analysis.rv; radius range = particles.radius_min/max, or,

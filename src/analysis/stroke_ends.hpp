@@ -37,10 +37,10 @@ std::vector<double> stroke_end_times(const BarMotion& bar, double t1, double t2)
 std::vector<std::array<double, 2>> kept_intervals(const BarMotion& bar, double half_width, double t1, double t2);
 
 struct StrokeEndAverage {
-  TimeAverage full;          //!< P_B over [t1, t2] clipped to the samples (time_averaged)
-  TimeAverage without;       //!< P_B over the kept pieces; t1, t2 as in full, samples: rows kept
-  double half_width = 0;     //!< h [s]
-  double kept_time = 0;      //!< |W'| [s]
+  TimeAverage full;             //!< P_B over [t1, t2] clipped to the samples (time_averaged)
+  TimeAverage without;          //!< P_B over the kept pieces; t1, t2 as in full, samples: rows kept
+  double half_width = 0;        //!< h [s]
+  double kept_time = 0;         //!< |W'| [s]
   std::size_t stroke_ends = 0;  //!< stroke ends whose interval meets the window
 };
 

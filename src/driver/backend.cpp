@@ -28,9 +28,12 @@ Backend default_backend() { return backend_available(Backend::openmp) ? Backend:
 
 Backend parse_backend(const std::string& name) {
   Backend b;
-  if (name == "serial") b = Backend::serial;
-  else if (name == "openmp") b = Backend::openmp;
-  else throw InputError("--backend", "--backend " + name + ": unknown backend (serial or openmp)");
+  if (name == "serial")
+    b = Backend::serial;
+  else if (name == "openmp")
+    b = Backend::openmp;
+  else
+    throw InputError("--backend", "--backend " + name + ": unknown backend (serial or openmp)");
   if (!backend_available(b))
     throw InputError("--backend", "--backend " + name + ": this granmix was built with a Kokkos without " + name +
                                       " (available: serial; see `granmix info`)");

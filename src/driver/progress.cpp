@@ -12,16 +12,25 @@ namespace granmix {
 std::string format_duration(double s) {
   char buf[64];
   if (!(s >= 0) || !std::isfinite(s)) return "?";
-  if (s >= 3.6e12) std::snprintf(buf, sizeof buf, "%.3g h", s / 3600);  // beyond a billion hours: no minutes
-  else if (s < 60) std::snprintf(buf, sizeof buf, "%.1f s", s);
-  else if (s < 3600) std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s / 60), static_cast<int>(s) % 60);
-  else std::snprintf(buf, sizeof buf, "%d h %02d min", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
+  if (s >= 3.6e12)
+    std::snprintf(buf, sizeof buf, "%.3g h", s / 3600);  // beyond a billion hours: no minutes
+  else if (s < 60)
+    std::snprintf(buf, sizeof buf, "%.1f s", s);
+  else if (s < 3600)
+    std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%d h %02d min", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
   return buf;
 }
 
 Progress::Progress(std::ostream* out, bool terminal, std::string label, double total_time, std::int64_t total_steps)
-    : out_(out), terminal_(terminal), label_(std::move(label)), total_time_(total_time), total_steps_(total_steps),
-      start_(clock::now()), last_print_(start_) {}
+    : out_(out),
+      terminal_(terminal),
+      label_(std::move(label)),
+      total_time_(total_time),
+      total_steps_(total_steps),
+      start_(clock::now()),
+      last_print_(start_) {}
 
 double Progress::elapsed() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
 

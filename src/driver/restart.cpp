@@ -35,8 +35,9 @@ Scene resolve_restart_scene(const RunOptions& o) {
     throw InputError("--restart", "--restart takes the scene from the checkpoint; do not give a scene file too");
   if (!o.initial_file.empty()) throw InputError("--restart", "--restart and --initial exclude each other");
   if (!o.initial_checkpoint.empty())
-    throw InputError("--restart", "--restart and --initial-checkpoint exclude each other (--restart continues the "
-                                  "checkpoint's run, --initial-checkpoint starts a new one from its state)");
+    throw InputError("--restart",
+                     "--restart and --initial-checkpoint exclude each other (--restart continues the "
+                     "checkpoint's run, --initial-checkpoint starts a new one from its state)");
   if (o.settle_only) throw InputError("--restart", "--restart and --settle-only exclude each other");
   for (const std::string& ov : o.overrides)
     if (!restart_override_allowed(ov))
@@ -83,8 +84,8 @@ Restart read_restart(const Scene& scene, const RunOptions& options) {
   const Checkpoint& c = r.checkpoint;
   r.config = make_engine_config(scene, c.extent);
   if (std::memcmp(&r.config.dt, &c.dt, sizeof c.dt) != 0)
-    throw bad("its scene and bed extent give dt = " + message_number(r.config.dt) + " s, it was written with dt = " +
-              message_number(c.dt) + " s");
+    throw bad("its scene and bed extent give dt = " + message_number(r.config.dt) +
+              " s, it was written with dt = " + message_number(c.dt) + " s");
   r.schedule = make_schedule(scene, r.config.dt, false, false);
   if (r.schedule.steps_per_row != c.steps_per_row || r.schedule.steps_per_snapshot != c.steps_per_snapshot)
     throw bad("its schedule (steps per row, per snapshot) differs from its scene's");

@@ -48,7 +48,8 @@ std::optional<analysis::StrokeEndAverage> stroke_end_average(const std::string& 
   const double t1 = std::max(window[0], t.front()), t2 = std::min(window[1], t.back());
   if (!(t2 > t1)) return skip("the window does not overlap the run's time");
   try {
-    return analysis::time_averaged_without_stroke_ends(t, px, py, pz, t1, t2, analysis::bar_schedule(scene), half_width);
+    return analysis::time_averaged_without_stroke_ends(t, px, py, pz, t1, t2, analysis::bar_schedule(scene),
+                                                       half_width);
   } catch (const std::invalid_argument& e) {
     return skip(e.what());
   }
@@ -156,8 +157,8 @@ int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
   std::snprintf(line, sizeof line, "  window [%g, %g] s requested, [%g, %g] s used (%zu snapshots)\n", r.window[0],
                 r.window[1], p.t1, p.t2, p.samples);
   out << line;
-  std::snprintf(line, sizeof line, "  P_B from the snapshots = %.4f cm/s   (x %.4f, y %.4f, z %.4f cm/s)\n", 100 * p.P_B,
-                100 * p.P_B_x, 100 * p.P_B_y, 100 * p.P_B_z);
+  std::snprintf(line, sizeof line, "  P_B from the snapshots = %.4f cm/s   (x %.4f, y %.4f, z %.4f cm/s)\n",
+                100 * p.P_B, 100 * p.P_B_x, 100 * p.P_B_y, 100 * p.P_B_z);
   out << line;
   if (strokes) {
     std::snprintf(line, sizeof line,

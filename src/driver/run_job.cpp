@@ -52,7 +52,10 @@ constexpr double kLargeOverlapNote = 0.5;
 
 template <class ExecSpace>
 RunJob<ExecSpace>::RunJob(Scene scene, const RunOptions& options, std::ostream* log, bool terminal)
-    : scene_(std::move(scene)), options_(options), log_(log), terminal_(terminal),
+    : scene_(std::move(scene)),
+      options_(options),
+      log_(log),
+      terminal_(terminal),
       started_(std::chrono::steady_clock::now()) {
   if (options_.restart_file.empty() && scene_.time.duration == 0) options_.settle_only = true;
   checkpoint_path_ = checkpoint_path(scene_.output.file);
@@ -101,7 +104,8 @@ void RunJob<ExecSpace>::build_from_bed() {
     const std::string& initial_path = from_checkpoint ? options_.initial_checkpoint : options_.initial_file;
     const char* option = from_checkpoint ? "--initial-checkpoint" : "--initial";
     if (same_file(initial_path, scene_.output.file))
-      throw InputError("-o", "the output " + scene_.output.file + " is the " + option + " file; it would be overwritten");
+      throw InputError("-o",
+                       "the output " + scene_.output.file + " is the " + option + " file; it would be overwritten");
     if (from_checkpoint) {
       InitialState initial = read_initial_checkpoint(initial_path, scene_);
       bed.particles = std::move(initial.particles);
@@ -138,9 +142,12 @@ void RunJob<ExecSpace>::build_from_bed() {
   schedule_ = make_schedule(scene_, config.dt, !from_file, options_.settle_only);
   if (!resettle_keys_.empty() && scene_.time.resettle > 0 && !options_.settle_only)
     schedule_.settle_steps = whole_steps(scene_.time.resettle, config.dt, "time.resettle");
-  note_rounding(log_, "output.timeseries_interval", scene_.output.timeseries_interval, schedule_.steps_per_row, config.dt);
-  note_rounding(log_, "output.snapshot_interval", scene_.output.snapshot_interval, schedule_.steps_per_snapshot, config.dt);
-  if (!options_.settle_only) note_rounding(log_, "time.duration", scene_.time.duration, schedule_.total_steps, config.dt);
+  note_rounding(log_, "output.timeseries_interval", scene_.output.timeseries_interval, schedule_.steps_per_row,
+                config.dt);
+  note_rounding(log_, "output.snapshot_interval", scene_.output.snapshot_interval, schedule_.steps_per_snapshot,
+                config.dt);
+  if (!options_.settle_only)
+    note_rounding(log_, "time.duration", scene_.time.duration, schedule_.total_steps, config.dt);
   apply_time_step_check(scene_, extent_, config.dt, log_);
   sim_ = std::make_unique<Simulation<ExecSpace>>(config, bed.particles,
                                                  initial_history ? StartMode::resume : StartMode::fresh);
@@ -234,8 +241,10 @@ void RunJob<ExecSpace>::settle() {
   settling_ = false;
   settled_.time = sim_->time();
   std::ostringstream note;
-  note << (settle_interrupted_ ? "interrupted" : settled_.at_rest ? "at rest" : "settle time over") << ", energy "
-       << settled_.energy << " J (rest below " << settled_.threshold << " J)";
+  note << (settle_interrupted_ ? "interrupted"
+           : settled_.at_rest  ? "at rest"
+                               : "settle time over")
+       << ", energy " << settled_.energy << " J (rest below " << settled_.threshold << " J)";
   progress.finish(settled_.time, settled_.steps, note.str());
 }
 
@@ -247,8 +256,9 @@ void RunJob<ExecSpace>::write_row(const HostParticles& host, const Snapshot& sna
     // Below the guard's limit the run goes on, but a user should know that the bed is being
     // crushed (in the paper's scene: particles jammed between the bar and an end wall).
     *log_ << "note: t = " << engine.t << " s: largest overlap " << engine.max_overlap_ratio
-          << " of the reduced radius (more than " << kLargeOverlapNote << "; the guard stops at guard.max_overlap = "
-          << scene_.guard.max_overlap << "); the time series max_overlap_ratio has every row\n";
+          << " of the reduced radius (more than " << kLargeOverlapNote
+          << "; the guard stops at guard.max_overlap = " << scene_.guard.max_overlap
+          << "); the time series max_overlap_ratio has every row\n";
     overlap_noted_ = true;
   }
   std::vector<double> row = timeseries_row(engine, e, row_stalled_steps_, snap, analysis_);
@@ -290,9 +300,8 @@ std::string RunJob<ExecSpace>::write_checkpoint() {
 //! The state given is the one of the last row written (last_row_, out_'s counts): the current
 //! one, or the last good one after a trip (no row is written between the two).
 template <class ExecSpace>
-std::string RunJob<ExecSpace>::write_checkpoint_of(const HostParticles& particles,
-                                                   const PairHistory& history, std::int64_t step, bool bar_moving,
-                                                   const BarDrive& drive) {
+std::string RunJob<ExecSpace>::write_checkpoint_of(const HostParticles& particles, const PairHistory& history,
+                                                   std::int64_t step, bool bar_moving, const BarDrive& drive) {
   out_->flush();  // the rows and snapshots the checkpoint counts are on disk before it exists
   Checkpoint c;
   c.scene = to_toml(scene_);
@@ -344,8 +353,8 @@ void RunJob<ExecSpace>::start_restart() {
       truncate_output_for_restart(path, r.next_row, r.next_snapshot, r.row_columns, r.last_row, to_toml(scene_));
       out_ = std::make_unique<OutputFile>(OutputFile::append(path));
     } catch (const IoError& e) {
-      throw InputError("--restart", std::string("--restart: ") + e.what() +
-                                        "; to continue into a new file instead, give -o NEW.h5");
+      throw InputError("--restart",
+                       std::string("--restart: ") + e.what() + "; to continue into a new file instead, give -o NEW.h5");
     }
     if (out_->columns() != timeseries_column_names())
       throw InputError("--restart", "--restart: the /timeseries columns of " + path +
@@ -381,10 +390,10 @@ void RunJob<ExecSpace>::start() {
     const int threads = ExecSpace().concurrency();
     if (log_)
       *log_ << "granmix " << granmix_version() << ": " << sim_->device_state().size() << " particles on "
-            << backend_name<ExecSpace>() << " (" << threads << " thread" << (threads == 1 ? "" : "s") << "), dt = " << schedule_.dt
-            << " s; a row every " << schedule_.steps_per_row << " steps, a snapshot every "
-            << schedule_.steps_per_snapshot << " steps, a checkpoint every " << schedule_.steps_per_checkpoint
-            << " steps; output " << out_->path() << "\n";
+            << backend_name<ExecSpace>() << " (" << threads << " thread" << (threads == 1 ? "" : "s")
+            << "), dt = " << schedule_.dt << " s; a row every " << schedule_.steps_per_row
+            << " steps, a snapshot every " << schedule_.steps_per_snapshot << " steps, a checkpoint every "
+            << schedule_.steps_per_checkpoint << " steps; output " << out_->path() << "\n";
     settle();
     if (settle_interrupted_) return;
     sim_->reset_clock(0);
@@ -395,8 +404,9 @@ void RunJob<ExecSpace>::start() {
     write_snapshot(snap);
   }
   const std::int64_t first = sim_->step_count();
-  progress_ = std::make_unique<Progress>(log_, terminal_, "running", static_cast<double>(schedule_.total_steps) * schedule_.dt,
-                                         schedule_.total_steps - first);
+  progress_ =
+      std::make_unique<Progress>(log_, terminal_, "running", static_cast<double>(schedule_.total_steps) * schedule_.dt,
+                                 schedule_.total_steps - first);
 }
 
 template <class ExecSpace>
@@ -521,9 +531,9 @@ int run_job(const RunOptions& options) {
     if (summary.interrupted_settling)
       std::cerr << " while settling; no checkpoint (nothing to resume: run again)\n";
     else
-      std::cerr << "; wrote " << summary.checkpoint << " and " << summary.output << " (" << summary.rows
-                << " rows, " << summary.snapshots << " snapshots)\n  continue with: granmix run --restart "
-                << summary.checkpoint << "\n";
+      std::cerr << "; wrote " << summary.checkpoint << " and " << summary.output << " (" << summary.rows << " rows, "
+                << summary.snapshots << " snapshots)\n  continue with: granmix run --restart " << summary.checkpoint
+                << "\n";
     return 128 + summary.signal;
   }
   print_summary(std::cout, summary);

@@ -24,11 +24,10 @@
 //!
 //! Stability guard (README.md, "Stability guard and exit codes"): the engine's device checks
 //! (overlap, speed, domain, NaN: EngineError, include/granmix/guard.hpp) and, at each
-//! /timeseries row, the host's energy-jump check (energy_jump.hpp). On a trip the row at the tripped state is not written;
-//! the output is flushed up to its last row, the last good state (the engine state at that
-//! last row, with its pair history) is written as the checkpoint, so that `--restart` from it
-//! works, and the EngineError is rethrown with the checkpoint named in its message. A trip
-//! while settling writes no checkpoint (there is no row yet).
+//! /timeseries row, the host's energy-jump check (energy_jump.hpp). On a trip the row at the tripped state is not
+//! written; the output is flushed up to its last row, the last good state (the engine state at that last row, with its
+//! pair history) is written as the checkpoint, so that `--restart` from it works, and the EngineError is rethrown with
+//! the checkpoint named in its message. A trip while settling writes no checkpoint (there is no row yet).
 //!
 //! Time-step check (check_time_step in scene/engine_config.hpp), when the job is built: a
 //! warning on the log (stderr without a log), or InputError per time.dt_check.
@@ -111,8 +110,8 @@ class RunJob {
   [[noreturn]] void tripped(const EngineError& e);
   //! The energy-jump rule on the state of the row about to be written (tripped() if it fails).
   void check_energy_jump(const HostParticles& host);
-  std::string write_checkpoint_of(const HostParticles& particles, const PairHistory& history,
-                                  std::int64_t step, bool bar_moving, const BarDrive& drive);
+  std::string write_checkpoint_of(const HostParticles& particles, const PairHistory& history, std::int64_t step,
+                                  bool bar_moving, const BarDrive& drive);
   void write_row(const HostParticles& host, const Snapshot& snap);
   void write_snapshot(const Snapshot& snap);
   //! The bar where it stands now, as snapshots and the bar_position column record it (none
@@ -135,17 +134,17 @@ class RunJob {
   bool terminal_;
   std::chrono::steady_clock::time_point started_;
   std::unique_ptr<Simulation<ExecSpace>> sim_;
-  BedExtent extent_;  //!< what the EngineConfig was made from (checkpointed)
+  BedExtent extent_;                                  //!< what the EngineConfig was made from (checkpointed)
   std::optional<analysis::AnalysisParams> analysis_;  //!< none: the analysis columns are NaN
   std::optional<RestartPoint> restart_;
-  std::vector<std::string> resettle_keys_;      //!< --initial-checkpoint: why the run re-settles (none: it does not)
+  std::vector<std::string> resettle_keys_;  //!< --initial-checkpoint: why the run re-settles (none: it does not)
   std::string checkpoint_path_, last_checkpoint_;
   std::vector<double> last_row_;  //!< the last /timeseries row written (the checkpoint's fingerprint)
   bool settle_interrupted_ = false;
   Schedule schedule_;
   SettleRule rule_;
   EnergyJumpRule energy_rule_;
-  double row_energy_ = 0;  //!< E_k at the last row written
+  double row_energy_ = 0;       //!< E_k at the last row written
   bool overlap_noted_ = false;  //!< the note on a large overlap was printed (once per run)
   bool settling_ = false;
   //! The engine state at the last row written (a trip's checkpoint).

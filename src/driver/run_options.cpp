@@ -20,9 +20,10 @@ Scene resolve_scene(const RunOptions& o) {
   if (s.time.duration == 0) {
     // time.duration = 0 means the same as --settle-only.
     if (initial || s.time.settle == 0)
-      throw InputError("time.duration", "scene error: time.duration = 0 only settles the bed, but " +
-                                            std::string(!initial ? "time.settle = 0" : "--initial skips settling") +
-                                            ": nothing to run (allowed: time.duration > 0, or time.settle > 0 without --initial)");
+      throw InputError("time.duration",
+                       "scene error: time.duration = 0 only settles the bed, but " +
+                           std::string(!initial ? "time.settle = 0" : "--initial skips settling") +
+                           ": nothing to run (allowed: time.duration > 0, or time.settle > 0 without --initial)");
   }
   if (!o.output_file.empty()) s.output.file = o.output_file;
   // Counts of steps for a given dt are checked in make_schedule; this catches absurd

@@ -24,7 +24,8 @@ void print_summary(std::ostream& out, const RunSummary& s) {
   std::string xdmf = s.output;
   const auto slash = xdmf.find_last_of('/');
   const auto dot = xdmf.find_last_of('.');
-  xdmf = (dot != std::string::npos && (slash == std::string::npos || dot > slash) ? xdmf.substr(0, dot) : xdmf) + ".xdmf";
+  xdmf =
+      (dot != std::string::npos && (slash == std::string::npos || dot > slash) ? xdmf.substr(0, dot) : xdmf) + ".xdmf";
   out << "  read it:  python3 -c \"import h5py; f = h5py.File('" << s.output
       << "', 'r'); print(list(f['timeseries']), f['timeseries/kinetic_energy'][-1])\"\n";
   out << "  view it:  open " << xdmf << " in ParaView\n";

@@ -17,10 +17,10 @@ struct SettleRule {
 
 struct SettleResult {
   std::int64_t steps = 0;
-  double time = 0;          //!< settling time used [s]
-  double energy = 0;        //!< kinetic + rotational energy at the end [J]
-  double threshold = 0;     //!< the rest threshold [J]
-  bool at_rest = false;     //!< stopped by the rule (false: ran the full settle time, or no settling)
+  double time = 0;       //!< settling time used [s]
+  double energy = 0;     //!< kinetic + rotational energy at the end [J]
+  double threshold = 0;  //!< the rest threshold [J]
+  bool at_rest = false;  //!< stopped by the rule (false: ran the full settle time, or no settling)
 };
 
 }  // namespace granmix

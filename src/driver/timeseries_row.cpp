@@ -17,7 +17,8 @@ const std::vector<RunColumn>& run_columns() {
       {"bar_x", "m", [](const RunRowValues& r) { return r.engine.bar_x; }},
       {"bar_position", "m", [](const RunRowValues& r) { return r.engine.bar_position; }},
       {"bar_force_x", "N", [](const RunRowValues& r) { return r.engine.bar_force_x; }},
-      {"bar_stalled_steps", "1", [](const RunRowValues& r) { return static_cast<double>(r.stalled_since_previous_row); }},
+      {"bar_stalled_steps", "1",
+       [](const RunRowValues& r) { return static_cast<double>(r.stalled_since_previous_row); }},
   };
   return columns;
 }
@@ -57,7 +58,8 @@ std::size_t run_column_index(const std::string& name) {
 }  // namespace
 
 double row_energy(const std::vector<double>& row) {
-  static const std::size_t kinetic = run_column_index("kinetic_energy"), rotational = run_column_index("rotational_energy");
+  static const std::size_t kinetic = run_column_index("kinetic_energy"),
+                           rotational = run_column_index("rotational_energy");
   return row.size() > std::max(kinetic, rotational) ? row[kinetic] + row[rotational] : 0;
 }
 

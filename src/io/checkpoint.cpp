@@ -30,7 +30,8 @@ constexpr bool is_real = std::is_floating_point_v<T>;
 //! HDF5 file and memory types of a View's element type (double or a 64-bit integer).
 template <class T>
 hid_t file_type() {
-  static_assert(std::is_same_v<T, double> || (std::is_integral_v<T> && sizeof(T) == 8), "checkpoint: unsupported field type");
+  static_assert(std::is_same_v<T, double> || (std::is_integral_v<T> && sizeof(T) == 8),
+                "checkpoint: unsupported field type");
   return is_real<T> ? H5T_IEEE_F64LE : H5T_STD_I64LE;
 }
 template <class T>
@@ -142,7 +143,8 @@ void write_contents(hid_t root, const Checkpoint& c, const std::string& path) {
   });
   h5::write_double_attribute(root, "t", c.time(), path);
   h5::write_int_attribute(root, "particles", c.particles.size(), path);
-  if (c.row_columns.size() != c.last_row.size()) h5::fail_with(path, "cannot write", "last row and columns differ in size");
+  if (c.row_columns.size() != c.last_row.size())
+    h5::fail_with(path, "cannot write", "last row and columns differ in size");
   std::string names;
   for (const std::string& name : c.row_columns) names += (names.empty() ? "" : ",") + name;
   h5::write_string_attribute(root, "last_row_columns", names, path);
@@ -195,9 +197,9 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   try {
     {
       h5::Handle fapl = h5::file_access_list(tmp);
-      h5::Handle file(h5::check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), tmp,
-                                "cannot create checkpoint"),
-                      H5Fclose);
+      h5::Handle file(
+          h5::check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), tmp, "cannot create checkpoint"),
+          H5Fclose);
       write_contents(file.get(), c, tmp);
       h5::check_status(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), tmp, "cannot flush");
       if (file.reset() < 0) h5::fail(tmp, "cannot close");
@@ -240,7 +242,9 @@ Checkpoint read_checkpoint(const std::string& path) {
   const hid_t root = file.get();
   Checkpoint c;
   auto text = [&](const char* name) { return h5::read_string_attribute(root, name, path, "/"); };
-  auto integer = [&](const char* name) { return static_cast<std::int64_t>(h5::read_int_attribute(root, name, path, "/")); };
+  auto integer = [&](const char* name) {
+    return static_cast<std::int64_t>(h5::read_int_attribute(root, name, path, "/"));
+  };
   auto bad = [&path](const std::string& why) { h5::fail_with(path, "bad checkpoint", why); };
   c.for_each_attribute([&](const char* name, auto& member) {
     using T = std::decay_t<decltype(member)>;
@@ -264,7 +268,8 @@ Checkpoint read_checkpoint(const std::string& path) {
     }
     h5::Handle dset = h5::open_dataset(root, "last_row", path);
     const std::vector<hsize_t> dims = h5::dataset_dims(dset.get(), path, "/last_row");
-    if (dims.size() != 1 || dims[0] != c.row_columns.size() || h5::dataset_class(dset.get(), path, "/last_row") != H5T_FLOAT)
+    if (dims.size() != 1 || dims[0] != c.row_columns.size() ||
+        h5::dataset_class(dset.get(), path, "/last_row") != H5T_FLOAT)
       bad("/last_row does not match last_row_columns");
     c.last_row.resize(dims[0]);
     if (!c.last_row.empty())
@@ -276,14 +281,16 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (c.step < 0) bad("step < 0");
   {
     const BarDrive& d = c.bar_drive;
-    if (!std::isfinite(d.offset) || !std::isfinite(d.velocity) || !std::isfinite(d.shift) || !std::isfinite(d.force_x) ||
-        d.stalled_steps < 0 || d.stalled_steps > c.step)
-      bad("bad bar drive state (bar_offset, bar_velocity, bar_shift, bar_force_x finite; bar_stalled_steps in [0, step])");
+    if (!std::isfinite(d.offset) || !std::isfinite(d.velocity) || !std::isfinite(d.shift) ||
+        !std::isfinite(d.force_x) || d.stalled_steps < 0 || d.stalled_steps > c.step)
+      bad("bad bar drive state (bar_offset, bar_velocity, bar_shift, bar_force_x finite; bar_stalled_steps in [0, "
+          "step])");
   }
   if (!(c.dt > 0) || !std::isfinite(c.dt)) bad("dt must be finite and > 0");
   if (c.next_row < 1 || c.next_snapshot < 1) bad("next_row and next_snapshot must be >= 1");
   if (c.last_snapshot_step < 0 || c.last_snapshot_step > c.step) bad("last_snapshot_step outside [0, step]");
-  if (c.steps_per_row < 1 || c.steps_per_snapshot < c.steps_per_row) bad("bad schedule (steps_per_row, steps_per_snapshot)");
+  if (c.steps_per_row < 1 || c.steps_per_snapshot < c.steps_per_row)
+    bad("bad schedule (steps_per_row, steps_per_snapshot)");
   if (!(c.extent.rmin > 0) || !(c.extent.rmax >= c.extent.rmin) || !std::isfinite(c.extent.rmax) ||
       !std::isfinite(c.extent.height) || !std::isfinite(c.extent.vmax))
     bad("bad bed extent");

@@ -69,14 +69,12 @@ Handle open_file(const std::string& path, unsigned flags) {
 
 Handle open_group(hid_t loc, const std::string& name, const std::string& path) {
   if (!link_exists(loc, name)) fail_with(path, "missing group " + name + " in", "no such group");
-  return Handle(check(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), path, "cannot open group " + name + " in"),
-                H5Gclose);
+  return Handle(check(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), path, "cannot open group " + name + " in"), H5Gclose);
 }
 
 Handle open_dataset(hid_t loc, const std::string& name, const std::string& path) {
   if (!link_exists(loc, name)) fail_with(path, "missing dataset " + name + " in", "no such dataset");
-  return Handle(check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), path, "cannot open dataset " + name + " in"),
-                H5Dclose);
+  return Handle(check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), path, "cannot open dataset " + name + " in"), H5Dclose);
 }
 
 bool link_exists(hid_t loc, const std::string& name) {
@@ -122,8 +120,7 @@ std::vector<std::string> link_names(hid_t group, const std::string& path) {
   H5Eclear2(H5E_DEFAULT);
   names.clear();
   idx = 0;
-  check_status(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_name, &names), path,
-               "cannot list group in");
+  check_status(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_name, &names), path, "cannot list group in");
   return names;
 }
 
@@ -152,8 +149,8 @@ Handle scalar_space(const std::string& path) {
 }
 
 //! Creates (replacing any existing one) a scalar attribute and writes one value.
-void write_scalar_attribute(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
-                            const void* value, const std::string& path) {
+void write_scalar_attribute(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type, const void* value,
+                            const std::string& path) {
   const std::string action = "cannot write attribute " + name + " to";
   if (attribute_exists(loc, name)) check_status(H5Adelete(loc, name.c_str()), path, action);
   Handle space = scalar_space(path);
@@ -163,7 +160,8 @@ void write_scalar_attribute(hid_t loc, const std::string& name, hid_t file_type,
 }
 
 Handle open_attribute(hid_t loc, const std::string& name, const std::string& path, const std::string& where) {
-  if (!attribute_exists(loc, name)) fail_with(path, "missing attribute " + name + " on " + where + " in", "no such attribute");
+  if (!attribute_exists(loc, name))
+    fail_with(path, "missing attribute " + name + " on " + where + " in", "no such attribute");
   return Handle(check(H5Aopen(loc, name.c_str(), H5P_DEFAULT), path, "cannot open attribute " + name + " in"),
                 H5Aclose);
 }
@@ -201,7 +199,8 @@ std::string read_string_attribute(hid_t loc, const std::string& name, const std:
   require_scalar(attr.get(), name, path);
   const std::string action = "cannot read attribute " + name + " in";
   Handle type(check(H5Aget_type(attr.get()), path, action), H5Tclose);
-  if (H5Tget_class(type.get()) != H5T_STRING) fail_with(path, "wrong type of attribute " + name + " in", "not a string");
+  if (H5Tget_class(type.get()) != H5T_STRING)
+    fail_with(path, "wrong type of attribute " + name + " in", "not a string");
   const htri_t variable = H5Tis_variable_str(type.get());
   check_status(static_cast<herr_t>(variable), path, action);
   if (variable > 0) {
@@ -258,7 +257,8 @@ long long read_int_attribute(hid_t loc, const std::string& name, const std::stri
   Handle attr = open_attribute(loc, name, path, where);
   require_scalar(attr.get(), name, path);
   Handle type(check(H5Aget_type(attr.get()), path, "cannot read attribute " + name + " in"), H5Tclose);
-  if (H5Tget_class(type.get()) != H5T_INTEGER) fail_with(path, "wrong type of attribute " + name + " in", "not an integer");
+  if (H5Tget_class(type.get()) != H5T_INTEGER)
+    fail_with(path, "wrong type of attribute " + name + " in", "not an integer");
   long long value = 0;
   check_status(H5Aread(attr.get(), H5T_NATIVE_LLONG, &value), path, "cannot read attribute " + name + " in");
   return value;
@@ -268,9 +268,9 @@ void write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t me
                    const std::vector<hsize_t>& dims, const void* data, const std::string& path) {
   const std::string action = "cannot write dataset " + name + " to";
   Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), path, action), H5Sclose);
-  Handle dset(check(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                    path, action),
-              H5Dclose);
+  Handle dset(
+      check(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path, action),
+      H5Dclose);
   hsize_t elements = 1;
   for (hsize_t d : dims) elements *= d;
   if (elements == 0) return;  // an empty vector's data() may be null, which H5Dwrite rejects

@@ -99,7 +99,8 @@ H5T_class_t dataset_class(hid_t dataset, const std::string& path, const std::str
 void write_string_attribute(hid_t loc, const std::string& name, const std::string& value, const std::string& path);
 void write_double_attribute(hid_t loc, const std::string& name, double value, const std::string& path);
 void write_int_attribute(hid_t loc, const std::string& name, long long value, const std::string& path);
-std::string read_string_attribute(hid_t loc, const std::string& name, const std::string& path, const std::string& where);
+std::string read_string_attribute(hid_t loc, const std::string& name, const std::string& path,
+                                  const std::string& where);
 double read_double_attribute(hid_t loc, const std::string& name, const std::string& path, const std::string& where);
 long long read_int_attribute(hid_t loc, const std::string& name, const std::string& path, const std::string& where);
 //! A 1-D float64 attribute of `count` values (replacing one of the same name), and its reader,

@@ -9,8 +9,7 @@ namespace granmix {
 
 class IoError : public std::runtime_error {
  public:
-  IoError(std::string path, const std::string& message)
-      : std::runtime_error(message), path_(std::move(path)) {}
+  IoError(std::string path, const std::string& message) : std::runtime_error(message), path_(std::move(path)) {}
   //! The file the failed operation was about.
   const std::string& path() const { return path_; }
 

@@ -34,10 +34,10 @@ h5::Handle create_column(hid_t group, const std::string& name, hsize_t length, c
   h5::check_status(H5Pset_chunk(dcpl.get(), 1, &kChunkRows), path, action);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   h5::check_status(H5Pset_fill_value(dcpl.get(), H5T_NATIVE_DOUBLE, &nan), path, action);
-  return h5::Handle(h5::check(H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(),
-                                         H5P_DEFAULT),
-                              path, action),
-                    H5Dclose);
+  return h5::Handle(
+      h5::check(H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                path, action),
+      H5Dclose);
 }
 
 }  // namespace
@@ -105,7 +105,8 @@ struct OutputFile::Impl {
     // Columns differ in length only if a process died inside a flush: drop the partial row block.
     for (std::size_t c = 0; c < columns.size(); ++c) {
       if (lengths[c] != rows_written) {
-        h5::check_status(H5Dset_extent(column_sets[c].get(), &rows_written), path, "cannot repair column " + columns[c] + " in");
+        h5::check_status(H5Dset_extent(column_sets[c].get(), &rows_written), path,
+                         "cannot repair column " + columns[c] + " in");
       }
     }
   }
@@ -176,10 +177,9 @@ OutputFile OutputFile::create(const std::string& path, const Attributes& attribu
     h5::Handle gcpl(h5::check(H5Pcreate(H5P_GROUP_CREATE), path, "cannot create /timeseries in"), H5Pclose);
     h5::check_status(H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), path,
                      "cannot create /timeseries in");
-    impl->timeseries = h5::Handle(
-        h5::check(H5Gcreate2(root, layout::kTimeseries, H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), path,
-                  "cannot create /timeseries in"),
-        H5Gclose);
+    impl->timeseries = h5::Handle(h5::check(H5Gcreate2(root, layout::kTimeseries, H5P_DEFAULT, gcpl.get(), H5P_DEFAULT),
+                                            path, "cannot create /timeseries in"),
+                                  H5Gclose);
   }
   impl->snapshots = h5::Handle(h5::check(H5Gcreate2(root, layout::kSnapshots, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                                          path, "cannot create /snapshots in"),
@@ -242,9 +242,7 @@ void OutputFile::add_column(const std::string& name) {
   self.flush();
 }
 
-void OutputFile::write_snapshot(double t, const HostParticles& store) {
-  write_snapshot(make_snapshot(t, store));
-}
+void OutputFile::write_snapshot(double t, const HostParticles& store) { write_snapshot(make_snapshot(t, store)); }
 
 void OutputFile::write_snapshot(const Snapshot& snap) {
   Impl& self = impl();

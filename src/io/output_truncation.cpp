@@ -60,8 +60,10 @@ void truncate_output_for_restart(const std::string& path, std::int64_t rows, std
   std::int64_t kept = 0;
   std::vector<std::string> extra;
   for (const std::size_t index : h5::snapshot_indices(snapshot_group.get(), path)) {
-    if (static_cast<std::int64_t>(index) < snapshots) ++kept;
-    else extra.push_back(layout::snapshot_name(index));
+    if (static_cast<std::int64_t>(index) < snapshots)
+      ++kept;
+    else
+      extra.push_back(layout::snapshot_name(index));
   }
   if (kept != snapshots)
     h5::fail_with(path, action,

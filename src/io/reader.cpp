@@ -65,7 +65,8 @@ std::vector<double> read_timeseries(const std::string& path, const std::string& 
   h5::Handle dset = h5::open_dataset(group.get(), name, path);
   const std::vector<hsize_t> dims = h5::dataset_dims(dset.get(), path, what);
   if (dims.size() != 1) h5::fail_with(path, "wrong shape of " + what + " in", "expected one dimension");
-  if (h5::dataset_class(dset.get(), path, what) != H5T_FLOAT) h5::fail_with(path, "wrong type of " + what + " in", "expected floats");
+  if (h5::dataset_class(dset.get(), path, what) != H5T_FLOAT)
+    h5::fail_with(path, "wrong type of " + what + " in", "expected floats");
   std::vector<double> values(dims[0]);
   if (!values.empty()) {
     h5::check_status(H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), path,

@@ -40,7 +40,8 @@ std::vector<double> read_field(hid_t group, const char* field, std::size_t n, bo
     fail_with(path, "wrong shape of " + what + " in",
               vector ? "expected " + std::to_string(n) + " x 3" : "expected " + std::to_string(n) + " values");
   }
-  if (dataset_class(dset.get(), path, what) != H5T_FLOAT) fail_with(path, "wrong type of " + what + " in", "expected floats");
+  if (dataset_class(dset.get(), path, what) != H5T_FLOAT)
+    fail_with(path, "wrong type of " + what + " in", "expected floats");
   std::vector<double> values(vector ? 3 * n : n);
   if (!values.empty()) {
     check_status(H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), path,

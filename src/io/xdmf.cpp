@@ -18,11 +18,20 @@ std::string xml_escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -33,8 +42,8 @@ void data_item(std::ostream& out, const std::string& dims, const char* number_ty
       << "\" Precision=\"8\" Format=\"HDF\">" << ref << "</DataItem>\n";
 }
 
-void attribute(std::ostream& out, const char* name, const char* kind, const std::string& dims,
-               const char* number_type, const std::string& ref) {
+void attribute(std::ostream& out, const char* name, const char* kind, const std::string& dims, const char* number_type,
+               const std::string& ref) {
   out << "        <Attribute Name=\"" << name << "\" AttributeType=\"" << kind << "\" Center=\"Node\">\n";
   data_item(out, dims, number_type, ref);
   out << "        </Attribute>\n";
@@ -48,14 +57,16 @@ std::string corners(const AlignedBox& b) {
   const double xs[4] = {b.lo[0], b.hi[0], b.hi[0], b.lo[0]};
   const double ys[4] = {b.lo[1], b.lo[1], b.hi[1], b.hi[1]};
   for (int face = 0; face < 2; ++face)
-    for (int k = 0; k < 4; ++k) out << (face || k ? " " : "") << xs[k] << " " << ys[k] << " " << (face ? b.hi[2] : b.lo[2]);
+    for (int k = 0; k < 4; ++k)
+      out << (face || k ? " " : "") << xs[k] << " " << ys[k] << " " << (face ? b.hi[2] : b.lo[2]);
   return out.str();
 }
 
 //! One grid per snapshot that records the box `which` selects; nothing when none does.
 void box_collection(std::ostream& out, const char* name, const std::vector<XdmfSnapshot>& snapshots,
                     const std::optional<AlignedBox> XdmfSnapshot::*which, bool edges) {
-  if (std::none_of(snapshots.begin(), snapshots.end(), [which](const XdmfSnapshot& s) { return (s.*which).has_value(); }))
+  if (std::none_of(snapshots.begin(), snapshots.end(),
+                   [which](const XdmfSnapshot& s) { return (s.*which).has_value(); }))
     return;
   // The box's 12 edges: the lower face, the upper face, the 4 uprights.
   const char* edge_list = "0 1 1 2 2 3 3 0 4 5 5 6 6 7 7 4 0 4 1 5 2 6 3 7";

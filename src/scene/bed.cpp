@@ -42,8 +42,8 @@ std::vector<double> draw_radii(const ParticlesSpec& p, std::mt19937_64& rng) {
 
 namespace {
 
-constexpr double kGap = 0.01;     // clearance: 1% of the radii sum between particles, 1% of r to walls
-constexpr int kAttempts = 100;    // random tries per particle before the insertion window moves up
+constexpr double kGap = 0.01;   // clearance: 1% of the radii sum between particles, 1% of r to walls
+constexpr int kAttempts = 100;  // random tries per particle before the insertion window moves up
 
 //! Placement in a frame (a, b, h): a and b span the footprint, h is the height above the
 //! domain's bottom face. A uniform grid of cells at least one largest clearance diameter wide
@@ -110,14 +110,10 @@ class Inserter {
     }
     return d2 >= clearance * clearance;
   }
-  int cell(double c, int i) const {
-    return clamped_cell((c - lo_[i]) / len_[i] * n_[i], n_[i]);
-  }
+  int cell(double c, int i) const { return clamped_cell((c - lo_[i]) / len_[i] * n_[i], n_[i]); }
   int layer(double h) const { return clamped_count(h / edge_, 0, std::numeric_limits<int>::max() - 1); }
   int layers() const { return static_cast<int>(cells_.size() / (static_cast<std::size_t>(n_[0]) * n_[1])); }
-  std::size_t index(int l, int i, int j) const {
-    return (static_cast<std::size_t>(l) * n_[0] + i) * n_[1] + j;
-  }
+  std::size_t index(int l, int i, int j) const { return (static_cast<std::size_t>(l) * n_[0] + i) * n_[1] + j; }
 
   const Scene& s_;
   UpAxis up_;
@@ -164,7 +160,8 @@ HostParticles generate_bed(const Scene& s) {
       if (h_hi < h_lo) {
         std::ostringstream what;
         what << "only " << k << " particles fit loosely in the box with its top wall closed (domain.walls); "
-             << "open the top wall so that the rest can be inserted in a column above the box, or use fewer/smaller particles";
+             << "open the top wall so that the rest can be inserted in a column above the box, or use fewer/smaller "
+                "particles";
         cannot_place("particles.count", std::to_string(spec.count), what.str());
       }
       for (int t = 0; t < kAttempts && !placed; ++t) {
@@ -223,8 +220,8 @@ void check_domain_scale(const Scene& s, double rmax) {
            << scene_detail::format_double(s.domain.max[1]) << ", " << scene_detail::format_double(s.domain.max[2])
            << "] (domain.min = [" << scene_detail::format_double(s.domain.min[0]) << ", "
            << scene_detail::format_double(s.domain.min[1]) << ", " << scene_detail::format_double(s.domain.min[2])
-           << "], extents " << extents.str() << " m so far): the domain must span at most "
-           << kMaxDiametersPerAxis << " largest particle diameters (2 r_max = " << scene_detail::format_double(diameter)
+           << "], extents " << extents.str() << " m so far): the domain must span at most " << kMaxDiametersPerAxis
+           << " largest particle diameters (2 r_max = " << scene_detail::format_double(diameter)
            << " m) per axis and its floor at most " << kMaxFloorCells << " diameters squared";
       throw InputError("domain.max", what.str());
     }

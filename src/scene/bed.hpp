@@ -22,7 +22,9 @@ struct UpAxis {
 };
 UpAxis up_axis(const std::array<double, 3>& gravity);
 //! |g| [m/s^2].
-inline double gravity_norm(const std::array<double, 3>& g) { return std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]); }
+inline double gravity_norm(const std::array<double, 3>& g) {
+  return std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+}
 
 struct PreparedBed {
   HostParticles particles;  //!< gid = 0..N-1 in row order, mass and inertia set, history zero

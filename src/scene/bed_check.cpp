@@ -32,10 +32,10 @@ void check_bed_masses(const HostParticles& p, const Scene& s) {
   for (int i = 0; i < p.size(); ++i)
     if (!std::isnormal(p.mass(i)) || !std::isnormal(p.inertia(i)) || !(p.mass(i) > 0) || !(p.inertia(i) > 0))
       throw InputError("material.density", "scene error: material.density = " + message_number(s.material.density) +
-                                               " kg/m^3 gives particle " + std::to_string(i) + " (r = " +
-                                               message_number(p.radius(i)) + " m) a mass of " + message_number(p.mass(i)) + " kg and " +
-                                               "a moment of inertia of " + message_number(p.inertia(i)) +
-                                               " kg m^2: both must be finite and > 0");
+                                               " kg/m^3 gives particle " + std::to_string(i) +
+                                               " (r = " + message_number(p.radius(i)) + " m) a mass of " +
+                                               message_number(p.mass(i)) + " kg and " + "a moment of inertia of " +
+                                               message_number(p.inertia(i)) + " kg m^2: both must be finite and > 0");
 }
 
 }  // namespace granmix

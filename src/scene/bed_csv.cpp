@@ -105,7 +105,8 @@ HostParticles read_bed_csv(const std::string& path, const Scene& s) {
                         " is outside the domain [" + scene_detail::format_double(s.domain.min[a]) + ", " +
                         scene_detail::format_double(s.domain.max[a]) + "]");
     }
-    if (where.kind == CentreProblem::inside_bar) fail(line_no, "the centre lies inside the stirrer bar at its start position");
+    if (where.kind == CentreProblem::inside_bar)
+      fail(line_no, "the centre lies inside the stirrer bar at its start position");
     rows.push_back(row);
     if (rows.size() > 10'000'000) fail(line_no, "more than 10000000 particles");
   }

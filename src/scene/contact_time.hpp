@@ -36,8 +36,8 @@ inline double hertz(double kn, double r_eff, double m_eff, double v) {
 
 //! Rayleigh time of a sphere of radius r: the time a Rayleigh surface wave takes to cross it,
 //! t_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766) (the fit of the Rayleigh wave speed
-//! v_R / v_shear = 0.1631 nu + 0.8766, as commonly used for DEM time steps). The usual DEM bound for the tangential (shear-modulus) stiffness, which the contact time of the
-//! normal law does not see.
+//! v_R / v_shear = 0.1631 nu + 0.8766, as commonly used for DEM time steps). The usual DEM bound for the tangential
+//! (shear-modulus) stiffness, which the contact time of the normal law does not see.
 inline double rayleigh(double r, double density, double shear_modulus, double poisson_ratio) {
   return kPi * r * std::sqrt(density / shear_modulus) / (0.1631 * poisson_ratio + 0.8766);
 }

@@ -61,21 +61,24 @@ TimeStepCheck check_time_step(const Scene& s, const BedExtent& bed, double dt) {
   TimeStepCheck c;
   c.dt = dt;
   c.contact_time = shortest_contact_time(s, bed);
-  c.rayleigh_time = contact_time::rayleigh(bed.rmin, s.material.density, s.material.shear_modulus, s.material.poisson_ratio);
+  c.rayleigh_time =
+      contact_time::rayleigh(bed.rmin, s.material.density, s.material.shear_modulus, s.material.poisson_ratio);
   c.limit_time = std::min(c.contact_time, c.rayleigh_time);
   c.key = s.time.dt_auto ? "time.dt_safety" : "time.dt";
   const double ratio = dt / c.limit_time;
   // NaN (an absurd material) counts as too large.
-  c.verdict = ratio <= kDtWarnFraction ? TimeStepCheck::ok : ratio <= kDtRefuseFraction ? TimeStepCheck::warn : TimeStepCheck::refuse;
+  c.verdict = ratio <= kDtWarnFraction     ? TimeStepCheck::ok
+              : ratio <= kDtRefuseFraction ? TimeStepCheck::warn
+                                           : TimeStepCheck::refuse;
   if (c.verdict == TimeStepCheck::ok) return c;
   std::ostringstream m;
   m << (s.time.dt_auto ? "time.dt_safety = " + format(s.time.dt_safety) + " gives dt = " : "time.dt = ") << format(dt)
     << " s, " << format(ratio) << " x min(t_c, t_R) of the smallest particle (r = " << format(bed.rmin)
     << " m: " << to_string(s.contact_normal) << " contact time t_c = " << format(c.contact_time)
     << " s, Rayleigh time t_R = " << format(c.rayleigh_time) << " s); "
-    << (c.verdict == TimeStepCheck::refuse ? "allowed" : "recommended") << ": dt <= "
-    << format((c.verdict == TimeStepCheck::refuse ? kDtRefuseFraction : kDtWarnFraction) * c.limit_time) << " s ("
-    << (c.verdict == TimeStepCheck::refuse ? kDtRefuseFraction : kDtWarnFraction)
+    << (c.verdict == TimeStepCheck::refuse ? "allowed" : "recommended")
+    << ": dt <= " << format((c.verdict == TimeStepCheck::refuse ? kDtRefuseFraction : kDtWarnFraction) * c.limit_time)
+    << " s (" << (c.verdict == TimeStepCheck::refuse ? kDtRefuseFraction : kDtWarnFraction)
     << " x min(t_c, t_R); the Gear-6 integrator is unstable above about 0.28 t_c)";
   if (c.verdict == TimeStepCheck::refuse) m << "; to run it anyway set time.dt_check = \"warn\" or \"off\"";
   c.message = m.str();
@@ -110,8 +113,10 @@ EngineConfig make_engine_config(const Scene& s, const BedExtent& bed) {
   }
   std::array<double, 3> lo = s.domain.min, hi = s.domain.max;
   const UpAxis up = up_axis(s.gravity);
-  if (up.sign > 0) hi[up.axis] = std::max(hi[up.axis], lo[up.axis] + bed.height);
-  else lo[up.axis] = std::min(lo[up.axis], hi[up.axis] - bed.height);
+  if (up.sign > 0)
+    hi[up.axis] = std::max(hi[up.axis], lo[up.axis] + bed.height);
+  else
+    lo[up.axis] = std::min(lo[up.axis], hi[up.axis] - bed.height);
   c.grid_lo = {lo[0], lo[1], lo[2]};
   c.grid_hi = {hi[0], hi[1], hi[2]};
   c.scheme = s.integrator.scheme == IntegratorScheme::verlet ? TimeScheme::verlet : TimeScheme::gear6;

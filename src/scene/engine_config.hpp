@@ -52,7 +52,8 @@ TimeStepCheck check_time_step(const Scene& scene, const BedExtent& bed, double d
 
 //! Contact parameters, law, gravity, planes (slot k = 2 axis + (0 "-", 1 "+") at the domain's
 //! min/max), bar (full domain z span, at rest at its start), binning grid (the domain box
-//! stretched along "up" to bed.height), dt and the guard's limits ([guard]). Throws std::invalid_argument for an empty bed.
+//! stretched along "up" to bed.height), dt and the guard's limits ([guard]). Throws std::invalid_argument for an empty
+//! bed.
 EngineConfig make_engine_config(const Scene& scene, const BedExtent& bed);
 inline EngineConfig make_engine_config(const Scene& scene, const PreparedBed& bed) {
   return make_engine_config(scene, bed.extent);

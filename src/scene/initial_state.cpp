@@ -43,7 +43,8 @@ HostParticles read_initial_bed(const std::string& path, const Scene& s) {
   try {
     snap = read_last_snapshot(path);
   } catch (const IoError& e) {
-    const char* hint = is_checkpoint_file(path) ? " (it is a checkpoint: --initial-checkpoint starts from its state)" : "";
+    const char* hint =
+        is_checkpoint_file(path) ? " (it is a checkpoint: --initial-checkpoint starts from its state)" : "";
     throw InputError("--initial", std::string("--initial: ") + e.what() + hint);
   }
   check_initial_rows(snap, s, "--initial", path, "last snapshot");

@@ -80,17 +80,15 @@ enum class DtCheck { refuse, warn, off };
 //! shortest contact time t_c that keeps a binary impact's normal quantities (restitution,
 //! contact time, largest overlap) within 1 % and the stirred bed's ensemble observables within
 //! their ensemble error of Gear-6 at t_c/30 (perf/RESULTS.md, "Speed against error").
-constexpr double default_dt_safety(IntegratorScheme s) {
-  return s == IntegratorScheme::verlet ? 1.0 / 15.0 : 0.05;
-}
+constexpr double default_dt_safety(IntegratorScheme s) { return s == IntegratorScheme::verlet ? 1.0 / 15.0 : 0.05; }
 
 struct TimeSpec {
-  bool dt_auto = true;     //!< dt = "auto": dt = dt_safety * shortest contact time
-  double dt = 0;           //!< [s], meaningful when !dt_auto (0 otherwise)
+  bool dt_auto = true;  //!< dt = "auto": dt = dt_safety * shortest contact time
+  double dt = 0;        //!< [s], meaningful when !dt_auto (0 otherwise)
   double dt_safety = default_dt_safety(IntegratorScheme::gear6);  //!< the parser sets the scheme's
   DtCheck dt_check = DtCheck::refuse;
-  double duration = 1.0;   //!< simulated time after settling [s]
-  double settle = 0.0;     //!< settling time with the bar at rest [s]; 0 = start from the given state
+  double duration = 1.0;  //!< simulated time after settling [s]
+  double settle = 0.0;    //!< settling time with the bar at rest [s]; 0 = start from the given state
   //! Longest re-settling [s] of a run started from a checkpoint (--initial-checkpoint) whose forces
   //! at rest differ from the checkpoint's scene (initial_state.hpp); 0 = never re-settle.
   double resettle = 0.5;
@@ -98,14 +96,14 @@ struct TimeSpec {
 
 struct OutputSpec {
   std::string file = "granmix.h5";
-  double snapshot_interval = 1.0;      //!< [s]
-  double timeseries_interval = 0.01;   //!< [s]
-  double checkpoint_interval = 10.0;   //!< [s]
+  double snapshot_interval = 1.0;     //!< [s]
+  double timeseries_interval = 0.01;  //!< [s]
+  double checkpoint_interval = 10.0;  //!< [s]
 };
 
 struct AnalysisSpec {
-  double rv = 0.03;                     //!< averaging radius R_V [m]
-  std::array<double, 2> window{0, 0};   //!< [t1, t2] for P_B [s]; default [0, duration]
+  double rv = 0.03;                    //!< averaging radius R_V [m]
+  std::array<double, 2> window{0, 0};  //!< [t1, t2] for P_B [s]; default [0, duration]
   //! Half-width [s] of the interval around each stroke end left out of the second P_B
   //! (analysis/stroke_ends.hpp); 0 = none. In [0, stirrer.period / 4).
   double exclude_stroke_ends = 0;
@@ -114,10 +112,11 @@ struct AnalysisSpec {
 //! The stability guard's limits (apps/scenes/README.md, [guard]); max_speed and energy_jump are
 //! off at 0, as EngineConfig's limits are (include/granmix/guard.hpp).
 struct GuardSpec {
-  double max_overlap = 2.0;     //!< trip above this fraction of the reduced radius
-  bool max_speed_auto = true;   //!< max_speed = "auto": kMaxSpeedFactor * characteristic_speed()
-  double max_speed = 0;         //!< [m/s] when !max_speed_auto; 0 = off
-  double energy_jump = 1000;    //!< trip when the bed's kinetic energy grows more than this from one row to the next; 0 = off
+  double max_overlap = 2.0;    //!< trip above this fraction of the reduced radius
+  bool max_speed_auto = true;  //!< max_speed = "auto": kMaxSpeedFactor * characteristic_speed()
+  double max_speed = 0;        //!< [m/s] when !max_speed_auto; 0 = off
+  double energy_jump =
+      1000;  //!< trip when the bed's kinetic energy grows more than this from one row to the next; 0 = off
 };
 
 //! Largest ensemble.velocity_perturbation [m/s]: a perturbation, far below the bar's speed.

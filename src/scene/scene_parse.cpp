@@ -108,16 +108,17 @@ class Reader {
 
   double number_of(const std::string& key, const toml::node& n) const {
     double x = 0;
-    if (const auto* i = n.as_integer()) x = static_cast<double>(i->get());
-    else if (const auto* f = n.as_floating_point()) x = f->get();
-    else fail(key, &n, "expected a number");
+    if (const auto* i = n.as_integer())
+      x = static_cast<double>(i->get());
+    else if (const auto* f = n.as_floating_point())
+      x = f->get();
+    else
+      fail(key, &n, "expected a number");
     if (!std::isfinite(x)) fail(key, &n, "must be finite");
     return x;
   }
   double number(const std::string& t, const std::string& k) const { return number_of(t + "." + k, *node(t, k)); }
-  double number(const std::string& t, const std::string& k, double def) const {
-    return has(t, k) ? number(t, k) : def;
-  }
+  double number(const std::string& t, const std::string& k, double def) const { return has(t, k) ? number(t, k) : def; }
 
   std::int64_t integer(const std::string& t, const std::string& k) const {
     const toml::node* n = node(t, k);
@@ -195,10 +196,12 @@ void check_schema(const toml::table& root, const Reader& r) {
   for (const auto& t : schema()) tables.push_back(t.name);
   for (const auto& [name, node] : root) {
     const std::string tname(name.str());
-    const auto it = std::find_if(schema().begin(), schema().end(), [&](const TableSchema& s) { return tname == s.name; });
+    const auto it =
+        std::find_if(schema().begin(), schema().end(), [&](const TableSchema& s) { return tname == s.name; });
     if (it == schema().end()) {
       if (node.is_table()) r.fail(tname, nullptr, "unknown table [" + tname + "]; " + allowed_list(tables, tname));
-      r.fail(tname, &node, "unknown top-level key (every key belongs to a table; tables " + allowed_list(tables, tname) + ")");
+      r.fail(tname, &node,
+             "unknown top-level key (every key belongs to a table; tables " + allowed_list(tables, tname) + ")");
     }
     if (!node.is_table()) r.fail(tname, &node, "must be a table [" + tname + "]");
     for (const auto& [key, value] : *node.as_table()) {
@@ -217,14 +220,17 @@ std::string override_text(const std::string& text) {
   std::string q = "'";
   for (const char c : text) {
     const auto u = static_cast<unsigned char>(c);
-    if (c == '\n') q += "\\n";
-    else if (c == '\r') q += "\\r";
+    if (c == '\n')
+      q += "\\n";
+    else if (c == '\r')
+      q += "\\r";
     else if ((u < 0x20 && c != '\t') || u == 0x7f) {
       static const char* const hex = "0123456789abcdef";
       q += "\\x";
       q += hex[u >> 4];
       q += hex[u & 15];
-    } else q += c;
+    } else
+      q += c;
   }
   return q + "'";
 }
@@ -239,7 +245,8 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
     const auto dot = key.find('.');
     if (eq == std::string::npos || dot == std::string::npos || dot == 0 || dot + 1 == key.size() ||
         key.find('.', dot + 1) != std::string::npos)
-      throw InputError(key, "scene error: override " + override_text(o) + ": expected table.key=value (e.g. time.duration=5)");
+      throw InputError(
+          key, "scene error: override " + override_text(o) + ": expected table.key=value (e.g. time.duration=5)");
     parsed.emplace_back(key, trim(o.substr(eq + 1)));
     set[key] = o;
   }
@@ -263,11 +270,14 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
       holder.insert("v", value);
     }
     if (holder.size() != 1 || !holder.contains("v"))
-      throw InputError(key, "scene error: override " + override_text(set[key]) + ": the value must be a single TOML value");
+      throw InputError(key,
+                       "scene error: override " + override_text(set[key]) + ": the value must be a single TOML value");
     toml::node* target = root.get(t);
     if (!target) target = &root.insert(t, toml::table{}).first->second;
     auto* tab = target->as_table();
-    if (!tab) throw InputError(t, "scene error: override " + override_text(set[key]) + ": '" + t + "' is not a table in the scene");
+    if (!tab)
+      throw InputError(
+          t, "scene error: override " + override_text(set[key]) + ": '" + t + "' is not a table in the scene");
     holder.get("v")->visit([&](auto&& v) { tab->insert_or_assign(k, v); });
   }
   return set;
@@ -299,7 +309,8 @@ void read_domain(const Reader& r, Scene& s) {
     const auto* str = e.as_string();
     if (!str) r.fail("domain.walls", n, "expected an array of wall names (" + allowed_list(names, "") + ")");
     const auto it = std::find_if(names.begin(), names.end(), [&](const char* w) { return str->get() == w; });
-    if (it == names.end()) r.fail("domain.walls", n, "unknown wall " + show(e) + "; " + allowed_list(names, str->get()));
+    if (it == names.end())
+      r.fail("domain.walls", n, "unknown wall " + show(e) + "; " + allowed_list(names, str->get()));
     const auto k = static_cast<std::size_t>(it - names.begin());
     if (s.domain.walls[k]) r.fail("domain.walls", n, "wall " + show(e) + " is listed twice");
     s.domain.walls[k] = true;
@@ -450,7 +461,8 @@ void read_guard(const Reader& r, GuardSpec& g) {
   g.max_overlap = r.number("guard", "max_overlap", g.max_overlap);
   // Up to 2: below it the contact point (the middle of the overlap) stays inside both spheres
   // for every pair of radii (equal radii reach the bound first), so the contact geometry holds.
-  r.check(g.max_overlap > 0 && g.max_overlap <= 2, "guard", "max_overlap", "must be in (0, 2] (a fraction of the reduced radius)");
+  r.check(g.max_overlap > 0 && g.max_overlap <= 2, "guard", "max_overlap",
+          "must be in (0, 2] (a fraction of the reduced radius)");
   if (r.has("guard", "max_speed")) {
     const toml::node* n = r.node("guard", "max_speed");
     if (const auto* str = n->as_string()) {
@@ -501,8 +513,8 @@ Scene read_scene(const Reader& r) {
     r.check(s.analysis.window[1] > s.analysis.window[0], "analysis", "window", "must satisfy t1 < t2");
   s.analysis.exclude_stroke_ends = r.number("analysis", "exclude_stroke_ends", s.analysis.exclude_stroke_ends);
   if (s.stirrer && s.stirrer->stroke > 0)
-    r.check(s.analysis.exclude_stroke_ends >= 0 && s.analysis.exclude_stroke_ends < 0.25 * s.stirrer->period, "analysis",
-            "exclude_stroke_ends",
+    r.check(s.analysis.exclude_stroke_ends >= 0 && s.analysis.exclude_stroke_ends < 0.25 * s.stirrer->period,
+            "analysis", "exclude_stroke_ends",
             "must be in [0, stirrer.period / 4) = [0, " + format_double(0.25 * s.stirrer->period) +
                 ") s (the half-width around each stroke end; 0: none)");
   else
@@ -539,7 +551,8 @@ Scene parse_scene_in(const std::string& toml_text, const std::vector<std::string
 
 std::vector<std::pair<std::string, std::vector<std::string>>> scene_keys() {
   std::vector<std::pair<std::string, std::vector<std::string>>> keys;
-  for (const TableSchema& t : schema()) keys.emplace_back(t.name, std::vector<std::string>(t.keys.begin(), t.keys.end()));
+  for (const TableSchema& t : schema())
+    keys.emplace_back(t.name, std::vector<std::string>(t.keys.begin(), t.keys.end()));
   return keys;
 }
 

@@ -29,11 +29,21 @@ std::string quote(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
           char esc[8];
@@ -86,7 +96,9 @@ bool operator==(const Scene& a, const Scene& b) {
   return std::all_of(keys.begin(), keys.end(), [&](const scene_detail::SceneKey& k) { return k.same(a, b); });
 }
 
-std::string_view paper_scene_text() { return {scene_detail::kPaperSceneText, sizeof(scene_detail::kPaperSceneText) - 1}; }
+std::string_view paper_scene_text() {
+  return {scene_detail::kPaperSceneText, sizeof(scene_detail::kPaperSceneText) - 1};
+}
 
 Scene default_scene(const std::vector<std::string>& overrides) {
   return parse_scene(std::string(paper_scene_text()), overrides, "<built-in paper scene>");

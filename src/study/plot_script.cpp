@@ -57,7 +57,9 @@ std::string find_plot_script() {
   }
   const std::string exe = self_executable();
   if (!exe.empty())
-    tried.push_back((std::filesystem::path(exe).parent_path() / ".." / "share" / "granmix" / "plot.py").lexically_normal().string());
+    tried.push_back((std::filesystem::path(exe).parent_path() / ".." / "share" / "granmix" / "plot.py")
+                        .lexically_normal()
+                        .string());
 #ifdef GRANMIX_INSTALL_SCRIPTS_DIR
   tried.push_back(std::string(GRANMIX_INSTALL_SCRIPTS_DIR) + "/plot.py");
 #endif
@@ -79,8 +81,9 @@ std::string find_python() {
   // Quietly: only whether the modules import matters here.
   Command probe{"python", {python, "-c", "import h5py, numpy, matplotlib"}, "/dev/null"};
   if (run_one(probe).exit_status != 0)
-    throw PlotError(python + " cannot import h5py, numpy and matplotlib (Debian: apt-get install python3-h5py "
-                             "python3-numpy python3-matplotlib; or set GRANMIX_PYTHON)");
+    throw PlotError(python +
+                    " cannot import h5py, numpy and matplotlib (Debian: apt-get install python3-h5py "
+                    "python3-numpy python3-matplotlib; or set GRANMIX_PYTHON)");
   return python;
 }
 

@@ -102,8 +102,6 @@ std::vector<Outcome> run_pool(const std::vector<Command>& commands, int jobs,
   return outcomes;
 }
 
-Outcome run_one(const Command& command) {
-  return run_pool({command}, 1, nullptr, nullptr).front();
-}
+Outcome run_one(const Command& command) { return run_pool({command}, 1, nullptr, nullptr).front(); }
 
 }  // namespace granmix::study

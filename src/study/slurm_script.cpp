@@ -29,8 +29,8 @@ std::string slurm_script(const StudyPlan& plan, const StudyOptions& options) {
   const int threads = options.threads_per_job;
   // Every job runs `granmix study` on the same study with the same --set (the fingerprints
   // depend on them).
-  std::vector<std::string> study_args{"study", std::filesystem::absolute(options.study_file).lexically_normal().string(),
-                                      "-o", plan.out_dir};
+  std::vector<std::string> study_args{
+      "study", std::filesystem::absolute(options.study_file).lexically_normal().string(), "-o", plan.out_dir};
   for (const auto& o : options.overrides) study_args.insert(study_args.end(), {"--set", o});
   std::ostringstream s;
   s << "#!/bin/bash\n"
@@ -90,7 +90,8 @@ std::string slurm_script(const StudyPlan& plan, const StudyOptions& options) {
     << "  todo=$(study --print-unfinished)\n"
     << "  { read -r bed; read -r tasks; read -r plan; } <<< \"$todo\"\n"
     << "  if [[ $plan != \"runs " << plan_runs_fingerprint(plan) << "\" ]]; then\n"
-    << "    echo \"the study's runs changed since $THIS_FILE was written (its array indices would name other runs):\" >&2\n"
+    << "    echo \"the study's runs changed since $THIS_FILE was written (its array indices would name other runs):\" "
+       ">&2\n"
     << "    echo \"write it again: granmix study ... --emit-slurm $THIS_FILE\" >&2\n"
     << "    exit 2\n"
     << "  fi\n"
@@ -103,7 +104,8 @@ std::string slurm_script(const StudyPlan& plan, const StudyOptions& options) {
     << "  if [[ -n $tasks ]]; then\n"
     << "    array_job=$(submit_job --job-name=granmix-" << name << " --array=\"$tasks\" --cpus-per-task=" << threads
     << " ${after[@]+\"${after[@]}\"} --output=\"$OUT/logs/slurm/task-%A_%a.log\" \"$SCRIPT\" task)\n"
-    << "    echo \"array job $array_job: tasks $tasks of 0-" << (n - 1) << " (the runs not finished; listed at the top of $THIS_FILE)\"\n"
+    << "    echo \"array job $array_job: tasks $tasks of 0-" << (n - 1)
+    << " (the runs not finished; listed at the top of $THIS_FILE)\"\n"
     << "    after=(\"--dependency=afterany:$array_job\")\n"
     << "  else\n"
     << "    echo \"every run is finished: nothing to run\"\n"
@@ -111,7 +113,8 @@ std::string slurm_script(const StudyPlan& plan, const StudyOptions& options) {
     << "  fi\n"
     << "  collect_job=$(submit_job --job-name=granmix-" << name << "-collect --cpus-per-task=1"
     << " ${after[@]+\"${after[@]}\"} --output=\"$OUT/logs/slurm/collect-%j.log\" \"$SCRIPT\" collect)\n"
-    << "  echo \"collect job $collect_job: summary.csv and figures in $OUT, failed runs in $OUT/logs/slurm/collect-$collect_job.log\"\n"
+    << "  echo \"collect job $collect_job: summary.csv and figures in $OUT, failed runs in "
+       "$OUT/logs/slurm/collect-$collect_job.log\"\n"
     << "  local jobs=${settle_job:+$settle_job,}${array_job:+$array_job,}$collect_job\n"
     << "  echo \"check: squeue -j $jobs    afterwards: sacct -j $jobs\"\n"
     << "  echo \"after a failure: fix it, then run this again (bash $THIS_FILE): only unfinished runs are submitted\"\n"

@@ -24,8 +24,8 @@ const char* slurm_setting_keys();
 //! Sets one key ("time", "memory", "partition", "account", or "setup", which appends a line).
 //! where names the key in messages ("slurm.time" or "--slurm time"), origin says where it came
 //! from ("in my.toml", "on the command line"). InputError for an unknown key or a bad value.
-void set_slurm_setting(SlurmSettings& settings, const std::string& key, const std::string& value, const std::string& where,
-                       const std::string& origin);
+void set_slurm_setting(SlurmSettings& settings, const std::string& key, const std::string& value,
+                       const std::string& where, const std::string& origin);
 
 //! `--slurm KEY=VALUE` of the command line.
 void set_slurm_setting_text(SlurmSettings& settings, const std::string& text);

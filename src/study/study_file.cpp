@@ -77,9 +77,12 @@ class TableReader {
     const auto* a = n->as_array();
     if (!a) fail(key(k), "= " + show(*n) + ": must be a list of numbers");
     for (const auto& e : *a) {
-      if (const auto* i = e.as_integer()) out.push_back(static_cast<double>(i->get()));
-      else if (const auto* f = e.as_floating_point()) out.push_back(f->get());
-      else fail(key(k), "= " + show(*n) + ": must be a list of numbers");
+      if (const auto* i = e.as_integer())
+        out.push_back(static_cast<double>(i->get()));
+      else if (const auto* f = e.as_floating_point())
+        out.push_back(f->get());
+      else
+        fail(key(k), "= " + show(*n) + ": must be a list of numbers");
     }
     return out;
   }
@@ -87,7 +90,8 @@ class TableReader {
   const toml::table* table(const char* k) const {
     const toml::node* n = get(k);
     if (!n) return nullptr;
-    if (!n->is_table()) fail(key(k), "= " + show(*n) + ": must be a table of scene keys, e.g. { \"material.friction\" = 0.5 }");
+    if (!n->is_table())
+      fail(key(k), "= " + show(*n) + ": must be a table of scene keys, e.g. { \"material.friction\" = 0.5 }");
     return n->as_table();
   }
 
@@ -100,11 +104,14 @@ class TableReader {
 
 //! Scene keys of a `set` or `vary` table, flattened: { material = { friction = 0.5 } } and
 //! { "material.friction" = 0.5 } both give material.friction. Values are kept as nodes.
-void flatten(const toml::table& t, const std::string& prefix, std::vector<std::pair<std::string, const toml::node*>>& out) {
+void flatten(const toml::table& t, const std::string& prefix,
+             std::vector<std::pair<std::string, const toml::node*>>& out) {
   for (const auto& [k, v] : t) {
     const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-    if (const auto* sub = v.as_table()) flatten(*sub, key, out);
-    else out.emplace_back(key, &v);
+    if (const auto* sub = v.as_table())
+      flatten(*sub, key, out);
+    else
+      out.emplace_back(key, &v);
   }
 }
 
@@ -153,7 +160,8 @@ void expand_sweep(const TableReader& r, std::vector<RunSpec>& runs) {
     if (!list || list->empty()) r.fail(where, "= " + show(*node) + ": must be a non-empty list of values");
     std::vector<std::string> values;
     for (const auto& v : *list) {
-      if (v.is_table() || v.is_array()) r.fail(where, "= " + show(*node) + ": each value must be a number, string or boolean");
+      if (v.is_table() || v.is_array())
+        r.fail(where, "= " + show(*node) + ": each value must be a number, string or boolean");
       values.push_back(show(v));
     }
     axes.emplace_back(key, values);
@@ -186,14 +194,16 @@ FigureSpec read_figure(const TableReader& r) {
   if (f.kind == "particles") r.allow_only({"name", "kind", "title", "runs", "times"});
   if (f.kind == "table") r.allow_only({"name", "kind", "title", "runs", "rows", "columns"});
   f.name = r.string("name", "", true);
-  if (!valid_name(f.name)) r.fail(r.key("name"), "'" + f.name + "': use letters, digits, '_', '-', '.' (it names files)");
+  if (!valid_name(f.name))
+    r.fail(r.key("name"), "'" + f.name + "': use letters, digits, '_', '-', '.' (it names files)");
   f.title = r.string("title", "");
   f.runs = r.strings("runs");
   if (f.runs.empty()) r.fail(r.key("runs"), "required: a non-empty list of run names");
   if (f.kind == "Y") {
     f.columns = r.strings("columns");
     for (const auto& c : f.columns)
-      if (c != "small" && c != "large" && c != "all") r.fail(r.key("columns"), "'" + c + "': must be small, large or all");
+      if (c != "small" && c != "large" && c != "all")
+        r.fail(r.key("columns"), "'" + c + "': must be small, large or all");
   }
   if (f.kind == "fit") f.x = r.string("x", "", true);
   if (f.kind == "particles") {
@@ -280,13 +290,15 @@ StudySpec parse_study(const std::string& text, const std::string& origin, const 
     r.allow_only({"time", "memory", "partition", "account", "setup"});
     for (const char* k : {"time", "memory", "partition", "account"})
       if (r.get(k)) set_slurm_setting(s.slurm, k, r.string(k, ""), r.key(k), "in " + origin);
-    for (const std::string& line : r.strings("setup")) set_slurm_setting(s.slurm, "setup", line, r.key("setup"), "in " + origin);
+    for (const std::string& line : r.strings("setup"))
+      set_slurm_setting(s.slurm, "setup", line, r.key("setup"), "in " + origin);
   }
   for_each_table_in_array(top, "run", [&](const TableReader& r) {
     r.allow_only({"name", "set"});
     RunSpec run;
     run.name = r.string("name", "", true);
-    if (!valid_name(run.name)) r.fail(r.key("name"), "'" + run.name + "': use letters, digits, '_', '-', '.' (it names files)");
+    if (!valid_name(run.name))
+      r.fail(r.key("name"), "'" + run.name + "': use letters, digits, '_', '-', '.' (it names files)");
     run.overrides = overrides_of(r, "set");
     s.runs.push_back(std::move(run));
   });

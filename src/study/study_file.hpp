@@ -36,14 +36,14 @@ struct FigureSpec {
 };
 
 struct StudySpec {
-  std::string file;                     //!< the study file (for messages)
-  std::string name;                     //!< [study] name (default: the file's stem)
-  std::string scene_file;               //!< absolute path; empty: the built-in paper scene
-  std::vector<Override> base;           //!< [study] set, then the CLI's --set
-  std::vector<Override> settle;         //!< [settle] set: the settle only
-  std::vector<RunSpec> runs;            //!< in file order, sweeps expanded, names unique
+  std::string file;              //!< the study file (for messages)
+  std::string name;              //!< [study] name (default: the file's stem)
+  std::string scene_file;        //!< absolute path; empty: the built-in paper scene
+  std::vector<Override> base;    //!< [study] set, then the CLI's --set
+  std::vector<Override> settle;  //!< [settle] set: the settle only
+  std::vector<RunSpec> runs;     //!< in file order, sweeps expanded, names unique
   std::vector<FigureSpec> figures;
-  SlurmSettings slurm;                  //!< [slurm]: the job header of --emit-slurm
+  SlurmSettings slurm;  //!< [slurm]: the job header of --emit-slurm
 };
 
 //! Reads and checks a study file (InputError: unreadable, TOML syntax, a bad key). A relative

@@ -44,7 +44,8 @@ constexpr const char* kBedClaim = ".bed";
 
 //! How a run starts from the bed, part of its fingerprint: a run finished by a granmix that
 //! started from the bed's last snapshot without contact history is redone.
-constexpr const char* kRunStart = "--initial-checkpoint bed.checkpoint.h5 (with contact history; re-settled when the forces at rest differ)";
+constexpr const char* kRunStart =
+    "--initial-checkpoint bed.checkpoint.h5 (with contact history; re-settled when the forces at rest differ)";
 
 //! FNV-1a, 64 bit: a stable fingerprint of a text (not for security, only to notice change).
 std::string fingerprint_of(const std::string& text) {
@@ -242,12 +243,14 @@ StudyPlan plan_study(const StudyOptions& options) {
   const int modes = !options.emit_slurm.empty() + options.settle_only + !options.only.empty() + options.collect_only +
                     options.print_unfinished;
   if (modes > 1)
-    throw InputError("--collect-only", "study error: --emit-slurm, --settle-only, --only, --collect-only and "
-                                       "--print-unfinished exclude each other; give one of them");
+    throw InputError("--collect-only",
+                     "study error: --emit-slurm, --settle-only, --only, --collect-only and "
+                     "--print-unfinished exclude each other; give one of them");
   const StudySpec& spec = plan.spec;
   if (options.jobs < 1) throw InputError("--jobs", "study error: --jobs must be >= 1");
   if (options.threads_per_job < 1) throw InputError("--threads-per-job", "study error: --threads-per-job must be >= 1");
-  plan.out_dir = fs::absolute(options.out_dir.empty() ? "study_" + spec.name : options.out_dir).lexically_normal().string();
+  plan.out_dir =
+      fs::absolute(options.out_dir.empty() ? "study_" + spec.name : options.out_dir).lexically_normal().string();
   plan.granmix = self_executable();
 
   std::vector<std::string> settle_overrides = texts(spec.base);
@@ -355,7 +358,8 @@ std::size_t run_index(const StudyPlan& plan, const std::string& name) {
       if (a == name) return i;
     names += (names.empty() ? "" : ", ") + plan.runs[i].name;
   }
-  throw InputError("--only", "study error: --only '" + name + "': not a run of this study (distinct runs: " + names + ")");
+  throw InputError("--only",
+                   "study error: --only '" + name + "': not a run of this study (distinct runs: " + names + ")");
 }
 
 //! Settles the bed unless it is settled. 0: the bed is there; else the exit status to return.
@@ -365,13 +369,15 @@ int ensure_bed(const StudyPlan& plan, const StudyOptions& options, const StudyFo
     return 0;
   }
   if (!options.only.empty()) {
-    out << "bed: no settled bed " << folder.bed() << " (settle it first: the Slurm script's settle job, or granmix study "
-        << plan.spec.file << " -o " << plan.out_dir << " --settle-only)\n";
+    out << "bed: no settled bed " << folder.bed()
+        << " (settle it first: the Slurm script's settle job, or granmix study " << plan.spec.file << " -o "
+        << plan.out_dir << " --settle-only)\n";
     return 1;
   }
   const RunClaim claim(plan.out_dir, kBedClaim);
   if (!claim.granted()) {
-    out << "bed: another process is settling it now (" << folder.log("bed") << "); run this again when it has finished\n";
+    out << "bed: another process is settling it now (" << folder.log("bed")
+        << "); run this again when it has finished\n";
     return 1;
   }
   if (folder.bed_finished()) {  // settled by that other process while this one planned
@@ -383,7 +389,8 @@ int ensure_bed(const StudyPlan& plan, const StudyOptions& options, const StudyFo
   const std::string attempt = folder.attempt_dir(kBedClaim);
   Command c{"bed", {plan.granmix, "run"}, folder.log("bed")};
   c.argv.insert(c.argv.end(), plan.settle_args.begin(), plan.settle_args.end());
-  c.argv.insert(c.argv.end(), {"--settle-only", "-o", attempt + "/bed.h5", "--threads", std::to_string(options.threads_per_job)});
+  c.argv.insert(c.argv.end(),
+                {"--settle-only", "-o", attempt + "/bed.h5", "--threads", std::to_string(options.threads_per_job)});
   out << "bed: settling (log " << c.log_file << ")" << std::endl;
   const Outcome o = run_one(c);
   if (o.exit_status != 0) {
@@ -394,7 +401,8 @@ int ensure_bed(const StudyPlan& plan, const StudyOptions& options, const StudyFo
   move_into_place(attempt, "bed", plan.out_dir, true);
   folder.finish_attempt(kBedClaim, claim);
   write_marker(plan.out_dir + "/bed.done", {plan.bed_fingerprint, o.wall_seconds, 0});
-  out << "bed: settled in " << std::fixed << std::setprecision(1) << o.wall_seconds << " s" << std::defaultfloat << std::endl;
+  out << "bed: settled in " << std::fixed << std::setprecision(1) << o.wall_seconds << " s" << std::defaultfloat
+      << std::endl;
   return 0;
 }
 
@@ -460,8 +468,8 @@ void run_runs(const StudyPlan& plan, const StudyOptions& options, const StudyFol
     const std::string attempt = folder.attempt_dir(r.name);
     Command c{r.name, {plan.granmix, "run"}, folder.log(r.name)};
     c.argv.insert(c.argv.end(), r.run_args.begin(), r.run_args.end());
-    c.argv.insert(c.argv.end(), {"--initial-checkpoint", folder.bed_checkpoint(), "-o", attempt + "/" + r.name + ".h5", "--threads",
-                                 std::to_string(options.threads_per_job)});
+    c.argv.insert(c.argv.end(), {"--initial-checkpoint", folder.bed_checkpoint(), "-o", attempt + "/" + r.name + ".h5",
+                                 "--threads", std::to_string(options.threads_per_job)});
     commands.push_back(std::move(c));
     command_run.push_back(i);
     claims.push_back(std::move(claim));
@@ -524,8 +532,8 @@ void write_summary_csv(const StudyPlan& plan, const RunStates& states, const std
     for (double y : v.y_final) csv << "," << csv_number(y);
     for (double y : v.y_mean) csv << "," << csv_number(y);
     csv << "," << csv_number(v.p_b_without_stroke_ends, 100);
-    csv << "," << csv_number(states.marker[i].wall_seconds) << "," << states.marker[i].exit_status << "," << states.state[i]
-        << "\n";
+    csv << "," << csv_number(states.marker[i].wall_seconds) << "," << states.marker[i].exit_status << ","
+        << states.state[i] << "\n";
   }
   write_whole_file(csv_path, csv.str());
 }
@@ -633,7 +641,8 @@ int run_study(const StudyOptions& options, std::ostream& out) {
     f.close();
     fs::permissions(options.emit_slurm, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
     out << "wrote " << options.emit_slurm << ": a settle job, an array of " << n << " tasks (0-" << n - 1
-        << ") and a collect job; submit with: bash " << options.emit_slurm << " (or sbatch " << options.emit_slurm << ")\n";
+        << ") and a collect job; submit with: bash " << options.emit_slurm << " (or sbatch " << options.emit_slurm
+        << ")\n";
     return 0;
   }
   if (options.print_unfinished) {
@@ -642,7 +651,8 @@ int run_study(const StudyOptions& options, std::ostream& out) {
     for (std::size_t i = 0; i < n; ++i)
       if (!folder.finished(plan.runs[i]) && !claimed_elsewhere(dir, plan.runs[i].name))
         indices += (indices.empty() ? "" : ",") + std::to_string(i);
-    out << (folder.bed_finished() ? "settled" : "settle") << "\n" << indices << "\nruns " << plan_runs_fingerprint(plan) << "\n";
+    out << (folder.bed_finished() ? "settled" : "settle") << "\n"
+        << indices << "\nruns " << plan_runs_fingerprint(plan) << "\n";
     return 0;
   }
   const bool only = !options.only.empty();  // one run, a Slurm array task

@@ -61,19 +61,19 @@ struct StudyOptions {
 //! One distinct run as the study will execute it.
 struct PlannedRun {
   std::string name;
-  std::vector<std::string> aliases;    //!< other names with the identical scene
-  std::vector<std::string> run_args;   //!< after "granmix run": scene file and --set options
-  std::string fingerprint;             //!< hex hash (see above)
-  std::string scene_toml;              //!< the resolved scene (output.file left out)
+  std::vector<std::string> aliases;   //!< other names with the identical scene
+  std::vector<std::string> run_args;  //!< after "granmix run": scene file and --set options
+  std::string fingerprint;            //!< hex hash (see above)
+  std::string scene_toml;             //!< the resolved scene (output.file left out)
 };
 
 struct StudyPlan {
   StudySpec spec;
-  std::string out_dir;                 //!< absolute
-  std::string granmix;                 //!< this binary (absolute)
+  std::string out_dir;  //!< absolute
+  std::string granmix;  //!< this binary (absolute)
   std::vector<std::string> settle_args;
   std::string bed_fingerprint;
-  std::vector<PlannedRun> runs;        //!< distinct runs, in study order
+  std::vector<PlannedRun> runs;             //!< distinct runs, in study order
   std::vector<std::string> parameter_keys;  //!< every scene key some run overrides (CSV columns)
 };
 

@@ -168,9 +168,9 @@ TEST(WriteAnalysis, RoundTripAndRewrite) {
   write_analysis(path, a);
   EXPECT_EQ(read_dataset(path, "/analysis/t"), a.series.t);
   const std::pair<const char*, double StateAnalysis::*> columns[] = {
-      {"Pi", &StateAnalysis::Pi},           {"Pi_x", &StateAnalysis::Pi_x},       {"Pi_y", &StateAnalysis::Pi_y},
-      {"Pi_z", &StateAnalysis::Pi_z},       {"Y_small", &StateAnalysis::Y_small}, {"Y_large", &StateAnalysis::Y_large},
-      {"Y_all", &StateAnalysis::Y_all},     {"H_PB", &StateAnalysis::H_PB}};
+      {"Pi", &StateAnalysis::Pi},       {"Pi_x", &StateAnalysis::Pi_x},       {"Pi_y", &StateAnalysis::Pi_y},
+      {"Pi_z", &StateAnalysis::Pi_z},   {"Y_small", &StateAnalysis::Y_small}, {"Y_large", &StateAnalysis::Y_large},
+      {"Y_all", &StateAnalysis::Y_all}, {"H_PB", &StateAnalysis::H_PB}};
   for (const auto& [name, member] : columns) {
     EXPECT_EQ(read_dataset(path, std::string("/analysis/") + name), a.series.column(member)) << name;
   }

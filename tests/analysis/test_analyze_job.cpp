@@ -117,9 +117,9 @@ TEST(AnalyzeJob, ExcludeStrokeEndsWritesBothPB) {
 
 TEST(AnalyzeJob, TheRunWritesPBWithoutStrokeEndsWhenTheSceneAsks) {
   const std::string path = write_run_file("scene_key.h5");
-  ASSERT_TRUE(write_timeseries_summary(path, default_scene({"analysis.window=[0.0, 20.0]",
-                                                             "analysis.exclude_stroke_ends=1.0"}))
-                  .has_value());
+  ASSERT_TRUE(
+      write_timeseries_summary(path, default_scene({"analysis.window=[0.0, 20.0]", "analysis.exclude_stroke_ends=1.0"}))
+          .has_value());
   EXPECT_EQ(attribute(path, "P_B_without_stroke_ends"), std::sqrt(1.25));
 }
 

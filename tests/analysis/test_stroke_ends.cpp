@@ -47,7 +47,7 @@ TEST(StrokeEnds, KeptIntervals) {
   EXPECT_TRUE(kept_intervals(bar, 1, 9.5, 10.5).empty());
   double total = 0;
   for (const auto& p : kept_intervals(bar, 0, 0, 40)) total += p[1] - p[0];
-  EXPECT_EQ(total, 40.0);  // h = 0 leaves everything
+  EXPECT_EQ(total, 40.0);                                              // h = 0 leaves everything
   EXPECT_THROW(kept_intervals(bar, 5, 0, 40), std::invalid_argument);  // h >= period / 4
   EXPECT_THROW(kept_intervals(bar, -1, 0, 40), std::invalid_argument);
   EXPECT_THROW(kept_intervals(bar, 1, 3, 3), std::invalid_argument);

@@ -24,8 +24,10 @@
 
 namespace granmix::apptest {
 
-const std::vector<std::string> kSmallRun{"--set", "particles.count=200", "--set", "time.settle=0.02",
-                                         "--set", "time.duration=0.05",  "--set", "output.snapshot_interval=0.02",
+const std::vector<std::string> kSmallRun{"--set",     "particles.count=200",
+                                         "--set",     "time.settle=0.02",
+                                         "--set",     "time.duration=0.05",
+                                         "--set",     "output.snapshot_interval=0.02",
                                          "--threads", "1"};
 
 std::string scratch_dir() {
@@ -39,8 +41,8 @@ std::string scratch_dir() {
 Result run_granmix(const std::vector<std::string>& args, const std::string& cwd) {
   static int calls = 0;
   std::filesystem::create_directories(GRANMIX_APP_SCRATCH);
-  const std::string base = std::string(GRANMIX_APP_SCRATCH) + "/capture-" + std::to_string(::getpid()) + "-" +
-                           std::to_string(++calls);
+  const std::string base =
+      std::string(GRANMIX_APP_SCRATCH) + "/capture-" + std::to_string(::getpid()) + "-" + std::to_string(++calls);
   const std::string out_path = base + ".out", err_path = base + ".err";
   const int pid = spawn_granmix(args, cwd, out_path, err_path);
   int status = 0;

@@ -41,8 +41,9 @@ TEST(AnalysisRun, ColumnsHaveOneValuePerRowAndMatchTheState) {
     EXPECT_EQ(values.size(), t.size()) << c;
     for (double v : values) EXPECT_TRUE(std::isfinite(v)) << c;
   }
-  const auto Pi = read_timeseries(file, "Pi"), Pi_x = read_timeseries(file, "Pi_x"), Pi_y = read_timeseries(file, "Pi_y"),
-             Pi_z = read_timeseries(file, "Pi_z"), H = read_timeseries(file, "H_PB");
+  const auto Pi = read_timeseries(file, "Pi"), Pi_x = read_timeseries(file, "Pi_x"),
+             Pi_y = read_timeseries(file, "Pi_y"), Pi_z = read_timeseries(file, "Pi_z"),
+             H = read_timeseries(file, "H_PB");
   for (std::size_t i = 0; i < t.size(); ++i) {
     EXPECT_NEAR(Pi[i] * Pi[i], Pi_x[i] * Pi_x[i] + Pi_y[i] * Pi_y[i] + Pi_z[i] * Pi_z[i], 1e-12);
     EXPECT_GT(H[i], 0.0);
@@ -54,7 +55,8 @@ TEST(AnalysisRun, ColumnsHaveOneValuePerRowAndMatchTheState) {
     const Snapshot s = read_snapshot(file, k);
     const std::size_t row = k * 2;  // a snapshot every 2 rows
     ASSERT_EQ(t[row], s.t);
-    const auto expected = analysis::to_row(analysis::analyze_state(s.x, s.v, s.r, analysis::analysis_params(scene, s.r)));
+    const auto expected =
+        analysis::to_row(analysis::analyze_state(s.x, s.v, s.r, analysis::analysis_params(scene, s.r)));
     for (std::size_t c = 0; c < analysis::state_columns().size(); ++c) {
       const std::string& name = analysis::state_columns()[c];
       EXPECT_TRUE(same_bits(read_timeseries(file, name)[row], expected[c])) << name << " at row " << row;
@@ -69,8 +71,8 @@ TEST(AnalysisRun, SummaryHoldsPBOverTheWindowClippedToTheRun) {
   ASSERT_EQ(r.rc, 0) << r.err;
   const std::string file = dir + "/run.h5";
   const auto t = read_timeseries(file, "t");
-  const analysis::TimeAverage p = analysis::time_averaged(t, read_timeseries(file, "Pi_x"), read_timeseries(file, "Pi_y"),
-                                                          read_timeseries(file, "Pi_z"), 0.0, 0.05);
+  const analysis::TimeAverage p = analysis::time_averaged(
+      t, read_timeseries(file, "Pi_x"), read_timeseries(file, "Pi_y"), read_timeseries(file, "Pi_z"), 0.0, 0.05);
   EXPECT_TRUE(same_bits(summary_attribute(file, "P_B"), p.P_B));
   EXPECT_TRUE(same_bits(summary_attribute(file, "P_B_x"), p.P_B_x));
   EXPECT_TRUE(same_bits(summary_attribute(file, "P_B_y"), p.P_B_y));

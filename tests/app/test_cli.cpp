@@ -46,9 +46,15 @@ TEST(Cli, UnknownCommandIsBadInput) {
 TEST(Cli, NoCommandIsBadInput) { EXPECT_EQ(run_granmix({}).rc, 2); }
 
 TEST(Cli, UnknownFlagIsBadInput) {
-  for (const auto& args : std::vector<std::vector<std::string>>{
-           {"run", "--bogus"}, {"info", "--bogus"}, {"--bogus"}, {"run", "--threads", "0"}, {"run", "--threads", "two"},
-           {"run", "--backend", "cuda"}, {"run", "-o", ""}, {"run", "--set"}, {"run", "a.toml", "b.toml"}}) {
+  for (const auto& args : std::vector<std::vector<std::string>>{{"run", "--bogus"},
+                                                                {"info", "--bogus"},
+                                                                {"--bogus"},
+                                                                {"run", "--threads", "0"},
+                                                                {"run", "--threads", "two"},
+                                                                {"run", "--backend", "cuda"},
+                                                                {"run", "-o", ""},
+                                                                {"run", "--set"},
+                                                                {"run", "a.toml", "b.toml"}}) {
     const Result r = run_granmix(args);
     EXPECT_EQ(r.rc, 2) << args.back() << ": " << r.err;
     EXPECT_FALSE(r.err.empty());
@@ -114,10 +120,10 @@ TEST(Cli, EngineErrorIsAFailureAndKeepsTheRowsSoFar) {
   // dt = 3 contact times: the contacts blow up and the engine raises an EngineError. The
   // start-up time-step check would refuse it; "warn" lets it run into the guard.
   const std::string dir = scratch_dir();
-  const Result r = run_granmix(small_run({"--set", "time.dt=1e-3", "--set", "time.dt_check=warn", "--set",
-                                          "time.settle=0", "--set", "time.duration=5", "--set",
-                                          "output.timeseries_interval=0.01", "-o", "x.h5"}),
-                               dir);
+  const Result r =
+      run_granmix(small_run({"--set", "time.dt=1e-3", "--set", "time.dt_check=warn", "--set", "time.settle=0", "--set",
+                             "time.duration=5", "--set", "output.timeseries_interval=0.01", "-o", "x.h5"}),
+                  dir);
   EXPECT_EQ(r.rc, 3) << r.err;
   EXPECT_NE(r.err.find("warning: time.dt = 0.001 s"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("the simulation failed"), std::string::npos) << r.err;
@@ -143,8 +149,8 @@ TEST(Cli, TimeStepAboveTheHardLimitIsRefused) {
 }
 
 TEST(Cli, PaperTimeStepPassesSilently) {
-  const Result r = run_granmix(small_run({"--set", "time.settle=0", "--set", "time.duration=0.001", "-o",
-                                          scratch_dir() + "/x.h5"}));
+  const Result r =
+      run_granmix(small_run({"--set", "time.settle=0", "--set", "time.duration=0.001", "-o", scratch_dir() + "/x.h5"}));
   EXPECT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
 }
@@ -169,7 +175,8 @@ TEST(Cli, HelpOnEverySubcommand) {
 
 TEST(Cli, BackendThatIsNotBuiltIsBadInput) {
   if (backend_available(Backend::openmp)) {
-    EXPECT_EQ(run_granmix(small_run({"--backend", "openmp", "--settle-only", "-q", "-o", scratch_dir() + "/a.h5"})).rc, 0);
+    EXPECT_EQ(run_granmix(small_run({"--backend", "openmp", "--settle-only", "-q", "-o", scratch_dir() + "/a.h5"})).rc,
+              0);
   } else {
     const Result r = run_granmix({"run", "--backend", "openmp"});
     EXPECT_EQ(r.rc, 2);

@@ -33,13 +33,13 @@ bool have_openmp() { return run_granmix({"info"}).out.find("openmp") != std::str
 bool have_h5py() { return std::system("/usr/bin/python3 -c 'import h5py, numpy' >/dev/null 2>&1") == 0; }
 
 //! Skips without h5py, but fails under CI=true.
-#define REQUIRE_H5PY()                                                                    \
-  do {                                                                                    \
-    if (!have_h5py()) {                                                                   \
-      const char* ci = std::getenv("CI");                                                 \
+#define REQUIRE_H5PY()                                                                                  \
+  do {                                                                                                  \
+    if (!have_h5py()) {                                                                                 \
+      const char* ci = std::getenv("CI");                                                               \
       if (ci != nullptr && std::string(ci) == "true") FAIL() << "CI=true: /usr/bin/python3 lacks h5py"; \
-      GTEST_SKIP() << "no /usr/bin/python3 with h5py";                                    \
-    }                                                                                     \
+      GTEST_SKIP() << "no /usr/bin/python3 with h5py";                                                  \
+    }                                                                                                   \
   } while (0)
 
 //! The small paper-scene run (200 particles, settled 0.02 s, 0.05 s, snapshots every 0.02 s,
@@ -47,9 +47,20 @@ bool have_h5py() { return std::system("/usr/bin/python3 -c 'import h5py, numpy' 
 void run_into(const std::string& dir, const std::string& name, const std::vector<std::string>& extra) {
   const std::string d = dir + "/" + name;
   fs::create_directories(d);
-  std::vector<std::string> args{"run",   "--set", "particles.count=200", "--set", "time.settle=0.02",
-                                "--set", "time.duration=0.05", "--set", "output.snapshot_interval=0.02",
-                                "--set", "output.checkpoint_interval=0.03", "-q", "-o", "run.h5"};
+  std::vector<std::string> args{"run",
+                                "--set",
+                                "particles.count=200",
+                                "--set",
+                                "time.settle=0.02",
+                                "--set",
+                                "time.duration=0.05",
+                                "--set",
+                                "output.snapshot_interval=0.02",
+                                "--set",
+                                "output.checkpoint_interval=0.03",
+                                "-q",
+                                "-o",
+                                "run.h5"};
   args.insert(args.end(), extra.begin(), extra.end());
   const Result r = run_granmix(args, d);
   ASSERT_EQ(r.rc, 0) << name << ": " << r.err;
@@ -58,8 +69,8 @@ void run_into(const std::string& dir, const std::string& name, const std::vector
 //! same_file.py on dir/a/file and dir/b/file; returns its exit status, prints its report.
 int same_file(const std::string& dir, const std::string& a, const std::string& b, const std::string& file,
               const std::vector<std::string>& ignore) {
-  std::string cmd = "/usr/bin/python3 '" GRANMIX_SAME_FILE_SCRIPT "' '" + dir + "/" + a + "/" + file + "' '" + dir + "/" +
-                    b + "/" + file + "'";
+  std::string cmd = "/usr/bin/python3 '" GRANMIX_SAME_FILE_SCRIPT "' '" + dir + "/" + a + "/" + file + "' '" + dir +
+                    "/" + b + "/" + file + "'";
   for (const std::string& i : ignore) cmd += " --ignore '" + i + "'";
   cmd += " > '" + dir + "/compare.txt' 2>&1";
   const int status = std::system(cmd.c_str());
@@ -72,7 +83,7 @@ void expect_same_run(const std::string& dir, const std::string& a, const std::st
                      const std::vector<std::string>& ignore) {
   for (const std::string f : {"run.h5", "run.checkpoint.h5"})
     EXPECT_EQ(same_file(dir, a, b, f, ignore), 0) << a << " and " << b << " differ in " << f << ":\n"
-                                                   << read_text(dir + "/compare.txt");
+                                                  << read_text(dir + "/compare.txt");
   const std::string xa = read_text(dir + "/" + a + "/run.xdmf"), xb = read_text(dir + "/" + b + "/run.xdmf");
   EXPECT_FALSE(xa.empty()) << "no XDMF sidecar";
   EXPECT_EQ(xa, xb) << "the XDMF sidecars differ";
@@ -115,9 +126,9 @@ TEST(CliDeterminism, RebuildScheduleWritesTheSameFiles) {
   EXPECT_NE(same_file(dir, "skin1mm", "skin4mm", "run.checkpoint.h5", ignore), 0)
       << "the same storage order under both schedules: the case compares nothing that differs";
   for (const std::string run : {"skin1mm", "skin4mm"}) {
-    const Result r = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.07", "--backend",
-                                  "serial", "-q"},
-                                 dir + "/" + run);
+    const Result r = run_granmix(
+        {"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.07", "--backend", "serial", "-q"},
+        dir + "/" + run);
     ASSERT_EQ(r.rc, 0) << run << ": " << r.err;
   }
   EXPECT_EQ(same_file(dir, "skin1mm", "skin4mm", "run.h5", ignore), 0) << read_text(dir + "/compare.txt");

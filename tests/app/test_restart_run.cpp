@@ -26,11 +26,17 @@ namespace fs = std::filesystem;
 //! The small paper-scene run of kSmallRun with its duration replaced.
 std::vector<std::string> small_run(const std::string& duration, std::vector<std::string> extra) {
   std::vector<std::string> args{"run",
-                                "--set", "particles.count=200",
-                                "--set", "time.settle=0.02",
-                                "--set", "time.duration=" + duration,
-                                "--set", "output.snapshot_interval=0.02",
-                                "--threads", "1", "-q"};
+                                "--set",
+                                "particles.count=200",
+                                "--set",
+                                "time.settle=0.02",
+                                "--set",
+                                "time.duration=" + duration,
+                                "--set",
+                                "output.snapshot_interval=0.02",
+                                "--threads",
+                                "1",
+                                "-q"};
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }
@@ -90,15 +96,16 @@ TEST(Restart, ContinuesFromTheCheckpointsStateNotFromTheStart) {
   ASSERT_GT(c.particles.size(), 0);
   c.particles.v(0, 0) += 1e-3;
   write_checkpoint(ckpt, c);
-  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads",
-                                   "1", "-q"},
-                                  dir);
+  const Result rest = run_granmix(
+      {"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads", "1", "-q"}, dir);
   ASSERT_EQ(rest.rc, 0) << rest.err;
-  const auto ke = read_timeseries(dir + "/run.h5", "kinetic_energy"), ref = read_timeseries(dir + "/ref.h5", "kinetic_energy");
+  const auto ke = read_timeseries(dir + "/run.h5", "kinetic_energy"),
+             ref = read_timeseries(dir + "/ref.h5", "kinetic_energy");
   ASSERT_EQ(ke.size(), 9u);
   ASSERT_EQ(ref.size(), 9u);
   for (std::size_t k = 0; k <= 4; ++k) EXPECT_EQ(ke[k], ref[k]) << "row " << k << " (up to the checkpoint's)";
-  for (std::size_t k = 5; k < 9; ++k) EXPECT_NE(ke[k], ref[k]) << "row " << k << ": the restart did not start from the checkpoint";
+  for (std::size_t k = 5; k < 9; ++k)
+    EXPECT_NE(ke[k], ref[k]) << "row " << k << ": the restart did not start from the checkpoint";
 }
 
 TEST(Restart, ContinuedRunIsBitwiseEqualToTheUninterruptedRun) {
@@ -110,9 +117,8 @@ TEST(Restart, ContinuedRunIsBitwiseEqualToTheUninterruptedRun) {
   ASSERT_EQ(first.rc, 0) << first.err;
   ASSERT_TRUE(fs::exists(dir + "/run.checkpoint.h5"));
   EXPECT_NE(first.out.find("run.checkpoint.h5"), std::string::npos) << first.out;
-  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads",
-                                   "1", "-q"},
-                                  dir);
+  const Result rest = run_granmix(
+      {"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads", "1", "-q"}, dir);
   ASSERT_EQ(rest.rc, 0) << rest.err;
 
   const std::string ref = dir + "/ref.h5", run = dir + "/run.h5";
@@ -142,9 +148,8 @@ TEST(Restart, VerletWithTangentialStartFromTouchBitwiseEqual) {
   ASSERT_EQ(run_granmix(small_run("0.08", with_verlet({"-o", "ref.h5"})), dir).rc, 0);
   ASSERT_EQ(run_granmix(small_run("0.04", with_verlet({"-o", "run.h5"})), dir).rc, 0);
   ASSERT_EQ(read_checkpoint_header(dir + "/run.checkpoint.h5").step, 4000);
-  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads",
-                                   "1", "-q"},
-                                  dir);
+  const Result rest = run_granmix(
+      {"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads", "1", "-q"}, dir);
   ASSERT_EQ(rest.rc, 0) << rest.err;
   const std::string ref = dir + "/ref.h5", run = dir + "/run.h5";
   const Scene resumed = parse_scene(read_run_attributes(run).scene);
@@ -172,9 +177,8 @@ TEST(Restart, ThroughStallsOfTheForceLimitedDriveBitwiseEqual) {
   const Checkpoint c = read_checkpoint(dir + "/run.checkpoint.h5");
   EXPECT_GT(c.bar_drive.stalled_steps, 0) << "the limit acted before the checkpoint";
   EXPECT_LT(c.bar_drive.shift, 0.0) << "the bar stands behind its schedule";
-  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads",
-                                   "1", "-q"},
-                                  dir);
+  const Result rest = run_granmix(
+      {"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads", "1", "-q"}, dir);
   ASSERT_EQ(rest.rc, 0) << rest.err;
   const std::string ref = dir + "/ref.h5", run = dir + "/run.h5";
   EXPECT_EQ(expect_snapshots_equal(ref, run), 5u);
@@ -212,10 +216,10 @@ TEST(Restart, RowsWrittenAfterTheCheckpointAreNotDuplicated) {
   // interrupted run would have gone past its last checkpoint.
   ASSERT_EQ(run_granmix(small_run("0.03", {"-o", "run.h5"}), dir).rc, 0);
   fs::copy_file(dir + "/run.checkpoint.h5", dir + "/at-0.03.h5");
-  ASSERT_EQ(run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads", "1", "-q"},
-                        dir)
-                .rc,
-            0);
+  ASSERT_EQ(
+      run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads", "1", "-q"}, dir)
+          .rc,
+      0);
   ASSERT_EQ(read_timeseries(dir + "/run.h5", "t").size(), 9u);
   // Restarting from the 0.03 s checkpoint cuts the file back to it and writes the rest again.
   const Result again =
@@ -342,9 +346,18 @@ TEST(Restart, KillNineLeavesAReadableOutputAndARestartableCheckpoint) {
   // rows, minutes of wall time even in the Release build), so it is always still running when
   // the kill comes (0.15 s after its first checkpoint): the test never has to skip. The
   // restart then ends 0.05-0.2 s after the checkpoint, and so does the uninterrupted reference.
-  const std::vector<std::string> args{"run",  "--set", "particles.count=200", "--set", "time.settle=0", "--set",
-                                      "output.snapshot_interval=0.03", "--set", "output.checkpoint_interval=0.05",
-                                      "--threads", "1", "-q"};
+  const std::vector<std::string> args{"run",
+                                      "--set",
+                                      "particles.count=200",
+                                      "--set",
+                                      "time.settle=0",
+                                      "--set",
+                                      "output.snapshot_interval=0.03",
+                                      "--set",
+                                      "output.checkpoint_interval=0.05",
+                                      "--threads",
+                                      "1",
+                                      "-q"};
   std::vector<std::string> run_args = args;
   run_args.insert(run_args.end(), {"--set", "time.duration=60", "-o", "run.h5"});
   const int pid = spawn_granmix(run_args, dir, dir + "/out.txt", dir + "/err.txt");
@@ -373,7 +386,8 @@ TEST(Restart, KillNineLeavesAReadableOutputAndARestartableCheckpoint) {
   // At least 0.05 s after the checkpoint, on a whole number of snapshot and checkpoint periods.
   const std::int64_t end_step = (h.step / 15000 + 1) * 15000 + (h.step % 15000 >= 10000 ? 15000 : 0);
   const std::string duration = "time.duration=" + std::to_string(static_cast<double>(end_step) * 1e-5);
-  const Result rest = run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", duration, "--threads", "1", "-q"}, dir);
+  const Result rest =
+      run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", duration, "--threads", "1", "-q"}, dir);
   ASSERT_EQ(rest.rc, 0) << rest.err;
   std::vector<std::string> ref_args = args;
   ref_args.insert(ref_args.end(), {"--set", duration, "-o", "ref.h5"});
@@ -453,13 +467,14 @@ TEST(Restart, AfterAGuardTripTheGuardLimitsMayChange) {
   ASSERT_NE(r.err.find("overlap"), std::string::npos) << r.err;
   const double t_trip = read_timeseries(dir + "/run.h5", "t").back();
   ASSERT_LT(t_trip, 0.08);
-  r = run_granmix({"run", "--threads", "1", "-q", "--restart", "run.checkpoint.h5", "--set", "guard.max_overlap=2"}, dir);
+  r = run_granmix({"run", "--threads", "1", "-q", "--restart", "run.checkpoint.h5", "--set", "guard.max_overlap=2"},
+                  dir);
   EXPECT_EQ(r.rc, 0) << r.err;
   const auto t = read_timeseries(dir + "/run.h5", "t");
   EXPECT_NEAR(t.back(), 0.08, 1e-9);
   // Without the change it trips again at once.
-  r = run_granmix({"run", "--threads", "1", "-q", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.2", "--set",
-                   "guard.max_overlap=0.01", "-o", "again.h5"},
+  r = run_granmix({"run", "--threads", "1", "-q", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.2",
+                   "--set", "guard.max_overlap=0.01", "-o", "again.h5"},
                   dir);
   EXPECT_EQ(r.rc, 3) << r.err;
 }

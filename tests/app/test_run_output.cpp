@@ -54,10 +54,22 @@ TEST(RunOutput, ShortRunWritesTheLayout) {
 
   // /timeseries: the eight run columns and the eight analysis columns, equal lengths, a row per
   // 0.01 s from t = 0 to 0.05 s.
-  const std::vector<std::string> columns{"t",       "kinetic_energy", "rotational_energy", "max_overlap_ratio",
-                                         "bar_x",   "bar_position",   "bar_force_x",       "bar_stalled_steps",
-                                         "Pi",      "Pi_x",           "Pi_y",              "Pi_z",
-                                         "Y_small", "Y_large",        "Y_all",             "H_PB"};
+  const std::vector<std::string> columns{"t",
+                                         "kinetic_energy",
+                                         "rotational_energy",
+                                         "max_overlap_ratio",
+                                         "bar_x",
+                                         "bar_position",
+                                         "bar_force_x",
+                                         "bar_stalled_steps",
+                                         "Pi",
+                                         "Pi_x",
+                                         "Pi_y",
+                                         "Pi_z",
+                                         "Y_small",
+                                         "Y_large",
+                                         "Y_all",
+                                         "H_PB"};
   EXPECT_EQ(timeseries_columns(file), columns);
   const auto t = read_timeseries(file, "t");
   ASSERT_EQ(t.size(), 6u);
@@ -204,7 +216,8 @@ TEST(RunOutput, ZeroDurationOnlySettlesLikeSettleOnly) {
 
 TEST(RunOutput, ImpactSceneRuns) {
   const std::string dir = scratch_dir();
-  const Result r = run_granmix({"run", std::string(GRANMIX_SCENES_DIR) + "/impact.toml", "--backend", "serial", "-q"}, dir);
+  const Result r =
+      run_granmix({"run", std::string(GRANMIX_SCENES_DIR) + "/impact.toml", "--backend", "serial", "-q"}, dir);
   ASSERT_EQ(r.rc, 0) << r.err;
   const std::string file = dir + "/impact.h5";  // output.file of the scene, relative to the working folder
   const auto bar_x = read_timeseries(file, "bar_x");

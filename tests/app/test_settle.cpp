@@ -135,7 +135,8 @@ friction = 0.5
 [time]
 dt = 1e-5
 duration = 0.01
-settle = )" + std::to_string(settle) + R"(
+settle = )" + std::to_string(settle) +
+                                    R"(
 [physics]
 gravity = )" + gravity + R"(
 [output]

@@ -131,14 +131,14 @@ struct Case {
   std::string category;
   std::string label;
   std::vector<std::string> args;
-  std::string scene;      //!< written to the scene file first when non-empty
+  std::string scene;  //!< written to the scene file first when non-empty
   bool write_scene = false;
   //! What the message must name: at least one of these (a key, a file, an option) appears in it.
   std::vector<std::string> names;
 };
 
 struct Outcome {
-  int rc = 0;         //!< exit status, or -signal
+  int rc = 0;  //!< exit status, or -signal
   bool timed_out = false;
   std::string err;
   double seconds = 0;
@@ -296,19 +296,21 @@ const std::map<std::string, std::vector<std::string>>& out_of_range() {
   static const std::vector<std::string> positive{"0", "-0.0", "-1", "nan", "inf", "-inf", "-1e308"};
   static const std::vector<std::string> non_negative{"-1", "-1e-300", "-1e308", "nan", "inf", "-inf"};
   static const std::map<std::string, std::vector<std::string>> m = {
-      {"domain.min", {"[-1e30, 0.0, 0.0]", "[nan, 0.0, 0.0]", "[0.0, inf, 0.0]", "[0.0, 0.0, -inf]", "[0.3, 0.0, 0.0]", "[0.0, 0.5, 0.0]",
-                      "[1e308, 1e308, 1e308]", "[0.0, 0.0, 0.2]"}},
+      {"domain.min",
+       {"[-1e30, 0.0, 0.0]", "[nan, 0.0, 0.0]", "[0.0, inf, 0.0]", "[0.0, 0.0, -inf]", "[0.3, 0.0, 0.0]",
+        "[0.0, 0.5, 0.0]", "[1e308, 1e308, 1e308]", "[0.0, 0.0, 0.2]"}},
       // Absurd sizes (1e30 m: more than 1e6 largest diameters per axis) are bounded too.
-      {"domain.max", {"[1e30, 0.4, 0.2]", "[1e30, 1e30, 1e30]", "[0.2, 1e30, 0.2]", "[1e4, 0.4, 1e4]",
-                      "[0.0, 0.4, 0.2]", "[-1.0, 0.4, 0.2]", "[nan, 0.4, 0.2]", "[inf, 0.4, 0.2]", "[-1e308, 0.4, 0.2]",
-                      "[0.2, 0.4, -0.0]"}},
+      {"domain.max",
+       {"[1e30, 0.4, 0.2]", "[1e30, 1e30, 1e30]", "[0.2, 1e30, 0.2]", "[1e4, 0.4, 1e4]", "[0.0, 0.4, 0.2]",
+        "[-1.0, 0.4, 0.2]", "[nan, 0.4, 0.2]", "[inf, 0.4, 0.2]", "[-1e308, 0.4, 0.2]", "[0.2, 0.4, -0.0]"}},
       {"domain.walls", {"[\"x-\", \"x-\"]", "[\"top\"]", "[\"X-\"]", "[\"x-\", 1]", "[\"\"]"}},
       {"stirrer.size", {"[0.0, 0.05]", "[-0.0, 0.05]", "[0.04, -1.0]", "[nan, 0.05]", "[0.04, 1e308]", "[0.04, inf]"}},
       {"stirrer.start", {"[-1.0, 0.0]", "[0.2, 0.0]", "[1e308, 0.0]", "[0.03, nan]", "[-1e308, 0.0]", "[0.03, 0.4]"}},
       {"stirrer.stroke", {"-1", "-1e-300", "1e308", "0.2", "nan", "inf"}},
       {"stirrer.period", positive},
-      {"particles.count", {"0", "-1", "-0", "1000001", "10000000", "10000001", "1000000000000", "9223372036854775807",
-                           "-9223372036854775808"}},
+      {"particles.count",
+       {"0", "-1", "-0", "1000001", "10000000", "10000001", "1000000000000", "9223372036854775807",
+        "-9223372036854775808"}},
       {"particles.radius_min", {"0", "-0.0", "-1", "nan", "inf", "0.02", "1e308"}},
       {"particles.radius_max", {"0.004", "0.1", "1e308", "nan", "inf", "-1", "-0.0"}},
       {"particles.distribution", {"\"gaussian\"", "\"\"", "\"UNIFORM\"", "\"uniform \""}},
@@ -382,21 +384,35 @@ std::vector<Case> scene_cases() {
   const std::vector<KeyLine> keys = keys_of(lines);
   std::vector<Case> cases;
   auto add = [&cases](const std::string& category, const std::string& label, const std::string& scene,
-                      std::vector<std::string> names) { cases.push_back({category, label, {}, scene, true, std::move(names)}); };
+                      std::vector<std::string> names) {
+    cases.push_back({category, label, {}, scene, true, std::move(names)});
+  };
   // A truncated file is refused for its syntax (the message names the file) or for what the cut
   // removed (it names a key).
   std::vector<std::string> file_or_key{"scene.toml"};  // (a truncation can hit any line)
   for (const KeyLine& k : keys) file_or_key.push_back(k.table + "." + k.key);
   // Required keys and tables, deleted.
-  const std::vector<std::string> required = {
-      "domain.min",        "domain.max",          "particles.count",         "particles.radius_min",
-      "particles.radius_max", "material.density", "material.youngs_modulus", "material.poisson_ratio",
-      "material.shear_modulus", "material.damping_normal", "material.damping_tangential", "material.friction",
-      "stirrer.size",      "stirrer.start",       "stirrer.stroke",          "stirrer.period"};
+  const std::vector<std::string> required = {"domain.min",
+                                             "domain.max",
+                                             "particles.count",
+                                             "particles.radius_min",
+                                             "particles.radius_max",
+                                             "material.density",
+                                             "material.youngs_modulus",
+                                             "material.poisson_ratio",
+                                             "material.shear_modulus",
+                                             "material.damping_normal",
+                                             "material.damping_tangential",
+                                             "material.friction",
+                                             "stirrer.size",
+                                             "stirrer.start",
+                                             "stirrer.stroke",
+                                             "stirrer.period"};
   for (const KeyLine& k : keys)
     if (std::find(required.begin(), required.end(), k.table + "." + k.key) != required.end())
       add("missing", k.table + "." + k.key, without_line(lines, k.line), {k.table + "." + k.key});
-  for (const std::string t : {"domain", "particles", "material"}) add("missing", "[" + t + "]", without_table(lines, t), {t});
+  for (const std::string t : {"domain", "particles", "material"})
+    add("missing", "[" + t + "]", without_table(lines, t), {t});
 
   // Wrong types for every key.
   for (const KeyLine& k : keys) {
@@ -409,7 +425,8 @@ std::vector<Case> scene_cases() {
     } else {
       wrong.insert(wrong.end(), {"\"text\"", "[]"});
     }
-    if (k.table + "." + k.key == "particles.count" || k.key == "seed" || k.key == "member") wrong.insert(wrong.end(), {"1.5", "1e12", "50.0"});
+    if (k.table + "." + k.key == "particles.count" || k.key == "seed" || k.key == "member")
+      wrong.insert(wrong.end(), {"1.5", "1e12", "50.0"});
     for (const std::string& w : wrong)
       add("type", k.table + "." + k.key + " = " + w, with_value(lines, k, w), {k.table + "." + k.key, at_line(k.line)});
   }
@@ -430,18 +447,23 @@ std::vector<Case> scene_cases() {
   // Unknown tables (prepended) and keys (inserted into their table).
   // Unknown tables: the message names the table (or, for TOML that does not parse, the file).
   const std::vector<std::pair<std::string, std::string>> unknown_tables = {
-      {"[foo]\nx = 1\n", "foo"},         {"[Domain]\nx = 1\n", "Domain"},        {"[domain.extra]\nx = 1\n", "extra"},
-      {"x = 1\n", "'x'"},                 {"[[extra]]\nx = 1\n", "extra"},        {"[materials]\ndensity = 700.0\n", "materials"},
-      {"[]\n", "scene.toml"},            {"[ ]\nx = 1\n", "scene.toml"}};
+      {"[foo]\nx = 1\n", "foo"}, {"[Domain]\nx = 1\n", "Domain"}, {"[domain.extra]\nx = 1\n", "extra"},
+      {"x = 1\n", "'x'"},        {"[[extra]]\nx = 1\n", "extra"}, {"[materials]\ndensity = 700.0\n", "materials"},
+      {"[]\n", "scene.toml"},    {"[ ]\nx = 1\n", "scene.toml"}};
   for (const auto& [t, name] : unknown_tables)
     add("unknown", "table " + t.substr(0, t.find('\n')), t + "\n" + base, {name, "scene.toml"});
-  const std::vector<std::array<std::string, 3>> unknown_keys = {
-      {"time", "durattion = 1.0", "durattion"},        {"output", "files = \"a.h5\"", "files"},
-      {"physics", "g = [0.0, -10.0, 0.0]", "physics.g"}, {"analysis", "window2 = [0.0, 1.0]", "window2"},
-      {"domain", "walls2 = []", "walls2"},             {"particles", "file = \"bed.csv\"", "particles.file"},
-      {"material", "colour = \"red\"", "colour"},      {"stirrer", "speed = 1.0", "speed"},
-      {"contact", "tangential = \"mindlin\"", "tangential"}, {"integrator", "order = 6", "order"},
-      {"time", "dt.x = 1", "time.dt"},                 {"output", "\"\" = 1", "output"}};
+  const std::vector<std::array<std::string, 3>> unknown_keys = {{"time", "durattion = 1.0", "durattion"},
+                                                                {"output", "files = \"a.h5\"", "files"},
+                                                                {"physics", "g = [0.0, -10.0, 0.0]", "physics.g"},
+                                                                {"analysis", "window2 = [0.0, 1.0]", "window2"},
+                                                                {"domain", "walls2 = []", "walls2"},
+                                                                {"particles", "file = \"bed.csv\"", "particles.file"},
+                                                                {"material", "colour = \"red\"", "colour"},
+                                                                {"stirrer", "speed = 1.0", "speed"},
+                                                                {"contact", "tangential = \"mindlin\"", "tangential"},
+                                                                {"integrator", "order = 6", "order"},
+                                                                {"time", "dt.x = 1", "time.dt"},
+                                                                {"output", "\"\" = 1", "output"}};
   for (const auto& [table, line, name] : unknown_keys) {
     std::vector<std::string> copy = lines;
     const auto at = std::find(copy.begin(), copy.end(), "[" + table + "]");
@@ -515,10 +537,18 @@ std::vector<Case> override_cases() {
     const std::string key = b.substr(0, b.find('='));
     if (key.find('.') != std::string::npos && key.find('.') > 0) names.push_back(key.substr(0, 30));
     // On the built-in paper scene and on the base scene file.
-    cases.push_back({"set", "--set '" + b.substr(0, 60) + "'", {"run", "--set", b, "-q", "--threads", "1", "-o", "o.h5"}, "",
-                     false, names});
-    cases.push_back({"set", "scene + --set '" + b.substr(0, 60) + "'",
-                     {"run", "SCENE", "--set", b, "-q", "--threads", "1", "-o", "o.h5"}, "", false, names});
+    cases.push_back({"set",
+                     "--set '" + b.substr(0, 60) + "'",
+                     {"run", "--set", b, "-q", "--threads", "1", "-o", "o.h5"},
+                     "",
+                     false,
+                     names});
+    cases.push_back({"set",
+                     "scene + --set '" + b.substr(0, 60) + "'",
+                     {"run", "SCENE", "--set", b, "-q", "--threads", "1", "-o", "o.h5"},
+                     "",
+                     false,
+                     names});
   }
   return cases;
 }
@@ -617,7 +647,8 @@ std::vector<Case> file_cases(const std::string& output, const std::string& check
     cases.push_back({"files", "scene " + f, {"run", f, "-q", "--threads", "1", "-o", "o.h5"}, "", false, {f}});
   std::vector<std::string> broken_h5 = {"missing.h5", "folder.h5", "empty.h5", "text.h5", "random.h5", "/dev/null"};
   // HDF5 files truncated at many sizes.
-  for (const auto& [source, stem] : {std::pair{output, std::string("out")}, std::pair{checkpoint, std::string("ckpt")}}) {
+  for (const auto& [source, stem] :
+       {std::pair{output, std::string("out")}, std::pair{checkpoint, std::string("ckpt")}}) {
     const std::string data = read_file(source);
     std::vector<std::size_t> sizes{0, 1, 7, 8, 96, 512, 2048};
     for (int k = 1; k < 20; ++k) sizes.push_back(data.size() * static_cast<std::size_t>(k) / 20);
@@ -629,10 +660,18 @@ std::vector<Case> file_cases(const std::string& output, const std::string& check
     }
   }
   for (const std::string& f : broken_h5) {
-    cases.push_back({"files", "--initial " + f, {"run", "SCENE", "--initial", f, "-q", "--threads", "1", "-o", "o.h5"}, "",
-                     false, {f}});
-    cases.push_back({"files", "--restart " + f, {"run", "--restart", f, "--set", "time.duration=1", "-q", "--threads", "1"},
-                     "", false, {f}});
+    cases.push_back({"files",
+                     "--initial " + f,
+                     {"run", "SCENE", "--initial", f, "-q", "--threads", "1", "-o", "o.h5"},
+                     "",
+                     false,
+                     {f}});
+    cases.push_back({"files",
+                     "--restart " + f,
+                     {"run", "--restart", f, "--set", "time.duration=1", "-q", "--threads", "1"},
+                     "",
+                     false,
+                     {f}});
     cases.push_back({"files", "analyze " + f, {"analyze", f}, "", false, {f}});
   }
   return cases;
@@ -672,8 +711,10 @@ std::string guarded_problem() {
     const auto now = file_bytes(scratch() + "/work/" + f);
     const auto& before = pristine(f);
     if (!before) return "the pristine copy of " + f + " is missing";
-    if (!now) problems += " " + f + " removed;";
-    else if (*now != *before) problems += " " + f + " changed;";
+    if (!now)
+      problems += " " + f + " removed;";
+    else if (*now != *before)
+      problems += " " + f + " changed;";
   }
   return problems;
 }
@@ -716,14 +757,19 @@ TEST(Fuzz, BadInputAlwaysEndsWithExitCode2AndAMessage) {
   };
   const std::vector<Control> controls = {
       {"scene file", {"run", "scene.toml", "-q", "--threads", "1", "-o", "o.h5"}, "o.h5"},
-      {"--set, paper scene", {"run", "--set", "particles.count=50", "--set", "time.settle=0", "--set", "time.duration=0.002",
-                              "-q", "--threads", "1", "-o", "o.h5"}, "o.h5"},
-      {"scene + --set", {"run", "base.toml", "--set", "time.duration=0.003", "-q", "--threads", "1", "-o", "o.h5"}, "o.h5"},
+      {"--set, paper scene",
+       {"run", "--set", "particles.count=50", "--set", "time.settle=0", "--set", "time.duration=0.002", "-q",
+        "--threads", "1", "-o", "o.h5"},
+       "o.h5"},
+      {"scene + --set",
+       {"run", "base.toml", "--set", "time.duration=0.003", "-q", "--threads", "1", "-o", "o.h5"},
+       "o.h5"},
       {"cli: run options", {"run", "base.toml", "--backend", "serial", "--threads", "1", "-q", "-o", "o.h5"}, "o.h5"},
       {"cli: info", {"info", "--threads", "1"}, ""},
       {"files: --initial", {"run", "base.toml", "--initial", "good.h5", "-q", "--threads", "1", "-o", "o.h5"}, "o.h5"},
-      {"files: --restart", {"run", "--restart", "ctl/fuzz.checkpoint.h5", "--set", "time.duration=0.003", "-q", "--threads",
-                            "1"}, ""},
+      {"files: --restart",
+       {"run", "--restart", "ctl/fuzz.checkpoint.h5", "--set", "time.duration=0.003", "-q", "--threads", "1"},
+       ""},
       {"files: analyze", {"analyze", "ctl.h5"}, ""},
       {"analyze options", {"analyze", "ctl2.h5", "--window", "0", "0.002", "--rv", "0.03"}, ""},
   };
@@ -770,12 +816,18 @@ TEST(Fuzz, BadInputAlwaysEndsWithExitCode2AndAMessage) {
       slowest_label = c.category + ": " + c.label;
     }
     std::string outcome, detail;
-    if (o.timed_out) outcome = "hang (timeout)";
-    else if (o.rc < 0) outcome = "crash (signal " + std::to_string(-o.rc) + ")";
-    else if (o.rc != 2) outcome = "exit " + std::to_string(o.rc);
-    else if (!(detail = message_form_problem(o.err)).empty()) outcome = "exit 2, malformed message";
-    else if (!(detail = naming_problem(o.err, c.names)).empty()) outcome = "exit 2, message names nothing";
-    else outcome = "exit 2 + message";
+    if (o.timed_out)
+      outcome = "hang (timeout)";
+    else if (o.rc < 0)
+      outcome = "crash (signal " + std::to_string(-o.rc) + ")";
+    else if (o.rc != 2)
+      outcome = "exit " + std::to_string(o.rc);
+    else if (!(detail = message_form_problem(o.err)).empty())
+      outcome = "exit 2, malformed message";
+    else if (!(detail = naming_problem(o.err, c.names)).empty())
+      outcome = "exit 2, message names nothing";
+    else
+      outcome = "exit 2 + message";
     // A refused run writes no output, and the valid files it was given stay as they were.
     const std::string guarded = guarded_problem();
     if (outcome == "exit 2 + message") {
@@ -794,12 +846,13 @@ TEST(Fuzz, BadInputAlwaysEndsWithExitCode2AndAMessage) {
       failures.push_back(c.category + ": " + c.label + " -> " + outcome + (detail.empty() ? "" : " (" + detail + ")") +
                          ": " + o.err.substr(0, 300));
     // Put back what a failing case damaged, so the next cases are judged on their own.
-    if (!guarded.empty()) for (const std::string& f : kGuarded) {
-      if (file_bytes(work + f) != pristine(f)) {
-        fs::remove(work + f);
-        fs::copy_file(scratch() + "/pristine/" + f, work + f);
+    if (!guarded.empty())
+      for (const std::string& f : kGuarded) {
+        if (file_bytes(work + f) != pristine(f)) {
+          fs::remove(work + f);
+          fs::copy_file(scratch() + "/pristine/" + f, work + f);
+        }
       }
-    }
   }
 
   // Absurd values inside the documented ranges: a normal exit, never a crash or a hang.
@@ -829,20 +882,26 @@ TEST(Fuzz, BadInputAlwaysEndsWithExitCode2AndAMessage) {
       // instrumented build (undefined behaviour on the way to the guard). A refusal (2) is
       // one line of the documented form naming the key; 0 and 3 leave an output.
       std::string problem;
-      if (o.timed_out || o.rc < 0 || o.rc == 1 || o.rc > 3) problem = outcome;
-      else if (o.rc == 2 && !message_form_problem(o.err).empty()) problem = "exit 2, " + message_form_problem(o.err);
-      else if (o.rc == 2 && !naming_problem(o.err, every_key).empty()) problem = "exit 2, " + naming_problem(o.err, every_key);
-      else if (o.rc == 3 && o.err.empty()) problem = "exit 3 without a diagnostic";
-      else if ((o.rc == 0 || o.rc == 3) && !fs::is_regular_file(work + "o.h5")) problem = outcome + " without an output";
-      if (!problem.empty()) absurd_failures.push_back(it->first + " = " + v + " -> " + problem + ": " + o.err.substr(0, 300));
+      if (o.timed_out || o.rc < 0 || o.rc == 1 || o.rc > 3)
+        problem = outcome;
+      else if (o.rc == 2 && !message_form_problem(o.err).empty())
+        problem = "exit 2, " + message_form_problem(o.err);
+      else if (o.rc == 2 && !naming_problem(o.err, every_key).empty())
+        problem = "exit 2, " + naming_problem(o.err, every_key);
+      else if (o.rc == 3 && o.err.empty())
+        problem = "exit 3 without a diagnostic";
+      else if ((o.rc == 0 || o.rc == 3) && !fs::is_regular_file(work + "o.h5"))
+        problem = outcome + " without an output";
+      if (!problem.empty())
+        absurd_failures.push_back(it->first + " = " + v + " -> " + problem + ": " + o.err.substr(0, 300));
       std::printf("  absurd %s = %s: %s%s%s\n", it->first.c_str(), v.c_str(), outcome.c_str(), o.rc ? ": " : "",
                   o.rc ? o.err.substr(0, o.err.find('\n')).substr(0, 160).c_str() : "");
     }
   }
 
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("granmix fuzz: %zu positive controls, %zu bad-input cases in %.1f s (slowest %.2f s: %s)\n", controls.size(),
-              cases.size(), total, slowest, slowest_label.c_str());
+  std::printf("granmix fuzz: %zu positive controls, %zu bad-input cases in %.1f s (slowest %.2f s: %s)\n",
+              controls.size(), cases.size(), total, slowest, slowest_label.c_str());
   for (const auto& [category, outcomes] : table) {
     int n = 0;
     for (const auto& [o, k] : outcomes) n += k;

@@ -117,7 +117,8 @@ double brute_force_max_overlap(const Snapshot& snap) {
       const std::size_t j = order[b];
       if (snap.x[3 * j] - snap.x[3 * i] >= snap.r[i] + rmax) break;
       double d2 = 0;
-      for (int k = 0; k < 3; ++k) d2 += (snap.x[3 * i + k] - snap.x[3 * j + k]) * (snap.x[3 * i + k] - snap.x[3 * j + k]);
+      for (int k = 0; k < 3; ++k)
+        d2 += (snap.x[3 * i + k] - snap.x[3 * j + k]) * (snap.x[3 * i + k] - snap.x[3 * j + k]);
       const double h = snap.r[i] + snap.r[j] - std::sqrt(d2);
       if (h > 0) worst = std::max(worst, h / (snap.r[i] * snap.r[j] / (snap.r[i] + snap.r[j])));
     }
@@ -128,7 +129,8 @@ double brute_force_max_overlap(const Snapshot& snap) {
 //! The brute-force largest overlap over every snapshot of a file.
 double brute_force_max_overlap(const std::string& path) {
   double worst = 0;
-  for (std::size_t s = 0; s < count_snapshots(path); ++s) worst = std::max(worst, brute_force_max_overlap(read_snapshot(path, s)));
+  for (std::size_t s = 0; s < count_snapshots(path); ++s)
+    worst = std::max(worst, brute_force_max_overlap(read_snapshot(path, s)));
   return worst;
 }
 
@@ -163,11 +165,11 @@ const std::string kImpactScene = std::string(GRANMIX_SCENES_DIR) + "/impact.toml
 //   Energy: E_k(t) <= E_k(0) + sum m g (y_i(0) - r_i), the potential energy above the floor.
 TEST(Hard, StiffMaterialAutoDt) {
   const std::string dir = scratch_dir();
-  const Result r = run_granmix(with({"run", "-q", "--threads", "1", "-o", "stiff.h5"},
-                                    {"particles.count=150", "material.youngs_modulus=1e9", "time.dt=auto",
-                                     "time.settle=0", "time.duration=0.1", "output.timeseries_interval=0.001",
-                                     "output.snapshot_interval=0.001"}),
-                               dir);
+  const Result r =
+      run_granmix(with({"run", "-q", "--threads", "1", "-o", "stiff.h5"},
+                       {"particles.count=150", "material.youngs_modulus=1e9", "time.dt=auto", "time.settle=0",
+                        "time.duration=0.1", "output.timeseries_interval=0.001", "output.snapshot_interval=0.001"}),
+                  dir);
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   const std::string out = dir + "/stiff.h5";
@@ -203,10 +205,11 @@ TEST(Hard, TenMetresPerSecondImpact) {
   const std::string dir = scratch_dir();
   const double r0 = 0.01, v = 5.0, gap = 1e-3;
   write_bed(dir + "/pair.csv", {{-r0 - gap / 2, 0, 0, v, 0, 0, r0}, {r0 + gap / 2, 0, 0, -v, 0, 0, r0}});
-  const Result r = run_granmix(with({"run", kImpactScene, "-q", "--threads", "1", "-o", "impact.h5"},
-                                    {"particles.file=" + dir + "/pair.csv", "time.dt_safety=0.05", "time.duration=0.002",
-                                     "output.snapshot_interval=0.002", "analysis.window=[0.0,0.002]"}),
-                               dir);
+  const Result r =
+      run_granmix(with({"run", kImpactScene, "-q", "--threads", "1", "-o", "impact.h5"},
+                       {"particles.file=" + dir + "/pair.csv", "time.dt_safety=0.05", "time.duration=0.002",
+                        "output.snapshot_interval=0.002", "analysis.window=[0.0,0.002]"}),
+                  dir);
   ASSERT_EQ(r.rc, 0) << r.err;
   const Snapshot end = read_last_snapshot(dir + "/impact.h5");
   ASSERT_EQ(end.size(), 2u);
@@ -237,13 +240,13 @@ TEST(Hard, RadiusRatioTenSmallOnBig) {
   const std::string dir = scratch_dir();
   const double rb = 0.02, rs = 0.002, drop = 5e-4;
   write_bed(dir + "/stack.csv", {{0.1, rb, 0.1, 0, 0, 0, rb}, {0.1, 2 * rb + rs + drop, 0.1, 0, 0, 0, rs}});
-  const Result r = run_granmix(with({"run", kImpactScene, "-q", "--threads", "1", "-o", "stack.h5"},
-                                    {"particles.file=" + dir + "/stack.csv", "domain.min=[0.0,0.0,0.0]",
-                                     "domain.max=[0.2,0.4,0.2]", "domain.walls=[\"x-\",\"x+\",\"y-\",\"z-\",\"z+\"]",
-                                     "physics.gravity=[0.0,-10.0,0.0]", "time.dt_safety=0.05", "time.duration=0.1",
-                                     "output.snapshot_interval=0.002", "output.timeseries_interval=0.001",
-                                     "analysis.window=[0.0,0.1]"}),
-                               dir);
+  const Result r =
+      run_granmix(with({"run", kImpactScene, "-q", "--threads", "1", "-o", "stack.h5"},
+                       {"particles.file=" + dir + "/stack.csv", "domain.min=[0.0,0.0,0.0]", "domain.max=[0.2,0.4,0.2]",
+                        "domain.walls=[\"x-\",\"x+\",\"y-\",\"z-\",\"z+\"]", "physics.gravity=[0.0,-10.0,0.0]",
+                        "time.dt_safety=0.05", "time.duration=0.1", "output.snapshot_interval=0.002",
+                        "output.timeseries_interval=0.001", "analysis.window=[0.0,0.1]"}),
+                  dir);
   ASSERT_EQ(r.rc, 0) << r.err;
   const std::string out = dir + "/stack.h5";
   const std::size_t n = count_snapshots(out);
@@ -275,11 +278,11 @@ TEST(Hard, RadiusRatioTenSmallOnBig) {
 //   material), i.e. 0.11; 0.25 leaves a factor 2 for multiple contacts.
 TEST(Hard, RadiusRatioTenBed) {
   const std::string dir = scratch_dir();
-  const Result r = run_granmix(with({"run", "-q", "--threads", "1", "-o", "ratio.h5"},
-                                    {"particles.count=300", "particles.radius_min=0.0015", "particles.radius_max=0.015",
-                                     "time.dt=auto", "time.settle=0", "time.duration=0.15",
-                                     "output.snapshot_interval=0.03", "output.timeseries_interval=0.01"}),
-                               dir);
+  const Result r = run_granmix(
+      with({"run", "-q", "--threads", "1", "-o", "ratio.h5"},
+           {"particles.count=300", "particles.radius_min=0.0015", "particles.radius_max=0.015", "time.dt=auto",
+            "time.settle=0", "time.duration=0.15", "output.snapshot_interval=0.03", "output.timeseries_interval=0.01"}),
+      dir);
   ASSERT_EQ(r.rc, 0) << r.err;
   const std::string out = dir + "/ratio.h5";
   BoxCheck box;
@@ -314,12 +317,11 @@ TEST(Hard, RadiusRatioTenBed) {
 TEST(Hard, FlushBarReturnStroke) {
   const std::string dir = scratch_dir();
   const int count = reduced() ? 100 : 200;
-  const Result r = run_granmix(with({"run", std::string(GRANMIX_SCENES_DIR) + "/flush_bar.toml", "-q", "--threads", "1",
-                                     "-o", "flush.h5"},
-                                    {"particles.count=" + std::to_string(count), "stirrer.period=1.0", "time.settle=0.2",
-                                     "time.duration=1.05", "output.snapshot_interval=0.05",
-                                     "output.timeseries_interval=0.01"}),
-                               dir);
+  const Result r = run_granmix(
+      with({"run", std::string(GRANMIX_SCENES_DIR) + "/flush_bar.toml", "-q", "--threads", "1", "-o", "flush.h5"},
+           {"particles.count=" + std::to_string(count), "stirrer.period=1.0", "time.settle=0.2", "time.duration=1.05",
+            "output.snapshot_interval=0.05", "output.timeseries_interval=0.01"}),
+      dir);
   ASSERT_EQ(r.rc, 0) << r.err;
   const std::string out = dir + "/flush.h5";
   const auto t = read_timeseries(out, "t"), bar_x = read_timeseries(out, "bar_x"),
@@ -339,7 +341,8 @@ TEST(Hard, FlushBarReturnStroke) {
   }
   EXPECT_GT(stalled_return, 100) << "the drive's limit never acted while the bar closed on the wall";
   std::printf("  flush bar: stood still %g steps in the forward stroke, %g in the return; closest to the wall %g m\n",
-              stalled_forward, stalled_return, *std::min_element(bar_position.begin() + t.size() / 2, bar_position.end()));
+              stalled_forward, stalled_return,
+              *std::min_element(bar_position.begin() + t.size() / 2, bar_position.end()));
   BoxCheck box;
   box.particles = static_cast<std::size_t>(count);
   check_every_snapshot(out, box);
@@ -361,13 +364,13 @@ TEST(Hard, FlushBarReturnStroke) {
       const double depth = (dx > 0 || dy > 0) ? rad - std::hypot(dx, dy) : rad + inside;
       const double ratio = depth / rad;
       (open ? worst_open : worst_crush) = std::max(open ? worst_open : worst_crush, ratio);
-      EXPECT_LT(ratio, open ? 0.15 : 1.0) << "snapshot " << s << " (t = " << snap.t << " s, bar at " << x0
-                                          << "): particle " << snap.id[i] << " penetrates the bar by " << ratio
-                                          << " of its radius";
+      EXPECT_LT(ratio, open ? 0.15 : 1.0)
+          << "snapshot " << s << " (t = " << snap.t << " s, bar at " << x0 << "): particle " << snap.id[i]
+          << " penetrates the bar by " << ratio << " of its radius";
     }
   }
-  std::printf("  flush bar: deepest penetration into the bar %g of the radius (forward stroke), %g (return)\n", worst_open,
-              worst_crush);
+  std::printf("  flush bar: deepest penetration into the bar %g of the radius (forward stroke), %g (return)\n",
+              worst_open, worst_crush);
 }
 
 // A 20000-particle column (paper radii) settling on 2 threads (1 in a Serial-only build) for
@@ -421,8 +424,11 @@ TEST(Hard, TimeStepBeyondStabilityTrips) {
   const double rmin = 0.005;
   const double tc = m.hooke_tc(rmin / 2, m.mass(rmin) / 2);  // as the check computes it (r_min of the bed ~ 0.005)
   const double dt_limit = 0.28 * tc;
-  const std::vector<std::string> scene{"particles.count=100", "time.settle=0", "time.duration=0.3",
-                                       "output.timeseries_interval=0.002", "output.snapshot_interval=0.01",
+  const std::vector<std::string> scene{"particles.count=100",
+                                       "time.settle=0",
+                                       "time.duration=0.3",
+                                       "output.timeseries_interval=0.002",
+                                       "output.snapshot_interval=0.01",
                                        "output.checkpoint_interval=1.0"};
   auto sets = scene;
   sets.push_back("time.dt=" + num(1.5 * dt_limit));
@@ -503,9 +509,9 @@ TEST(Hard, EnergyJumpRuleTrips) {
     for (int j = 0; j < 4; ++j)
       for (int k = 0; k < 5; ++k) bed.push_back({0.02 + 0.04 * i, 3.0 + 0.04 * j, 0.02 + 0.04 * k, 0, 0, 0, 0.01});
   write_bed(dir + "/cloud.csv", bed);
-  const std::vector<std::string> scene{"particles.file=" + dir + "/cloud.csv", "domain.max=[0.2,4.0,0.2]",
-                                       "time.settle=0", "time.duration=0.15", "output.timeseries_interval=0.05",
-                                       "output.snapshot_interval=0.05"};
+  const std::vector<std::string> scene{
+      "particles.file=" + dir + "/cloud.csv", "domain.max=[0.2,4.0,0.2]",     "time.settle=0", "time.duration=0.15",
+      "output.timeseries_interval=0.05",      "output.snapshot_interval=0.05"};
   auto sets = scene;
   sets.push_back("guard.energy_jump=1.5");
   const Result r = run_granmix(with({"run", "-q", "--threads", "1", "-o", "jump.h5"}, sets), dir);

@@ -38,7 +38,8 @@ pid_t start_crash_child(const std::string& path, bool* ready) {
   if (pid == 0) {
     ::close(fds[0]);
     const std::string fd = std::to_string(fds[1]);
-    ::execl("/proc/self/exe", "granmix_io_tests", "--crash-child", path.c_str(), fd.c_str(), static_cast<char*>(nullptr));
+    ::execl("/proc/self/exe", "granmix_io_tests", "--crash-child", path.c_str(), fd.c_str(),
+            static_cast<char*>(nullptr));
     ::_exit(127);
   }
   ::close(fds[1]);

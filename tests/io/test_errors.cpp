@@ -37,7 +37,8 @@ void expect_io_error(const std::function<void()>& f, const std::string& path, co
   for (const std::string& fragment : fragments) EXPECT_NE(message.find(fragment), std::string::npos) << message;
   EXPECT_EQ(err, "") << "stderr should stay quiet";
   if (check_leaks) {
-    EXPECT_EQ(H5Fget_obj_count(static_cast<hid_t>(H5F_OBJ_ALL), H5F_OBJ_ALL), 0) << "identifiers leaked on the error path";
+    EXPECT_EQ(H5Fget_obj_count(static_cast<hid_t>(H5F_OBJ_ALL), H5F_OBJ_ALL), 0)
+        << "identifiers leaked on the error path";
   }
 }
 

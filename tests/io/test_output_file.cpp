@@ -42,7 +42,8 @@ TEST(OutputFile, RoundTripWithOwnReader) {
   for (std::size_t c = 0; c < kColumns.size(); ++c) {
     const std::vector<double> values = read_timeseries(path, kColumns[c]);
     ASSERT_EQ(values.size(), 2500u) << kColumns[c];
-    for (int i = 0; i < 2500; ++i) ASSERT_EQ(values[static_cast<std::size_t>(i)], synthetic_row(i)[c]) << kColumns[c] << " row " << i;
+    for (int i = 0; i < 2500; ++i)
+      ASSERT_EQ(values[static_cast<std::size_t>(i)], synthetic_row(i)[c]) << kColumns[c] << " row " << i;
   }
 
   ASSERT_EQ(count_snapshots(path), 3u);

@@ -97,7 +97,8 @@ inline EngineConfig small_stirred_box() {
 
 //! 300 particles (radii 4-8 mm) of a loose lattice collapsed in small_stirred_box() for `steps`.
 inline HostParticles small_stirred_bed(const EngineConfig& c, unsigned seed, std::int64_t steps) {
-  return collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, seed, 0.5), 700), steps);
+  return collapsed(c, make_store(lattice_bed(300, 0.004, 0.008, {0, 0.032, 0}, {0.1, 0.3, 0.1}, seed, 0.5), 700),
+                   steps);
 }
 
 //! Host state sorted by gid, as flat vectors, for exact comparisons.

@@ -89,7 +89,7 @@ TEST(BarDrive, GoesOnFromWhereItStoodTurnsWithTheScheduleAndWaitsAtTheStart) {
     highest = std::max(highest, d.offset);
     ++k;
   };
-  for (; k <= 200;) step(0);        // free: offset 0.02 at step 200
+  for (; k <= 200;) step(0);               // free: offset 0.02 at step 200
   for (int s = 0; s < 300; ++s) step(-5);  // stands 300 steps (3 mm of schedule)
   EXPECT_EQ(d.stalled_steps, 300);
   EXPECT_NEAR(d.offset, 200 * u * kDt, 1e-15);
@@ -137,7 +137,9 @@ EngineConfig squeeze(std::optional<real> limit) {
   return c;
 }
 constexpr real kR = 0.005;
-HostParticles squeezed_particle() { return make_store({Ball{{0.052 - kR, 0.02, 0.05}, {0, 0, 0}, {0, 0, 0}, kR}}, 700); }
+HostParticles squeezed_particle() {
+  return make_store({Ball{{0.052 - kR, 0.02, 0.05}, {0, 0, 0}, {0, 0, 0}, kR}}, 700);
+}
 }  // namespace
 
 TEST(BarDrive, SqueezingAParticleAgainstAWallItStandsAtTheLimitAndOnlyThere) {

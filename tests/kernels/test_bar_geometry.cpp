@@ -16,7 +16,8 @@ Vec3 closest_on_face(const BarState& b, int k, const Vec3& p) {
   const real pp[3] = {p.x, p.y, p.z};
   real q[3];
   const int axis = k / 2;
-  for (int a = 0; a < 3; ++a) q[a] = a == axis ? (k % 2 == 0 ? lo[a] : hi[a]) : std::fmin(std::fmax(pp[a], lo[a]), hi[a]);
+  for (int a = 0; a < 3; ++a)
+    q[a] = a == axis ? (k % 2 == 0 ? lo[a] : hi[a]) : std::fmin(std::fmax(pp[a], lo[a]), hi[a]);
   return {q[0], q[1], q[2]};
 }
 }  // namespace
@@ -32,7 +33,8 @@ TEST(BarGeometry, ClosestPointMatchesBruteForce) {
     // Sample around the box so faces, edges and corners all occur.
     const Vec3 p{0.05 + (trial % 3 - 1) * 0.02 + u(rng), 0.025 + ((trial / 3) % 3 - 1) * 0.025 + u(rng),
                  0.1 + ((trial / 9) % 3 - 1) * 0.1 + u(rng)};
-    const bool in = p.x > bar.lo.x && p.x < bar.hi.x && p.y > bar.lo.y && p.y < bar.hi.y && p.z > bar.lo.z && p.z < bar.hi.z;
+    const bool in =
+        p.x > bar.lo.x && p.x < bar.hi.x && p.y > bar.lo.y && p.y < bar.hi.y && p.z > bar.lo.z && p.z < bar.hi.z;
     real best = 1e300;
     Vec3 best_q{0, 0, 0};
     for (int k = 0; k < 6; ++k) {

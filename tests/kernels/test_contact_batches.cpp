@@ -65,7 +65,8 @@ NeighborList<Mem> with_own_outputs(const NeighborList<Mem>& list) {
 //! A copy of the store sharing every field but the wall history, and a copy of the wall list
 //! with its own results: what the wall kernel writes.
 template <class Mem>
-std::pair<ParticleStore<Mem>, WallList<Mem>> with_own_wall_outputs(const ParticleStore<Mem>& s, const WallList<Mem>& walls) {
+std::pair<ParticleStore<Mem>, WallList<Mem>> with_own_wall_outputs(const ParticleStore<Mem>& s,
+                                                                   const WallList<Mem>& walls) {
   ParticleStore<Mem> c = s;
   c.wall_history = WallHistoryView<Mem>("wall_history", s.size());
   Kokkos::deep_copy(c.wall_history, s.wall_history);
@@ -113,9 +114,10 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
         const real rmin = k.rmax / k.ratio;
         EngineConfig c = stirred_box(rmin);
         c.dt = k.dt;
-        Simulation<Space> sim(c, make_store(lattice_bed(300, rmin, k.rmax, {0, 0.065, 0}, {0.12, 0.4, 0.08}, seed, 0.3), 700));
+        Simulation<Space> sim(
+            c, make_store(lattice_bed(300, rmin, k.rmax, {0, 0.065, 0}, {0.12, 0.4, 0.08}, seed, 0.3), 700));
         sim.advance(k.collapse_steps);  // the bed falls onto the floor and around the bar
-        sim.reset_clock(0);  // the bar starts from its start position, as after settling
+        sim.reset_clock(0);             // the bar starts from its start position, as after settling
         sim.set_bar_moving(true);
         for (int round = 0; round < 6; ++round) {
           sim.advance(500);  // stirring: rebuilds between the checks
@@ -125,12 +127,17 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
           // A tight guard limit on one of the rounds: the rare path reports the same trips.
           const real limit = round == 3 ? 0.005 : c.guard_overlap;
           auto guard_b = fresh_guard<mem>(limit, kGuardOff), guard_s = fresh_guard<mem>(limit, kGuardOff);
-          contact_forces<Space, HookeNormal, Pack>(space, s.x, s.v, s.w, s.radius, s.gid, batched, guard_b, c.particle, c.dt);
-          contact_forces<Space, HookeNormal, double>(space, s.x, s.v, s.w, s.radius, s.gid, scalar, guard_s, c.particle, c.dt);
+          contact_forces<Space, HookeNormal, Pack>(space, s.x, s.v, s.w, s.radius, s.gid, batched, guard_b, c.particle,
+                                                   c.dt);
+          contact_forces<Space, HookeNormal, double>(space, s.x, s.v, s.w, s.radius, s.gid, scalar, guard_s, c.particle,
+                                                     c.dt);
           space.fence();
-          ASSERT_TRUE(bitwise_equal(batched.history, scalar.history, list.contacts)) << "seed " << seed << " round " << round;
-          ASSERT_TRUE(bitwise_equal(batched.owner_result, scalar.owner_result, list.contacts)) << "seed " << seed << " round " << round;
-          ASSERT_TRUE(bitwise_equal(batched.received, scalar.received, list.contacts)) << "seed " << seed << " round " << round;
+          ASSERT_TRUE(bitwise_equal(batched.history, scalar.history, list.contacts))
+              << "seed " << seed << " round " << round;
+          ASSERT_TRUE(bitwise_equal(batched.owner_result, scalar.owner_result, list.contacts))
+              << "seed " << seed << " round " << round;
+          ASSERT_TRUE(bitwise_equal(batched.received, scalar.received, list.contacts))
+              << "seed " << seed << " round " << round;
           ASSERT_TRUE(bitwise_equal(guard_b.flags, guard_s.flags));
           ASSERT_TRUE(bitwise_equal(guard_b.offender, guard_s.offender));
           ASSERT_TRUE(bitwise_equal(guard_b.worst_overlap, guard_s.worst_overlap));
@@ -140,8 +147,10 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
           // Hertz on the same contacts (its elastic law has a square root of its own).
           auto hertz_b = with_own_outputs(list), hertz_s = with_own_outputs(list);
           guard_b.limits.pair_overlap = guard_s.limits.pair_overlap = c.guard_overlap;
-          contact_forces<Space, HertzNormal, Pack>(space, s.x, s.v, s.w, s.radius, s.gid, hertz_b, guard_b, c.particle, c.dt);
-          contact_forces<Space, HertzNormal, double>(space, s.x, s.v, s.w, s.radius, s.gid, hertz_s, guard_s, c.particle, c.dt);
+          contact_forces<Space, HertzNormal, Pack>(space, s.x, s.v, s.w, s.radius, s.gid, hertz_b, guard_b, c.particle,
+                                                   c.dt);
+          contact_forces<Space, HertzNormal, double>(space, s.x, s.v, s.w, s.radius, s.gid, hertz_s, guard_s,
+                                                     c.particle, c.dt);
           space.fence();
           ASSERT_TRUE(bitwise_equal(hertz_b.history, hertz_s.history, list.contacts));
           ASSERT_TRUE(bitwise_equal(hertz_b.owner_result, hertz_s.owner_result, list.contacts));
@@ -175,7 +184,8 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
             ASSERT_TRUE(bitwise_equal(wb.result, ws.result, walls.contacts)) << "seed " << seed << " round " << round;
             auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sb.wall_history);
             auto hs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ss.wall_history);
-            ASSERT_EQ(std::memcmp(hb.data(), hs.data(), hb.span() * sizeof(real)), 0) << "wall histories, seed " << seed;
+            ASSERT_EQ(std::memcmp(hb.data(), hs.data(), hb.span() * sizeof(real)), 0)
+                << "wall histories, seed " << seed;
             ASSERT_TRUE(bitwise_equal(wguard_b.flags, wguard_s.flags));
             ASSERT_TRUE(bitwise_equal(wguard_b.offender, wguard_s.offender));
             ASSERT_TRUE(bitwise_equal(wguard_b.worst_overlap, wguard_s.worst_overlap));
@@ -198,10 +208,14 @@ TEST(ContactBatches, EqualScalarPathBitwiseThroughRebuilds) {
     }
     EXPECT_EQ(checks, 6 * static_cast<int>(kSeeds[0] + kSeeds[1]));
     EXPECT_EQ(static_cast<int>(touching_lanes.size()), W) << "touching contacts in every lane of a batch";
-    if (W > 1) { EXPECT_GT(partial_batches, 0) << "some lists end in a partial batch"; }
+    if (W > 1) {
+      EXPECT_GT(partial_batches, 0) << "some lists end in a partial batch";
+    }
     EXPECT_GT(guard_trips, 0) << "the tight limit trips: the rare path is compared too";
     EXPECT_EQ(static_cast<int>(touching_wall_lanes.size()), W) << "touching wall contacts in every lane of a batch";
-    if (W > 1) { EXPECT_GT(partial_wall_batches, 0) << "some wall lists end in a partial batch"; }
+    if (W > 1) {
+      EXPECT_GT(partial_wall_batches, 0) << "some wall lists end in a partial batch";
+    }
     EXPECT_TRUE(touching_slots.count(kBarSlot)) << "the bar touches particles";
     EXPECT_GE(static_cast<int>(touching_slots.size()), 4) << "particles touch the floor, end and side walls";
     EXPECT_GT(wall_guard_trips, 0) << "the tight wall limit trips";

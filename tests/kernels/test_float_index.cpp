@@ -21,8 +21,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 //! Values whose conversion to int is undefined behaviour, and their neighbours inside the range.
-const std::vector<double> kEdges = {-1e300, 1e300, -kInf, kInf, kNaN, -kNaN, 2147483648.0, -2147483649.0,
-                                    9.3e18, -9.3e18, 4294967295.5, -0.0, 0.0};
+const std::vector<double> kEdges = {-1e300,        1e300,  -kInf,   kInf,         kNaN, -kNaN, 2147483648.0,
+                                    -2147483649.0, 9.3e18, -9.3e18, 4294967295.5, -0.0, 0.0};
 }  // namespace
 
 TEST(FloatIndex, ClampedCellIsFloorInsideAndTheBorderOutside) {

@@ -61,7 +61,8 @@ TEST(Gear, ConvergenceOrderOnHarmonicOscillator) {
   on_backend([](auto space) {
     using Space = decltype(space);
     for (const GearVariant v : {GearVariant::position_forces, GearVariant::velocity_forces}) {
-      const real e1 = oscillator_error<Space>(v, 100), e2 = oscillator_error<Space>(v, 200), e3 = oscillator_error<Space>(v, 400);
+      const real e1 = oscillator_error<Space>(v, 100), e2 = oscillator_error<Space>(v, 200),
+                 e3 = oscillator_error<Space>(v, 400);
       const real p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
       std::printf("Gear %s: errors %.3e %.3e %.3e, orders %.2f %.2f\n",
                   v == GearVariant::position_forces ? "c0=3/16" : "c0=3/20", e1, e2, e3, p1, p2);
@@ -165,7 +166,8 @@ TEST(Gear, RotationalConvergenceOrderOnViscousSpinDown) {
   on_backend([](auto space) {
     using Space = decltype(space);
     const real e1 = spin_down_error<Space>(25), e2 = spin_down_error<Space>(50), e3 = spin_down_error<Space>(100);
-    std::printf("Spin-down: errors %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3, std::log2(e1 / e2), std::log2(e2 / e3));
+    std::printf("Spin-down: errors %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3, std::log2(e1 / e2),
+                std::log2(e2 / e3));
     EXPECT_GT(std::log2(e2 / e3), 4.7);
     EXPECT_LT(std::log2(e2 / e3), 5.6);
   });

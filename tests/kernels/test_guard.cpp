@@ -30,7 +30,9 @@ TEST(Guard, UnderResolvedImpactTripsOverlap) {
     // A limit below the default 2: at the default the spheres pass through each other within
     // three steps and it is the domain check that trips (seen); this test is about the overlap.
     c.guard_overlap = 0.5;
-    Simulation<Space> sim(c, make_store({{{-0.0105, 0, 0}, {10, 0, 0}, {0, 0, 0}, 0.01}, {{0.0105, 0, 0}, {-10, 0, 0}, {0, 0, 0}, 0.01}}, 700));
+    Simulation<Space> sim(
+        c, make_store({{{-0.0105, 0, 0}, {10, 0, 0}, {0, 0, 0}, 0.01}, {{0.0105, 0, 0}, {-10, 0, 0}, {0, 0, 0}, 0.01}},
+                      700));
     try {
       sim.advance(50);
       FAIL() << "the guard did not trip";
@@ -49,7 +51,9 @@ TEST(Guard, WellResolvedImpactDoesNotTrip) {
     using Space = decltype(space);
     EngineConfig c = open_space();
     c.dt = 1e-6;
-    Simulation<Space> sim(c, make_store({{{-0.0105, 0, 0}, {1, 0, 0}, {0, 0, 0}, 0.01}, {{0.0105, 0, 0}, {-1, 0, 0}, {0, 0, 0}, 0.01}}, 700));
+    Simulation<Space> sim(
+        c, make_store({{{-0.0105, 0, 0}, {1, 0, 0}, {0, 0, 0}, 0.01}, {{0.0105, 0, 0}, {-1, 0, 0}, {0, 0, 0}, 0.01}},
+                      700));
     EXPECT_NO_THROW(sim.advance(3000));
   });
 }
@@ -58,7 +62,8 @@ TEST(Guard, ParticleLeavingTheDomainTrips) {
   on_backend([](auto space) {
     using Space = decltype(space);
     EngineConfig c = open_space();
-    Simulation<Space> sim(c, make_store({{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0.01}, {{0.05, 0.05, 0}, {0, 50, 0}, {0, 0, 0}, 0.01}}, 700));
+    Simulation<Space> sim(
+        c, make_store({{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0.01}, {{0.05, 0.05, 0}, {0, 50, 0}, {0, 0, 0}, 0.01}}, 700));
     try {
       sim.advance(200);  // 50 m/s for 2 ms: 0.1 m, beyond grid (0.1) + margin (0.01)
       FAIL() << "the guard did not trip";
@@ -74,7 +79,8 @@ TEST(Guard, NonFiniteStateTrips) {
     using Space = decltype(space);
     EngineConfig c = open_space();
     Simulation<Space> sim(c, make_store({{{0, 0, 0}, {std::numeric_limits<real>::quiet_NaN(), 0, 0}, {0, 0, 0}, 0.01},
-                                         {{0.05, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0.01}}, 700));
+                                         {{0.05, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0.01}},
+                                        700));
     try {
       sim.advance(1);
       FAIL() << "the guard did not trip";
@@ -91,7 +97,9 @@ TEST(Guard, ParticleAboveTheSpeedLimitTrips) {
     EngineConfig c = open_space();
     c.guard_speed = 20;
     // Particle 1 at 25 m/s, particle 0 at 15 m/s: only 1 is over the limit.
-    Simulation<Space> sim(c, make_store({{{-0.05, 0, 0}, {15, 0, 0}, {0, 0, 0}, 0.01}, {{0.05, 0.05, 0}, {0, 0, 25}, {0, 0, 0}, 0.01}}, 700));
+    Simulation<Space> sim(
+        c, make_store({{{-0.05, 0, 0}, {15, 0, 0}, {0, 0, 0}, 0.01}, {{0.05, 0.05, 0}, {0, 0, 25}, {0, 0, 0}, 0.01}},
+                      700));
     try {
       sim.advance(2);
       FAIL() << "the guard did not trip";
@@ -109,7 +117,8 @@ TEST(Guard, SpeedBelowTheLimitOrLimitOffDoesNotTrip) {
   on_backend([](auto space) {
     using Space = decltype(space);
     EngineConfig c = open_space();
-    const auto bed = make_store({{{-0.05, 0, 0}, {15, 0, 0}, {0, 0, 0}, 0.01}, {{0.05, 0.05, 0}, {0, 0, 19.9}, {0, 0, 0}, 0.01}}, 700);
+    const auto bed = make_store(
+        {{{-0.05, 0, 0}, {15, 0, 0}, {0, 0, 0}, 0.01}, {{0.05, 0.05, 0}, {0, 0, 19.9}, {0, 0, 0}, 0.01}}, 700);
     c.guard_speed = 20;
     Simulation<Space> limited(c, bed);
     EXPECT_NO_THROW(limited.advance(10));

@@ -25,7 +25,8 @@ struct ImpactRecord {
 
 //! Steps until the contact has ended; overlap(state) > 0 means touching.
 template <class Space>
-ImpactRecord run_impact(Simulation<Space>& sim, const std::function<real(const HostParticles&)>& overlap, int max_steps) {
+ImpactRecord run_impact(Simulation<Space>& sim, const std::function<real(const HostParticles&)>& overlap,
+                        int max_steps) {
   ImpactRecord rec;
   for (int k = 1; k <= max_steps; ++k) {
     sim.advance(1);
@@ -57,36 +58,39 @@ int row_of(const HostParticles& s, GlobalId g) {
 
 TEST(Impact, HookeHeadOnRestitutionAndDuration) {
   // Both integrators, within the same bounds at the paper's dt.
-  for (const TimeScheme scheme : {TimeScheme::gear6, TimeScheme::verlet}) on_backend([scheme](auto space) {
-    using Space = decltype(space);
-    const real r = 0.01, v0 = 0.5, density = 700;
-    EngineConfig c = paper_config();
-    c.scheme = scheme;
-    c.gravity = {0, 0, 0};
-    c.grid_lo = {-0.1, -0.1, -0.1};
-    c.grid_hi = {0.1, 0.1, 0.1};
-    Simulation<Space> sim(c, make_store({{{-r - 1e-4, 0, 0}, {v0, 0, 0}, {0, 0, 0}, r}, {{r + 1e-4, 0, 0}, {-v0, 0, 0}, {0, 0, 0}, r}}, density));
-    const ImpactRecord rec = run_impact(sim, pair_overlap, 20000);
+  for (const TimeScheme scheme : {TimeScheme::gear6, TimeScheme::verlet})
+    on_backend([scheme](auto space) {
+      using Space = decltype(space);
+      const real r = 0.01, v0 = 0.5, density = 700;
+      EngineConfig c = paper_config();
+      c.scheme = scheme;
+      c.gravity = {0, 0, 0};
+      c.grid_lo = {-0.1, -0.1, -0.1};
+      c.grid_hi = {0.1, 0.1, 0.1};
+      Simulation<Space> sim(
+          c, make_store({{{-r - 1e-4, 0, 0}, {v0, 0, 0}, {0, 0, 0}, r}, {{r + 1e-4, 0, 0}, {-v0, 0, 0}, {0, 0, 0}, r}},
+                        density));
+      const ImpactRecord rec = run_impact(sim, pair_overlap, 20000);
 
-    // Analytic spring-dashpot: m* h'' = -k h - m* gamma h', k = kn r*.
-    const real m = density * 4.0 / 3.0 * kPi * r * r * r;
-    const real k = c.particle.kn * (r / 2), m_eff = m / 2;
-    const real w0 = std::sqrt(k / m_eff), zeta = c.particle.gamma_n / (2 * w0);
-    const real tc = kPi / (w0 * std::sqrt(1 - zeta * zeta));
-    const real e_analytic = std::exp(-c.particle.gamma_n * tc / 2);
+      // Analytic spring-dashpot: m* h'' = -k h - m* gamma h', k = kn r*.
+      const real m = density * 4.0 / 3.0 * kPi * r * r * r;
+      const real k = c.particle.kn * (r / 2), m_eff = m / 2;
+      const real w0 = std::sqrt(k / m_eff), zeta = c.particle.gamma_n / (2 * w0);
+      const real tc = kPi / (w0 * std::sqrt(1 - zeta * zeta));
+      const real e_analytic = std::exp(-c.particle.gamma_n * tc / 2);
 
-    const int a = row_of(rec.after, 0), b = row_of(rec.after, 1);
-    const real e = (rec.after.v(b, 0) - rec.after.v(a, 0)) / (2 * v0);
-    const real duration = (rec.last_contact_step - rec.first_contact_step + 1) * c.dt;
-    RecordProperty("restitution_rel_error", std::to_string(std::abs(e / e_analytic - 1)));
-    std::printf("Hooke head-on (%s): e = %.6f analytic %.6f (rel err %.2e); t_c = %.4e s analytic %.4e s (dt %.0e)\n",
-                scheme == TimeScheme::verlet ? "verlet" : "gear6", e, e_analytic, std::abs(e / e_analytic - 1), duration, tc,
-                c.dt);
-    // The scheme delivers 1.1e-3 at this dt (t_c / 59: the contact starts and ends within a
-    // step, a first-order error); 0.5 % would be 17 % of the energy loss (1 - e = 0.029).
-    EXPECT_NEAR(e / e_analytic, 1.0, 1.5e-3);
-    EXPECT_NEAR(duration, tc, c.dt);
-  });
+      const int a = row_of(rec.after, 0), b = row_of(rec.after, 1);
+      const real e = (rec.after.v(b, 0) - rec.after.v(a, 0)) / (2 * v0);
+      const real duration = (rec.last_contact_step - rec.first_contact_step + 1) * c.dt;
+      RecordProperty("restitution_rel_error", std::to_string(std::abs(e / e_analytic - 1)));
+      std::printf("Hooke head-on (%s): e = %.6f analytic %.6f (rel err %.2e); t_c = %.4e s analytic %.4e s (dt %.0e)\n",
+                  scheme == TimeScheme::verlet ? "verlet" : "gear6", e, e_analytic, std::abs(e / e_analytic - 1),
+                  duration, tc, c.dt);
+      // The scheme delivers 1.1e-3 at this dt (t_c / 59: the contact starts and ends within a
+      // step, a first-order error); 0.5 % would be 17 % of the energy loss (1 - e = 0.029).
+      EXPECT_NEAR(e / e_analytic, 1.0, 1.5e-3);
+      EXPECT_NEAR(duration, tc, c.dt);
+    });
 }
 
 TEST(Impact, HertzElasticMaxOverlapAndDuration) {
@@ -100,7 +104,9 @@ TEST(Impact, HertzElasticMaxOverlapAndDuration) {
     c.grid_lo = {-0.1, -0.1, -0.1};
     c.grid_hi = {0.1, 0.1, 0.1};
     c.dt = 2e-6;
-    Simulation<Space> sim(c, make_store({{{-r - 1e-5, 0, 0}, {v0, 0, 0}, {0, 0, 0}, r}, {{r + 1e-5, 0, 0}, {-v0, 0, 0}, {0, 0, 0}, r}}, density));
+    Simulation<Space> sim(
+        c, make_store({{{-r - 1e-5, 0, 0}, {v0, 0, 0}, {0, 0, 0}, r}, {{r + 1e-5, 0, 0}, {-v0, 0, 0}, {0, 0, 0}, r}},
+                      density));
     const ImpactRecord rec = run_impact(sim, pair_overlap, 200000);
 
     // F = kn sqrt(R*) h^1.5: energy gives h_max = (5 m* v^2 / (4 kn sqrt(R*)))^(2/5),
@@ -160,25 +166,26 @@ HostParticles floor_rebound(const EngineConfig& c, real vt, real vn, real r, rea
 }  // namespace
 
 TEST(Impact, SphereOnWallNormalRestitution) {
-  for (const TimeScheme scheme : {TimeScheme::gear6, TimeScheme::verlet}) on_backend([scheme](auto space) {
-    using Space = decltype(space);
-    EngineConfig c = paper_config();
-    c.scheme = scheme;
-    const real r = 0.01, vn = 0.5;
-    ImpactRecord rec;
-    const HostParticles after = wall_impact<Space>(c, 0.0, vn, r, &rec);
-    const real m = 700 * 4.0 / 3.0 * kPi * r * r * r;
-    const real w0 = std::sqrt(c.wall.kn * r / m), zeta = c.wall.gamma_n / (2 * w0);
-    const real tc = kPi / (w0 * std::sqrt(1 - zeta * zeta));
-    const real e_analytic = std::exp(-c.wall.gamma_n * tc / 2);
-    const real e = after.v(0, 1) / vn;
-    std::printf("Sphere-wall normal (%s): e = %.6f analytic %.6f (rel err %.2e)\n", scheme == TimeScheme::verlet ? "verlet" : "gear6",
-                e, e_analytic, std::abs(e / e_analytic - 1));
-    EXPECT_NEAR(e / e_analytic, 1.0, 1.5e-3);  // measured 1.1e-3, as the pair's
-    EXPECT_NEAR((rec.last_contact_step - rec.first_contact_step + 1) * c.dt, tc, c.dt);
-    EXPECT_EQ(after.v(0, 0), 0.0);
-    EXPECT_EQ(after.w(0, 2), 0.0);
-  });
+  for (const TimeScheme scheme : {TimeScheme::gear6, TimeScheme::verlet})
+    on_backend([scheme](auto space) {
+      using Space = decltype(space);
+      EngineConfig c = paper_config();
+      c.scheme = scheme;
+      const real r = 0.01, vn = 0.5;
+      ImpactRecord rec;
+      const HostParticles after = wall_impact<Space>(c, 0.0, vn, r, &rec);
+      const real m = 700 * 4.0 / 3.0 * kPi * r * r * r;
+      const real w0 = std::sqrt(c.wall.kn * r / m), zeta = c.wall.gamma_n / (2 * w0);
+      const real tc = kPi / (w0 * std::sqrt(1 - zeta * zeta));
+      const real e_analytic = std::exp(-c.wall.gamma_n * tc / 2);
+      const real e = after.v(0, 1) / vn;
+      std::printf("Sphere-wall normal (%s): e = %.6f analytic %.6f (rel err %.2e)\n",
+                  scheme == TimeScheme::verlet ? "verlet" : "gear6", e, e_analytic, std::abs(e / e_analytic - 1));
+      EXPECT_NEAR(e / e_analytic, 1.0, 1.5e-3);  // measured 1.1e-3, as the pair's
+      EXPECT_NEAR((rec.last_contact_step - rec.first_contact_step + 1) * c.dt, tc, c.dt);
+      EXPECT_EQ(after.v(0, 0), 0.0);
+      EXPECT_EQ(after.w(0, 2), 0.0);
+    });
 }
 
 TEST(Impact, SphereOnWallObliqueSlidingMatchesWalton) {
@@ -198,8 +205,8 @@ TEST(Impact, SphereOnWallObliqueSlidingMatchesWalton) {
       const real e = after.v(0, 1) / vn;
       const real vt_walton = vt - c.wall.mu * (1 + e) * vn;
       const real w_walton = -2.5 * c.wall.mu * (1 + e) * vn / r;
-      std::printf("Oblique sliding vt/vn=%.2f: vt' = %.6f Walton %.6f (rel %.2e); w' = %.4f Walton %.4f (rel %.2e)\n", vt / vn,
-                  after.v(0, 0), vt_walton, std::abs(after.v(0, 0) / vt_walton - 1), after.w(0, 2), w_walton,
+      std::printf("Oblique sliding vt/vn=%.2f: vt' = %.6f Walton %.6f (rel %.2e); w' = %.4f Walton %.4f (rel %.2e)\n",
+                  vt / vn, after.v(0, 0), vt_walton, std::abs(after.v(0, 0) / vt_walton - 1), after.w(0, 2), w_walton,
                   std::abs(after.w(0, 2) / w_walton - 1));
       EXPECT_NEAR(after.v(0, 0) / vt_walton, 1.0, 0.01);
       EXPECT_NEAR(after.w(0, 2) / w_walton, 1.0, 0.01);
@@ -268,10 +275,11 @@ TEST(Impact, SphereOnWallObliqueStickingRollsAway) {
     // converged five orders below the engine's differences.
     const reference::Rebound ref = reference::oblique_rebound(model, vt, vn, dt / 200);
     const reference::Rebound ref_half = reference::oblique_rebound(model, vt, vn, dt / 400);
-    std::printf("Oblique sticking reference: v_t'/v_t = %.6f, omega' r/v_t = %.6f, slip/v_t = %.6f (rigid 5/7 = %.4f); "
-                "halving its step moves them by %.1e %.1e %.1e\n",
-                ref.vt / vt, ref.spin * r / vt, ref.slip / vt, 5.0 / 7.0, (ref_half.vt - ref.vt) / vt,
-                (ref_half.spin - ref.spin) * r / vt, (ref_half.slip - ref.slip) / vt);
+    std::printf(
+        "Oblique sticking reference: v_t'/v_t = %.6f, omega' r/v_t = %.6f, slip/v_t = %.6f (rigid 5/7 = %.4f); "
+        "halving its step moves them by %.1e %.1e %.1e\n",
+        ref.vt / vt, ref.spin * r / vt, ref.slip / vt, 5.0 / 7.0, (ref_half.vt - ref.vt) / vt,
+        (ref_half.spin - ref.spin) * r / vt, (ref_half.slip - ref.slip) / vt);
     EXPECT_NEAR(ref_half.vt, ref.vt, 1e-7 * vt);
     EXPECT_NEAR(ref_half.spin * r, ref.spin * r, 1e-7 * vt);
     EXPECT_NEAR(ref_half.slip, ref.slip, 1e-7 * vt);
@@ -293,10 +301,10 @@ TEST(Impact, SphereOnWallObliqueStickingRollsAway) {
     const std::vector<ReboundDifference> at_dt = engine_differences(dt), at_half = engine_differences(dt / 2);
     const ReboundDifference mean_dt = mean(at_dt), mean_half = mean(at_half);
     for (int j = 0; j < onsets; ++j)
-      std::printf("  onset %d/%d, engine - reference (v_t units): v_t' %+.2e, omega' r %+.2e, slip %+.2e at dt; "
-                  "%+.2e, %+.2e, %+.2e at dt/2\n",
-                  j, onsets, at_dt[j].vt, at_dt[j].spin_r, at_dt[j].slip, at_half[j].vt, at_half[j].spin_r,
-                  at_half[j].slip);
+      std::printf(
+          "  onset %d/%d, engine - reference (v_t units): v_t' %+.2e, omega' r %+.2e, slip %+.2e at dt; "
+          "%+.2e, %+.2e, %+.2e at dt/2\n",
+          j, onsets, at_dt[j].vt, at_dt[j].spin_r, at_dt[j].slip, at_half[j].vt, at_half[j].spin_r, at_half[j].slip);
     std::printf("  mean over the onsets: %+.3e %+.3e %+.3e at dt, %+.3e %+.3e %+.3e at dt/2\n", mean_dt.vt,
                 mean_dt.spin_r, mean_dt.slip, mean_half.vt, mean_half.spin_r, mean_half.slip);
 
@@ -341,10 +349,11 @@ TEST(Impact, SphereOnWallObliqueStickingTangentialStartFromTouch) {
       const ReboundDifference s1 = mean(sticking_rebound_differences<Space>(step, dt, vt, vn, r, ref, onsets));
       const ReboundDifference t1 = mean(sticking_rebound_differences<Space>(touch, dt, vt, vn, r, ref, onsets));
       const ReboundDifference t2 = mean(sticking_rebound_differences<Space>(touch, dt / 2, vt, vn, r, ref, onsets));
-      std::printf("%s, mean over the onsets (v_t units): step %+.3e %+.3e %+.3e; touch %+.3e %+.3e %+.3e at dt, "
-                  "%+.3e %+.3e %+.3e at dt/2\n",
-                  scheme == TimeScheme::gear6 ? "gear6" : "verlet", s1.vt, s1.spin_r, s1.slip, t1.vt, t1.spin_r,
-                  t1.slip, t2.vt, t2.spin_r, t2.slip);
+      std::printf(
+          "%s, mean over the onsets (v_t units): step %+.3e %+.3e %+.3e; touch %+.3e %+.3e %+.3e at dt, "
+          "%+.3e %+.3e %+.3e at dt/2\n",
+          scheme == TimeScheme::gear6 ? "gear6" : "verlet", s1.vt, s1.spin_r, s1.slip, t1.vt, t1.spin_r, t1.slip, t2.vt,
+          t2.spin_r, t2.slip);
       // Measured (mean spin r, slip; v_t units): Gear-6 step -4.24e-3, -5.96e-3, touch +1.78e-3,
       // +2.47e-3 (0.42 of step), at dt/2 +8.26e-4, +1.15e-3 (0.46); Verlet step -6.62e-3,
       // -9.28e-3, touch -5.61e-4, -7.86e-4 (0.085 of step), at dt/2 -4.87e-4, -6.81e-4 (0.87:
@@ -378,9 +387,9 @@ TEST(Impact, WallHistoryIsErasedWhenTheSphereLeaves) {
 }
 
 TEST(Impact, ObliquePairConservesMomentumAndAngularMomentum) {
-  // Newton's third law for force and torque (through the conservation laws): in a frictional, oblique pair collision (no
-  // gravity, no walls) linear momentum and angular momentum about the origin (orbital plus
-  // spin) are conserved, since the pair forces are opposite and act at one contact point.
+  // Newton's third law for force and torque (through the conservation laws): in a frictional, oblique pair collision
+  // (no gravity, no walls) linear momentum and angular momentum about the origin (orbital plus spin) are conserved,
+  // since the pair forces are opposite and act at one contact point.
   on_backend([](auto space) {
     using Space = decltype(space);
     EngineConfig c = paper_config();
@@ -406,7 +415,8 @@ TEST(Impact, ObliquePairConservesMomentumAndAngularMomentum) {
     momenta(rec.after, p1, l1);
     const real pscale = std::sqrt(norm2(p0)) + 1e-30, lscale = std::sqrt(norm2(l0));
     EXPECT_LT(std::sqrt(norm2(p1 - p0)) / pscale, 1e-12);
-    std::printf("dt %.1e: |dp|/|p| = %.2e, |dL|/|L| = %.2e\n", c.dt, std::sqrt(norm2(p1 - p0)) / pscale, std::sqrt(norm2(l1 - l0)) / lscale);
+    std::printf("dt %.1e: |dp|/|p| = %.2e, |dL|/|L| = %.2e\n", c.dt, std::sqrt(norm2(p1 - p0)) / pscale,
+                std::sqrt(norm2(l1 - l0)) / lscale);
     // Angular momentum is conserved only to the integrator's accuracy (the spin uses the
     // first-order Gear set, the orbit the second-order one): measured 1.2e-5 at dt = 1e-5,
     // 2.0e-6 at 2.5e-6. A torque off by a factor of two gives about 1e-2.

@@ -70,7 +70,9 @@ TEST(Neighbors, EqualsBruteForcePairSet) {
             found.insert({h.gid(i), pgid(k)});
             ASSERT_EQ(owner(k), i);
             ASSERT_EQ(h.gid(partner(k)), pgid(k));
-            if (k > row_start(i)) { ASSERT_LT(pgid(k - 1), pgid(k)) << "row not sorted by gid"; }
+            if (k > row_start(i)) {
+              ASSERT_LT(pgid(k - 1), pgid(k)) << "row not sorted by gid";
+            }
             // The contact writes what the partner receives into the partner's reverse row.
             const int m = partner_slot(k);
             ASSERT_GE(m, rev_start(partner(k)));
@@ -88,7 +90,9 @@ TEST(Neighbors, EqualsBruteForcePairSet) {
             while (k < row_start(o + 1) && partner(k) != i) ++k;
             ASSERT_LT(k, row_start(o + 1)) << "reverse entry's owner does not list the particle";
             ASSERT_EQ(partner_slot(k), m) << "the owner's contact points at the wrong reverse entry";
-            if (m > rev_start(i)) { ASSERT_LT(h.gid(rev_owner(m - 1)), h.gid(o)) << "reverse row not sorted by gid"; }
+            if (m > rev_start(i)) {
+              ASSERT_LT(h.gid(rev_owner(m - 1)), h.gid(o)) << "reverse row not sorted by gid";
+            }
           }
           for (int j = 0; j < h.size(); ++j) {
             if (h.gid(j) <= h.gid(i)) continue;
@@ -120,7 +124,9 @@ TEST(Neighbors, CellSlicesAreDeterministic) {
     for (int c = 0; c < grid.num_cells(); ++c)
       for (int a = start(c); a < start(c + 1); ++a) {
         ASSERT_EQ(cell(p(a)), c);
-        if (a > start(c)) { ASSERT_LT(p(a - 1), p(a)); }
+        if (a > start(c)) {
+          ASSERT_LT(p(a - 1), p(a));
+        }
       }
     ASSERT_EQ(start(grid.num_cells()), h.size());
   });

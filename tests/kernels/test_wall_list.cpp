@@ -71,7 +71,8 @@ TEST(WallList, StirredBedIndependentOfRebuildSchedule) {
     const HostParticles s = lazy.host_state();
     int bar_history = 0;
     for (int i = 0; i < s.size(); ++i)
-      bar_history += s.wall_history(i, kBarSlot, 0) != 0 || s.wall_history(i, kBarSlot, 1) != 0 || s.wall_history(i, kBarSlot, 2) != 0;
+      bar_history += s.wall_history(i, kBarSlot, 0) != 0 || s.wall_history(i, kBarSlot, 1) != 0 ||
+                     s.wall_history(i, kBarSlot, 2) != 0;
     EXPECT_GT(bar_history, 3) << "particles in contact with the bar at the end: the comparison covers its contacts";
   });
 }

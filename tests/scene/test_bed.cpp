@@ -132,7 +132,8 @@ TEST(Bed, ColumnFollowsGravity) {
   expect_inside_footprint(s, bed.particles);
   EXPECT_GE(min_separation_ratio(bed.particles), 1.01 * (1 - 1e-12));
   double lowest = 1;
-  for (int i = 0; i < bed.particles.size(); ++i) lowest = std::min(lowest, bed.particles.x(i, 0) - bed.particles.radius(i));
+  for (int i = 0; i < bed.particles.size(); ++i)
+    lowest = std::min(lowest, bed.particles.x(i, 0) - bed.particles.radius(i));
   EXPECT_LT(lowest, 0.0) << "the paper bed does not fit a 0.2 m deep box either way";
   EXPECT_DOUBLE_EQ(bed.extent.height, 0.2 - lowest);
 }
@@ -209,7 +210,8 @@ TEST(Bed, ClosedBoxThatIsTooSmall) {
       "particles.count");
   EXPECT_NE(msg.find("top wall"), std::string::npos) << msg;
   // A closed box that is big enough is fine.
-  const Scene roomy = default_scene({"domain.walls=[\"x-\",\"x+\",\"y-\",\"y+\",\"z-\",\"z+\"]", "particles.count=200"});
+  const Scene roomy =
+      default_scene({"domain.walls=[\"x-\",\"x+\",\"y-\",\"y+\",\"z-\",\"z+\"]", "particles.count=200"});
   const PreparedBed bed = make_initial_bed(roomy);
   EXPECT_EQ(bed.extent.height, 0.4);
   for (int i = 0; i < bed.particles.size(); ++i) ASSERT_LE(bed.particles.x(i, 1) + bed.particles.radius(i), 0.4);
@@ -217,10 +219,12 @@ TEST(Bed, ClosedBoxThatIsTooSmall) {
 
 TEST(Bed, FootprintTooNarrowForTheClearance) {
   // 2 r < extent passes validation, 2 r (1 + gap) does not fit.
-  expect_input_error([] { make_initial_bed(default_scene({"particles.radius_min=0.0995", "particles.radius_max=0.0995",
-                                                           "particles.count=1", "stirrer.size=[0.01,0.01]",
-                                                           "stirrer.start=[0,0]"})); },
-                     "particles.radius_max");
+  expect_input_error(
+      [] {
+        make_initial_bed(default_scene({"particles.radius_min=0.0995", "particles.radius_max=0.0995",
+                                        "particles.count=1", "stirrer.size=[0.01,0.01]", "stirrer.start=[0,0]"}));
+      },
+      "particles.radius_max");
 }
 
 TEST(Bed, TwentyThousandParticlesAreQuick) {
@@ -322,7 +326,8 @@ TEST(BedCsv, MalformedFiles) {
     EXPECT_NE(msg.find(path), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.expect), std::string::npos) << msg;
   }
-  const std::string missing = expect_input_error([] { make_initial_bed(csv_scene(scratch("nope.csv"))); }, "particles.file");
+  const std::string missing =
+      expect_input_error([] { make_initial_bed(csv_scene(scratch("nope.csv"))); }, "particles.file");
   EXPECT_NE(missing.find("cannot open"), std::string::npos) << missing;
 }
 

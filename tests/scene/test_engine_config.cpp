@@ -60,10 +60,10 @@ TEST(EngineConfig, PaperMapping) {
 }
 
 TEST(EngineConfig, WallMaterialLawBarAndGrid) {
-  const Scene s = default_scene({"wall_material.friction=0.9", "wall_material.youngs_modulus=2e7",
-                                 "wall_material.poisson_ratio=0", "wall_material.shear_modulus=1e6",
-                                 "wall_material.damping_normal=5", "contact.normal=hertz", "domain.min=[-0.1,0,-0.1]",
-                                 "stirrer.start=[0.0,0.01]"});
+  const Scene s =
+      default_scene({"wall_material.friction=0.9", "wall_material.youngs_modulus=2e7", "wall_material.poisson_ratio=0",
+                     "wall_material.shear_modulus=1e6", "wall_material.damping_normal=5", "contact.normal=hertz",
+                     "domain.min=[-0.1,0,-0.1]", "stirrer.start=[0.0,0.01]"});
   const EngineConfig c = make_engine_config(s, paper_extent());
   EXPECT_EQ(c.law, NormalLaw::hertz);
   EXPECT_EQ(c.particle.mu, 0.5);
@@ -173,7 +173,8 @@ TEST(AutoDt, DefaultSafetyPerScheme) {
   const Scene verlet = default_scene({"time.dt=auto", "integrator.scheme=\"verlet\""});
   EXPECT_EQ(verlet.time.dt_safety, 1.0 / 15.0);
   EXPECT_NEAR(resolve_dt(verlet, paper_extent()), tc / 15.0, 1e-16);
-  EXPECT_EQ(default_scene({"time.dt=auto", "integrator.scheme=\"verlet\"", "time.dt_safety=0.02"}).time.dt_safety, 0.02);
+  EXPECT_EQ(default_scene({"time.dt=auto", "integrator.scheme=\"verlet\"", "time.dt_safety=0.02"}).time.dt_safety,
+            0.02);
   EXPECT_EQ(default_scene({"time.dt=auto", "integrator.scheme=\"gear6\"", "time.dt_safety=0.1"}).time.dt_safety, 0.1);
 }
 

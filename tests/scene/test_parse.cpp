@@ -168,8 +168,9 @@ TEST(SceneParse, DefaultWindowFollowsTheOverriddenDuration) {
 }
 
 TEST(SceneOverrides, ValuesAreTomlOrBareWords) {
-  const Scene s = parse_scene(kMinimalScene, {"time.duration=5", "domain.walls=[\"x-\",\"y-\"]", "time.dt=\"auto\"",
-                                              "contact.normal=hertz", " material.friction = 0.75 ", "time.dt_safety=1"});
+  const Scene s =
+      parse_scene(kMinimalScene, {"time.duration=5", "domain.walls=[\"x-\",\"y-\"]", "time.dt=\"auto\"",
+                                  "contact.normal=hertz", " material.friction = 0.75 ", "time.dt_safety=1"});
   EXPECT_EQ(s.time.duration, 5.0);
   EXPECT_EQ(s.domain.walls, (std::array<bool, 6>{true, false, true, false, false, false}));
   EXPECT_TRUE(s.time.dt_auto);
@@ -181,8 +182,8 @@ TEST(SceneOverrides, ValuesAreTomlOrBareWords) {
 }
 
 TEST(SceneOverrides, CanAddATable) {
-  const Scene s = parse_scene(kMinimalScene, {"stirrer.size=[0.1,0.1]", "stirrer.start=[0,0]", "stirrer.stroke=0.5",
-                                              "stirrer.period=2"});
+  const Scene s = parse_scene(
+      kMinimalScene, {"stirrer.size=[0.1,0.1]", "stirrer.start=[0,0]", "stirrer.stroke=0.5", "stirrer.period=2"});
   ASSERT_TRUE(s.stirrer.has_value());
   EXPECT_EQ(s.stirrer->stroke, 0.5);
   // A partial new table is still checked for its required keys.
@@ -227,7 +228,8 @@ TEST(SceneOverrides, ErrorsSayTheyCameFromTheOverride) {
   EXPECT_NE(msg.find("material.friction = -0.2: must be >= 0"), std::string::npos) << msg;
   EXPECT_NE(msg.find("override 'material.friction=-0.2'"), std::string::npos) << msg;
   const std::string in_file = expect_input_error(
-      [] { parse_scene(std::string(kMinimalScene) + "[contact]\nnormal = 'hurtz'\n", {}, "x.toml"); }, "contact.normal");
+      [] { parse_scene(std::string(kMinimalScene) + "[contact]\nnormal = 'hurtz'\n", {}, "x.toml"); },
+      "contact.normal");
   EXPECT_NE(in_file.find("(in x.toml)"), std::string::npos) << in_file;
   EXPECT_NE(in_file.find("did you mean 'hertz'"), std::string::npos) << in_file;
   const std::string table = expect_input_error([] { parse_scene(kMinimalScene, {"foo.bar=1"}); }, "foo");
@@ -261,8 +263,9 @@ TEST(SceneRoundTrip, PaperScene) {
 }
 
 TEST(SceneRoundTrip, FullSceneAndAwkwardDoubles) {
-  const Scene s = parse_scene(kFullScene, {"material.density=2500.0000000000005", "physics.gravity=[0.1, 0.2, 0.30000000000000004]",
-                                           "analysis.rv=0.1e-2", "integrator.skin=3.3333333333333335e-4"});
+  const Scene s =
+      parse_scene(kFullScene, {"material.density=2500.0000000000005", "physics.gravity=[0.1, 0.2, 0.30000000000000004]",
+                               "analysis.rv=0.1e-2", "integrator.skin=3.3333333333333335e-4"});
   EXPECT_EQ(s.material.density, 2500.0000000000005);
   const Scene back = parse_scene(to_toml(s), {}, "round trip");
   EXPECT_TRUE(back == s) << to_toml(s);
@@ -270,7 +273,8 @@ TEST(SceneRoundTrip, FullSceneAndAwkwardDoubles) {
 }
 
 TEST(SceneRoundTrip, FileBedNoBarAutoDt) {
-  const Scene s = parse_scene(kMinimalScene, {"particles.file=beds/a \"quoted\" name.csv", "time.dt=auto", "domain.walls=[]"});
+  const Scene s =
+      parse_scene(kMinimalScene, {"particles.file=beds/a \"quoted\" name.csv", "time.dt=auto", "domain.walls=[]"});
   const Scene back = parse_scene(to_toml(s));
   EXPECT_TRUE(back == s) << to_toml(s);
   EXPECT_EQ(back.particles.file, "beds/a \"quoted\" name.csv");
@@ -293,24 +297,56 @@ TEST(SceneRoundTrip, EqualityAndTheWriterNoticeEveryKey) {
   // The comparison is what the round trip tests rely on, and the writer is what a run stores:
   // a change of any key must make the scenes differ and change that key's line. One valid
   // change per key of the format (a key added without one here fails the first check).
-  const std::map<std::string, std::string> change = {
-      {"domain.min", "[-0.01,0,0]"}, {"domain.max", "[0.2,0.4,0.3]"}, {"domain.walls", "[\"x-\"]"},
-      {"stirrer.size", "[0.04,0.06]"}, {"stirrer.start", "[0.031,0]"}, {"stirrer.stroke", "0.09"},
-      {"stirrer.period", "21"}, {"stirrer.max_force", "300"}, {"particles.count", "1500"},
-      {"particles.radius_min", "0.006"}, {"particles.radius_max", "0.014"},
-      {"particles.distribution", "uniform_volume"}, {"particles.seed", "2"}, {"particles.file", "bed.csv"},
-      {"material.density", "800"}, {"material.youngs_modulus", "2e7"}, {"material.poisson_ratio", "0.3"},
-      {"material.shear_modulus", "3.1e6"}, {"material.damping_normal", "90"}, {"material.damping_tangential", "90"},
-      {"material.friction", "0.4"}, {"wall_material.youngs_modulus", "2e7"}, {"wall_material.poisson_ratio", "0.3"},
-      {"wall_material.shear_modulus", "3.1e6"}, {"wall_material.damping_normal", "90"},
-      {"wall_material.damping_tangential", "90"}, {"wall_material.friction", "0.6"}, {"contact.normal", "hertz"},
-      {"contact.tangential_start", "touch"}, {"integrator.scheme", "verlet"}, {"integrator.skin", "0.002"},
-      {"time.dt", "auto"}, {"time.dt_safety", "0.1"}, {"time.dt_check", "warn"}, {"time.duration", "30"},
-      {"time.settle", "1"}, {"time.resettle", "0.25"}, {"physics.gravity", "[0,-9.81,0]"}, {"output.file", "x.h5"},
-      {"output.snapshot_interval", "2"}, {"output.timeseries_interval", "0.02"}, {"output.checkpoint_interval", "5"},
-      {"analysis.rv", "0.02"}, {"analysis.window", "[0,50]"}, {"analysis.exclude_stroke_ends", "0.5"},
-      {"guard.max_overlap", "0.4"}, {"guard.max_speed", "0"}, {"guard.energy_jump", "0"},
-      {"ensemble.velocity_perturbation", "1e-9"}, {"ensemble.member", "3"}};
+  const std::map<std::string, std::string> change = {{"domain.min", "[-0.01,0,0]"},
+                                                     {"domain.max", "[0.2,0.4,0.3]"},
+                                                     {"domain.walls", "[\"x-\"]"},
+                                                     {"stirrer.size", "[0.04,0.06]"},
+                                                     {"stirrer.start", "[0.031,0]"},
+                                                     {"stirrer.stroke", "0.09"},
+                                                     {"stirrer.period", "21"},
+                                                     {"stirrer.max_force", "300"},
+                                                     {"particles.count", "1500"},
+                                                     {"particles.radius_min", "0.006"},
+                                                     {"particles.radius_max", "0.014"},
+                                                     {"particles.distribution", "uniform_volume"},
+                                                     {"particles.seed", "2"},
+                                                     {"particles.file", "bed.csv"},
+                                                     {"material.density", "800"},
+                                                     {"material.youngs_modulus", "2e7"},
+                                                     {"material.poisson_ratio", "0.3"},
+                                                     {"material.shear_modulus", "3.1e6"},
+                                                     {"material.damping_normal", "90"},
+                                                     {"material.damping_tangential", "90"},
+                                                     {"material.friction", "0.4"},
+                                                     {"wall_material.youngs_modulus", "2e7"},
+                                                     {"wall_material.poisson_ratio", "0.3"},
+                                                     {"wall_material.shear_modulus", "3.1e6"},
+                                                     {"wall_material.damping_normal", "90"},
+                                                     {"wall_material.damping_tangential", "90"},
+                                                     {"wall_material.friction", "0.6"},
+                                                     {"contact.normal", "hertz"},
+                                                     {"contact.tangential_start", "touch"},
+                                                     {"integrator.scheme", "verlet"},
+                                                     {"integrator.skin", "0.002"},
+                                                     {"time.dt", "auto"},
+                                                     {"time.dt_safety", "0.1"},
+                                                     {"time.dt_check", "warn"},
+                                                     {"time.duration", "30"},
+                                                     {"time.settle", "1"},
+                                                     {"time.resettle", "0.25"},
+                                                     {"physics.gravity", "[0,-9.81,0]"},
+                                                     {"output.file", "x.h5"},
+                                                     {"output.snapshot_interval", "2"},
+                                                     {"output.timeseries_interval", "0.02"},
+                                                     {"output.checkpoint_interval", "5"},
+                                                     {"analysis.rv", "0.02"},
+                                                     {"analysis.window", "[0,50]"},
+                                                     {"analysis.exclude_stroke_ends", "0.5"},
+                                                     {"guard.max_overlap", "0.4"},
+                                                     {"guard.max_speed", "0"},
+                                                     {"guard.energy_jump", "0"},
+                                                     {"ensemble.velocity_perturbation", "1e-9"},
+                                                     {"ensemble.member", "3"}};
   const Scene base = default_scene();
   const auto base_lines = written_keys(to_toml(base));
   std::size_t keys = 0;
@@ -341,10 +377,11 @@ TEST(SceneRoundTrip, GuardAndTimeStepCheck) {
   EXPECT_TRUE(d.guard.max_speed_auto);
   EXPECT_EQ(d.guard.energy_jump, 1000.0);
   EXPECT_EQ(d.time.dt_check, DtCheck::refuse);
-  EXPECT_NE(to_toml(d).find("\n[guard]\nmax_overlap = 2.0\nmax_speed = \"auto\"\nenergy_jump = 1000.0\n"), std::string::npos)
+  EXPECT_NE(to_toml(d).find("\n[guard]\nmax_overlap = 2.0\nmax_speed = \"auto\"\nenergy_jump = 1000.0\n"),
+            std::string::npos)
       << to_toml(d);
-  const Scene s = default_scene({"guard.max_overlap=0.25", "guard.max_speed=12.5", "guard.energy_jump=0",
-                                 "time.dt_check=off"});
+  const Scene s =
+      default_scene({"guard.max_overlap=0.25", "guard.max_speed=12.5", "guard.energy_jump=0", "time.dt_check=off"});
   EXPECT_EQ(s.guard.max_overlap, 0.25);
   EXPECT_FALSE(s.guard.max_speed_auto);
   EXPECT_EQ(s.guard.max_speed, 12.5);
@@ -359,7 +396,8 @@ TEST(SceneRoundTrip, Ensemble) {
   const Scene d = default_scene();
   EXPECT_EQ(d.ensemble.velocity_perturbation, 0.0);
   EXPECT_EQ(d.ensemble.member, 0u);
-  EXPECT_NE(to_toml(d).find("\n[ensemble]\nvelocity_perturbation = 0.0\nmember = 0\n"), std::string::npos) << to_toml(d);
+  EXPECT_NE(to_toml(d).find("\n[ensemble]\nvelocity_perturbation = 0.0\nmember = 0\n"), std::string::npos)
+      << to_toml(d);
   const Scene s = default_scene({"ensemble.velocity_perturbation=1e-9", "ensemble.member=12"});
   EXPECT_EQ(s.ensemble.velocity_perturbation, 1e-9);
   EXPECT_EQ(s.ensemble.member, 12u);
@@ -459,7 +497,8 @@ TEST(SceneDocs, TheKeyTablesAreTheParsersKeys) {
   }
   for (const auto& [t, keys] : documented) {
     ASSERT_TRUE(parsed.count(t)) << "apps/scenes/README.md documents [" << t << "], which the parser does not know";
-    for (const std::string& k : keys) EXPECT_TRUE(parsed[t].count(k)) << t << "." << k << " is documented but not parsed";
+    for (const std::string& k : keys)
+      EXPECT_TRUE(parsed[t].count(k)) << t << "." << k << " is documented but not parsed";
   }
 }
 

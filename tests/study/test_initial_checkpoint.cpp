@@ -59,14 +59,15 @@ void settle_bed(const std::string& dir) {
 TEST(InitialCheckpoint, ContinuesTheSettledBedBitForBitWithItsHistory) {
   const std::string dir = scratch_dir();
   settle_bed(dir);
-  const auto a = run_granmix(small({"run"}, {"--set", "time.duration=0.03", "--initial-checkpoint", "bed.checkpoint.h5",
-                                             "-q", "-o", "a.h5"}),
-                             dir);
+  const auto a = run_granmix(
+      small({"run"}, {"--set", "time.duration=0.03", "--initial-checkpoint", "bed.checkpoint.h5", "-q", "-o", "a.h5"}),
+      dir);
   ASSERT_EQ(a.rc, 0) << a.err;
-  const auto b = run_granmix({"run", "--restart", "bed.checkpoint.h5", "--set", "time.duration=0.03", "-q", "-o", "b.h5"},
-                             dir);
+  const auto b =
+      run_granmix({"run", "--restart", "bed.checkpoint.h5", "--set", "time.duration=0.03", "-q", "-o", "b.h5"}, dir);
   ASSERT_EQ(b.rc, 0) << b.err;
-  const auto c = run_granmix(small({"run"}, {"--set", "time.duration=0.03", "--initial", "bed.h5", "-q", "-o", "c.h5"}), dir);
+  const auto c =
+      run_granmix(small({"run"}, {"--set", "time.duration=0.03", "--initial", "bed.h5", "-q", "-o", "c.h5"}), dir);
   ASSERT_EQ(c.rc, 0) << c.err;
 
   // t = 0 is the settled bed as it is.
@@ -88,7 +89,8 @@ TEST(InitialCheckpoint, EnsembleMembersArePerturbedCopiesOfTheBed) {
   const std::string dir = scratch_dir();
   settle_bed(dir);
   const auto member = [&](const std::string& out, const std::vector<std::string>& keys) {
-    std::vector<std::string> more = {"--set", "time.duration=0.03", "--initial-checkpoint", "bed.checkpoint.h5", "-o", out};
+    std::vector<std::string> more = {"--set", "time.duration=0.03", "--initial-checkpoint", "bed.checkpoint.h5", "-o",
+                                     out};
     for (const std::string& k : keys) more.insert(more.end(), {"--set", k});
     return run_granmix(small({"run"}, more), dir);
   };
@@ -137,9 +139,9 @@ TEST(InitialCheckpoint, ResettlesWhenTheForcesAtRestDiffer) {
   settle_bed(dir);
   const Snapshot bed = read_last_snapshot(dir + "/bed.h5");
   // Lighter particles: the bed springs up, so the run settles again before its t = 0.
-  const auto r = run_granmix(small({"run"}, {"--set", "material.density=500", "--initial-checkpoint",
-                                             "bed.checkpoint.h5", "-o", "light.h5"}),
-                             dir);
+  const auto r = run_granmix(
+      small({"run"}, {"--set", "material.density=500", "--initial-checkpoint", "bed.checkpoint.h5", "-o", "light.h5"}),
+      dir);
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.err.find("re-settling for at most time.resettle = 0.5 s first, as material.density differs"),
             std::string::npos)
@@ -152,9 +154,7 @@ TEST(InitialCheckpoint, ResettlesWhenTheForcesAtRestDiffer) {
   ASSERT_EQ(n.rc, 0) << n.err;
   EXPECT_TRUE(same_bits(read_snapshot(dir + "/as_is.h5", 0).x, bed.x));
   // The bed's own forces: no re-settling note.
-  const auto same = run_granmix(small({"run"}, {"--initial-checkpoint", "bed.checkpoint.h5", "-o",
-                                                "same.h5"}),
-                                dir);
+  const auto same = run_granmix(small({"run"}, {"--initial-checkpoint", "bed.checkpoint.h5", "-o", "same.h5"}), dir);
   ASSERT_EQ(same.rc, 0) << same.err;
   EXPECT_NE(same.err.find("with its contact history"), std::string::npos) << same.err;
   EXPECT_EQ(same.err.find("re-settling"), std::string::npos) << same.err;

@@ -45,7 +45,8 @@ TEST(StudyClaims, AClaimedRunIsLeftAloneByCollectByTheStudyAndByATask) {
     const auto collect = with({"--collect-only"});
     EXPECT_EQ(collect.rc, 1);
     EXPECT_NE(collect.out.find("unfinished mu_0.2: running"), std::string::npos) << collect.out;
-    EXPECT_EQ(with({"--print-unfinished"}).out.rfind("settled\n2,3\nruns ", 0), 0u);  // not mu_0.2 (index 0): it is running
+    EXPECT_EQ(with({"--print-unfinished"}).out.rfind("settled\n2,3\nruns ", 0),
+              0u);  // not mu_0.2 (index 0): it is running
     const auto direct = with({"--jobs", "2"});
     EXPECT_EQ(direct.rc, 1) << direct.out;
     EXPECT_NE(direct.out.find("leave mu_0.2 (another process is running it now)"), std::string::npos) << direct.out;
@@ -73,7 +74,8 @@ TEST(StudyClaims, ATaskStoppedBySigtermIsNamedByTheCollect) {
   const std::string dir = scratch_dir(), out = dir + "/out";
   write_text(dir + "/tiny.toml", studytest::kTinyStudy);
   // Long enough to be stopped while it runs (about 8 s; stopped within the first), as Slurm's time limit would.
-  const std::vector<std::string> study{"study", dir + "/tiny.toml", "-o", out, "--no-figures", "--set", "time.duration=10.0"};
+  const std::vector<std::string> study{"study", dir + "/tiny.toml",  "-o", out, "--no-figures",
+                                       "--set", "time.duration=10.0"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> a = study;
     a.insert(a.end(), extra.begin(), extra.end());
@@ -89,8 +91,9 @@ TEST(StudyClaims, ATaskStoppedBySigtermIsNamedByTheCollect) {
   EXPECT_EQ(apptest::wait_child(pid, 60), 128 + SIGTERM) << read_text(dir + "/task.out");
   EXPECT_FALSE(fs::exists(out + "/runs/mu_0.2.h5"));
   const auto collect = run_granmix(with({"--collect-only"}));
-  EXPECT_NE(collect.out.find("unfinished mu_0.2: failed, exit status 143 (SIGTERM: under Slurm, the time limit or scancel)"),
-            std::string::npos)
+  EXPECT_NE(
+      collect.out.find("unfinished mu_0.2: failed, exit status 143 (SIGTERM: under Slurm, the time limit or scancel)"),
+      std::string::npos)
       << collect.out;
   EXPECT_NE(collect.out.find("array tasks 0,1,2,3)"), std::string::npos) << collect.out;
 }

@@ -30,7 +30,8 @@ int shell(const std::string& command) {
 
 //! Runs command in dir with the stand-in sbatch first on PATH; its records in dir/state.
 int with_stub_slurm(const std::string& dir, const std::string& command) {
-  return shell("cd '" + dir + "' && SLURM_STUB_STATE='" + dir + "/state' PATH='" GRANMIX_SLURM_STUB_DIR "':\"$PATH\" " + command);
+  return shell("cd '" + dir + "' && SLURM_STUB_STATE='" + dir + "/state' PATH='" GRANMIX_SLURM_STUB_DIR "':\"$PATH\" " +
+               command);
 }
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -71,8 +72,9 @@ partition = "short"
 setup = ["module load hdf5", "export OMP_PROC_BIND=spread"]
 )");
   const std::string script = dir + "/tiny.sbatch";
-  const auto r = run_granmix({"study", dir + "/tiny.toml", "-o", dir + "/out", "--threads-per-job", "2", "--emit-slurm", script,
-                              "--slurm", "account=proj42", "--slurm", "partition=long", "--set", "time.duration=0.04"});
+  const auto r =
+      run_granmix({"study", dir + "/tiny.toml", "-o", dir + "/out", "--threads-per-job", "2", "--emit-slurm", script,
+                   "--slurm", "account=proj42", "--slurm", "partition=long", "--set", "time.duration=0.04"});
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.out.find("bash " + script), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir + "/out/bed.h5"));  // only the script: nothing runs
@@ -90,17 +92,15 @@ setup = ["module load hdf5", "export OMP_PROC_BIND=spread"]
   EXPECT_NE(text.find("#   1 mu_0.5 (also: law_hooke_0.5)\n"), std::string::npos) << text;
   EXPECT_NE(text.find("--array=\"$tasks\" --cpus-per-task=2"), std::string::npos) << text;
   // Every job runs this study with the same --set (the runs' fingerprints depend on it).
-  EXPECT_NE(text.find("\"$GRANMIX\" 'study' '" + dir + "/tiny.toml' '-o' '" + dir + "/out' '--set' 'time.duration=0.04' \"$@\""),
+  EXPECT_NE(text.find("\"$GRANMIX\" 'study' '" + dir + "/tiny.toml' '-o' '" + dir +
+                      "/out' '--set' 'time.duration=0.04' \"$@\""),
             std::string::npos)
       << text;
 
   const std::vector<std::pair<std::vector<std::string>, std::string>> bad{
-      {{"--slurm", "tim=1"}, "--slurm tim"},
-      {{"--slurm", "time=2h"}, "--slurm time"},
-      {{"--slurm", "memory=lots"}, "--slurm memory"},
-      {{"--slurm", "partition=a b"}, "--slurm partition"},
-      {{"--slurm", "noequals"}, "--slurm 'noequals'"},
-      {{"--collect-only", "--only", "mu_0.2"}, "exclude each other"},
+      {{"--slurm", "tim=1"}, "--slurm tim"},           {{"--slurm", "time=2h"}, "--slurm time"},
+      {{"--slurm", "memory=lots"}, "--slurm memory"},  {{"--slurm", "partition=a b"}, "--slurm partition"},
+      {{"--slurm", "noequals"}, "--slurm 'noequals'"}, {{"--collect-only", "--only", "mu_0.2"}, "exclude each other"},
       {{"--only", "mu_0.3"}, "--only 'mu_0.3'"},
   };
   for (const auto& [args, key] : bad) {
@@ -146,7 +146,8 @@ TEST(Slurm, SbatchRunsSettleArrayAndCollectAndResubmittingRunsOnlyTheFailedRun) 
   for (const char* what : {"settle job 1002", "array job 1003", "collect job 1004", "squeue -j 1002,1003,1004"})
     EXPECT_NE(submit_log.find(what), std::string::npos) << what << "\n" << submit_log;
   EXPECT_NE(submit_log.find("bash " + script), std::string::npos) << submit_log;  // the user's file, not Slurm's copy
-  EXPECT_NE(job_states(dir).find("1004 granmix-tiny-collect FAILED"), std::string::npos) << job_states(dir);  // broken failed
+  EXPECT_NE(job_states(dir).find("1004 granmix-tiny-collect FAILED"), std::string::npos)
+      << job_states(dir);  // broken failed
 
   // Each run's own log, its output checked before its marker; the failed run reported by the
   // collect, which ran nothing itself.
@@ -209,7 +210,8 @@ TEST(Slurm, JobsRunByHandWithBashAndCollectRunsNothing) {
   write_text(dir + "/tiny.toml", studytest::kTinyStudy);
   const std::string script = dir + "/tiny.sbatch", out = dir + "/out";
   ASSERT_EQ(run_granmix({"study", dir + "/tiny.toml", "-o", out, "--emit-slurm", script, "--no-figures"}).rc, 0);
-  ASSERT_EQ(shell("cd '" + dir + "' && bash '" + script + "' settle > settle.log 2>&1"), 0) << read_text(dir + "/settle.log");
+  ASSERT_EQ(shell("cd '" + dir + "' && bash '" + script + "' settle > settle.log 2>&1"), 0)
+      << read_text(dir + "/settle.log");
   ASSERT_EQ(shell("cd '" + dir + "' && SLURM_ARRAY_TASK_ID=1 bash '" + script + "' > task.log 2>&1"), 0)
       << read_text(dir + "/task.log");
   EXPECT_TRUE(fs::exists(out + "/runs/mu_0.5.done"));

@@ -64,7 +64,8 @@ std::map<std::string, std::map<std::string, std::string>> read_csv(const std::st
 
 //! The tiny study in dir/out; figures only where a test looks at them (Python costs seconds).
 std::vector<std::string> study_args(const std::string& dir, bool figures = false) {
-  std::vector<std::string> args{"study", dir + "/tiny.toml", "--jobs", "2", "--threads-per-job", "1", "-o", dir + "/out"};
+  std::vector<std::string> args{"study", dir + "/tiny.toml", "--jobs", "2", "--threads-per-job", "1",
+                                "-o",    dir + "/out"};
   if (!figures) args.push_back("--no-figures");
   return args;
 }
@@ -112,7 +113,8 @@ TEST(StudyRun, TinyStudyEndToEndWritesTheCsvAndTheFigures) {
       EXPECT_FALSE(row.at(col).empty()) << col;
     EXPECT_EQ(row.at("t2"), "0.04");  // the window [0, 100] clipped to the run
   }
-  for (const char* f : {"pi_mu.png", "Y_mu.png", "fit_mu.png", "fit_mu_fit.csv", "table_law.csv", "table_law.md", "view.png"}) {
+  for (const char* f :
+       {"pi_mu.png", "Y_mu.png", "fit_mu.png", "fit_mu_fit.csv", "table_law.csv", "table_law.md", "view.png"}) {
     const std::string path = dir + "/out/figures/" + f;
     EXPECT_TRUE(fs::exists(path) && fs::file_size(path) > 40) << path << "\n" << r.out << r.err;
   }
@@ -129,7 +131,8 @@ TEST(StudyRun, SecondInvocationSkipsFinishedRunsAndRedoesBrokenOnes) {
   const std::string first_p_b = read_csv(dir + "/out/summary.csv").at("mu_1.0").at("P_B_cm_s");
   const std::string runs = dir + "/out/runs/";
   std::map<std::string, fs::file_time_type> stamp;
-  for (const char* run : {"mu_0.2", "mu_0.5", "mu_1.0", "law_hertz_0.5"}) stamp[run] = fs::last_write_time(runs + run + ".h5");
+  for (const char* run : {"mu_0.2", "mu_0.5", "mu_1.0", "law_hertz_0.5"})
+    stamp[run] = fs::last_write_time(runs + run + ".h5");
   const auto bed_stamp = fs::last_write_time(dir + "/out/bed.h5");
 
   const auto second = run_granmix(study_args(dir));

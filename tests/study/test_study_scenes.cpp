@@ -35,8 +35,10 @@ std::map<std::string, std::map<std::string, std::string>> read_csv(const std::st
   for (std::string line; std::getline(in, line);) {
     std::vector<std::string> cells(1);
     for (char c : line) {
-      if (c == ',') cells.emplace_back();
-      else if (c != '"') cells.back() += c;
+      if (c == ',')
+        cells.emplace_back();
+      else if (c != '"')
+        cells.back() += c;
     }
     if (header.empty()) {
       header = cells;
@@ -59,8 +61,8 @@ TEST(StudyScenes, EveryRunRanTheParametersOfItsCsvRow) {
   ASSERT_NE(study.find(common), std::string::npos);
   study.replace(study.find(common), common.size(), "\"analysis.window\" = [0.0, 100.0], \"time.resettle\" = 0 }");
   write_text(dir + "/tiny.toml", study);
-  const auto r = run_granmix({"study", dir + "/tiny.toml", "--jobs", "2", "--threads-per-job", "1", "-o", dir + "/out",
-                              "--no-figures"});
+  const auto r = run_granmix(
+      {"study", dir + "/tiny.toml", "--jobs", "2", "--threads-per-job", "1", "-o", dir + "/out", "--no-figures"});
   ASSERT_EQ(r.rc, 0) << r.out << r.err;
   const auto csv = read_csv(dir + "/out/summary.csv");
   ASSERT_EQ(csv.size(), 4u);
