@@ -68,106 +68,69 @@ void add_surface_keys(std::vector<SceneKey>& keys, const char* table, const Surf
   }
 }
 
+// The table reads as one key per line (clang-format would break each call before its arguments).
+// clang-format off
 std::vector<SceneKey> make_table() {
   const auto from_file = [](const Scene& s) { return !s.particles.file.empty(); };
   const auto generated = [](const Scene& s) { return s.particles.file.empty(); };
   std::vector<SceneKey> k = {
-      key(
-          "domain", "min", [](const Scene& s) { return s.domain.min; }, as_list),
-      key(
-          "domain", "max", [](const Scene& s) { return s.domain.max; }, as_list),
-      key(
-          "domain", "walls", [](const Scene& s) { return s.domain.walls; },
+      key("domain", "min", [](const Scene& s) { return s.domain.min; }, as_list),
+      key("domain", "max", [](const Scene& s) { return s.domain.max; }, as_list),
+      key("domain", "walls", [](const Scene& s) { return s.domain.walls; },
           [](const std::array<bool, 6>& walls) -> Text {
             std::string out = "[";
             for (std::size_t w = 0; w < walls.size(); ++w)
               if (walls[w]) out += (out.size() > 1 ? ", " : "") + quote(kWallNames[w]);
             return out + "]";
           }),
-      stirrer_key(
-          "size", [](const StirrerSpec& b) { return b.size; }, as_list),
-      stirrer_key(
-          "start", [](const StirrerSpec& b) { return b.start; }, as_list),
-      stirrer_key(
-          "stroke", [](const StirrerSpec& b) { return b.stroke; }, as_number),
-      stirrer_key(
-          "period", [](const StirrerSpec& b) { return b.period; }, as_number),
-      stirrer_key(
-          "max_force", [](const StirrerSpec& b) { return b.max_force; },
-          [](const std::optional<double>& f) { return number_or(!f, f.value_or(0), "none"); }),
-      key_where(
-          "particles", "count", generated, [](const Scene& s) { return s.particles.count; }, as_integer),
-      key_where(
-          "particles", "radius_min", generated, [](const Scene& s) { return s.particles.radius_min; }, as_number),
-      key_where(
-          "particles", "radius_max", generated, [](const Scene& s) { return s.particles.radius_max; }, as_number),
-      key_where(
-          "particles", "distribution", generated, [](const Scene& s) { return s.particles.distribution; }, as_name),
-      key_where(
-          "particles", "seed", generated, [](const Scene& s) { return s.particles.seed; }, as_integer),
-      key_where(
-          "particles", "file", from_file, [](const Scene& s) { return s.particles.file; }, as_string),
-      key(
-          "material", "density", [](const Scene& s) { return s.material.density; }, as_number),
+      stirrer_key("size", [](const StirrerSpec& b) { return b.size; }, as_list),
+      stirrer_key("start", [](const StirrerSpec& b) { return b.start; }, as_list),
+      stirrer_key("stroke", [](const StirrerSpec& b) { return b.stroke; }, as_number),
+      stirrer_key("period", [](const StirrerSpec& b) { return b.period; }, as_number),
+      stirrer_key("max_force", [](const StirrerSpec& b) { return b.max_force; },
+                  [](const std::optional<double>& f) { return number_or(!f, f.value_or(0), "none"); }),
+      key_where("particles", "count", generated, [](const Scene& s) { return s.particles.count; }, as_integer),
+      key_where("particles", "radius_min", generated, [](const Scene& s) { return s.particles.radius_min; }, as_number),
+      key_where("particles", "radius_max", generated, [](const Scene& s) { return s.particles.radius_max; }, as_number),
+      key_where("particles", "distribution", generated, [](const Scene& s) { return s.particles.distribution; },
+                as_name),
+      key_where("particles", "seed", generated, [](const Scene& s) { return s.particles.seed; }, as_integer),
+      key_where("particles", "file", from_file, [](const Scene& s) { return s.particles.file; }, as_string),
+      key("material", "density", [](const Scene& s) { return s.material.density; }, as_number),
   };
   add_surface_keys(k, "material", [](const Scene& s) -> const SurfaceMaterial& { return s.material; });
   add_surface_keys(k, "wall_material", [](const Scene& s) -> const SurfaceMaterial& { return s.wall_material; });
-  k.insert(
-      k.end(),
-      {
-          key(
-              "contact", "normal", [](const Scene& s) { return s.contact_normal; }, as_name),
-          key(
-              "contact", "tangential_start", [](const Scene& s) { return s.contact_tangential_start; }, as_name),
-          key(
-              "integrator", "scheme", [](const Scene& s) { return s.integrator.scheme; }, as_name),
-          key(
-              "integrator", "skin", [](const Scene& s) { return s.integrator.skin; }, as_number),
-          key(
-              "time", "dt", [](const Scene& s) { return std::pair(s.time.dt_auto, s.time.dt); },
-              [](const std::pair<bool, double>& dt) { return number_or(dt.first, dt.second, "auto"); }),
-          key(
-              "time", "dt_safety", [](const Scene& s) { return s.time.dt_safety; }, as_number),
-          key(
-              "time", "dt_check", [](const Scene& s) { return s.time.dt_check; }, as_name),
-          key(
-              "time", "duration", [](const Scene& s) { return s.time.duration; }, as_number),
-          key(
-              "time", "settle", [](const Scene& s) { return s.time.settle; }, as_number),
-          key(
-              "time", "resettle", [](const Scene& s) { return s.time.resettle; }, as_number),
-          key(
-              "physics", "gravity", [](const Scene& s) { return s.gravity; }, as_list),
-          key(
-              "output", "file", [](const Scene& s) { return s.output.file; }, as_string),
-          key(
-              "output", "snapshot_interval", [](const Scene& s) { return s.output.snapshot_interval; }, as_number),
-          key(
-              "output", "timeseries_interval", [](const Scene& s) { return s.output.timeseries_interval; }, as_number),
-          key(
-              "output", "checkpoint_interval", [](const Scene& s) { return s.output.checkpoint_interval; }, as_number),
-          key(
-              "analysis", "rv", [](const Scene& s) { return s.analysis.rv; }, as_number),
-          key(
-              "analysis", "window", [](const Scene& s) { return s.analysis.window; }, as_list),
-          key(
-              "analysis", "exclude_stroke_ends", [](const Scene& s) { return s.analysis.exclude_stroke_ends; },
-              as_number),
-          key(
-              "guard", "max_overlap", [](const Scene& s) { return s.guard.max_overlap; }, as_number),
-          key(
-              "guard", "max_speed", [](const Scene& s) { return std::pair(s.guard.max_speed_auto, s.guard.max_speed); },
-              [](const std::pair<bool, double>& v) { return number_or(v.first, v.second, "auto"); }),
-          key(
-              "guard", "energy_jump", [](const Scene& s) { return s.guard.energy_jump; }, as_number),
-          key(
-              "ensemble", "velocity_perturbation", [](const Scene& s) { return s.ensemble.velocity_perturbation; },
-              as_number),
-          key(
-              "ensemble", "member", [](const Scene& s) { return s.ensemble.member; }, as_integer),
-      });
+  k.insert(k.end(), {
+      key("contact", "normal", [](const Scene& s) { return s.contact_normal; }, as_name),
+      key("contact", "tangential_start", [](const Scene& s) { return s.contact_tangential_start; }, as_name),
+      key("integrator", "scheme", [](const Scene& s) { return s.integrator.scheme; }, as_name),
+      key("integrator", "skin", [](const Scene& s) { return s.integrator.skin; }, as_number),
+      key("time", "dt", [](const Scene& s) { return std::pair(s.time.dt_auto, s.time.dt); },
+          [](const std::pair<bool, double>& dt) { return number_or(dt.first, dt.second, "auto"); }),
+      key("time", "dt_safety", [](const Scene& s) { return s.time.dt_safety; }, as_number),
+      key("time", "dt_check", [](const Scene& s) { return s.time.dt_check; }, as_name),
+      key("time", "duration", [](const Scene& s) { return s.time.duration; }, as_number),
+      key("time", "settle", [](const Scene& s) { return s.time.settle; }, as_number),
+      key("time", "resettle", [](const Scene& s) { return s.time.resettle; }, as_number),
+      key("physics", "gravity", [](const Scene& s) { return s.gravity; }, as_list),
+      key("output", "file", [](const Scene& s) { return s.output.file; }, as_string),
+      key("output", "snapshot_interval", [](const Scene& s) { return s.output.snapshot_interval; }, as_number),
+      key("output", "timeseries_interval", [](const Scene& s) { return s.output.timeseries_interval; }, as_number),
+      key("output", "checkpoint_interval", [](const Scene& s) { return s.output.checkpoint_interval; }, as_number),
+      key("analysis", "rv", [](const Scene& s) { return s.analysis.rv; }, as_number),
+      key("analysis", "window", [](const Scene& s) { return s.analysis.window; }, as_list),
+      key("analysis", "exclude_stroke_ends", [](const Scene& s) { return s.analysis.exclude_stroke_ends; }, as_number),
+      key("guard", "max_overlap", [](const Scene& s) { return s.guard.max_overlap; }, as_number),
+      key("guard", "max_speed", [](const Scene& s) { return std::pair(s.guard.max_speed_auto, s.guard.max_speed); },
+          [](const std::pair<bool, double>& v) { return number_or(v.first, v.second, "auto"); }),
+      key("guard", "energy_jump", [](const Scene& s) { return s.guard.energy_jump; }, as_number),
+      key("ensemble", "velocity_perturbation", [](const Scene& s) { return s.ensemble.velocity_perturbation; },
+          as_number),
+      key("ensemble", "member", [](const Scene& s) { return s.ensemble.member; }, as_integer),
+  });
   return k;
 }
+// clang-format on
 
 }  // namespace
 
