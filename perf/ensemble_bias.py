@@ -19,9 +19,10 @@ and a later invocation (on this machine or another, with the same bed) runs only
 members that have no row yet, in the order given; --stop-at starts no run after that UTC time.
 Runs go JOBS at a time, one thread each (their wall times are costs only on a quiet machine;
 perf/RESULTS.md measures the cost per step separately, interleaved). Writes OUT/runs.csv and
-OUT/ensemble.csv (per setting: members, mean and standard error of each observable) and prints
-a Markdown table in which each setting's difference from the reference setting (--reference,
-default the finest k of the first scheme) is given with its combined standard error.
+OUT/ensemble.csv (per setting: members, jammed members, the median P_B, mean and standard error
+of each observable over all members and over the free ones) and prints a Markdown table in which
+each setting's difference from the reference setting (--reference, default the finest k of the
+first scheme) is given over the free members, with its combined standard error.
 Needs h5py and numpy (Debian: /usr/bin/python3).
 """
 import argparse
@@ -98,23 +99,40 @@ def load_runs(path):
         return list(csv.DictReader(f))
 
 
+# A member whose P_B is below this fraction of the median P_B of all runs is counted as jammed:
+# its bar stood against the force-limited drive for most of the window (one such run, held at
+# the 400 N limit from t = 1.2 s, had 4.9 mm/s against 16-21 for every other run). A jam is
+# another state of the bed, not a dt bias, so the differences between settings are taken over
+# the free members; the jammed ones are counted beside them.
+JAM_FRACTION = 0.5
+
+
+def mean_se(x):
+    x = np.asarray(x, dtype=float)
+    return (float(x.mean()) if len(x) else math.nan,
+            float(x.std(ddof=1) / math.sqrt(len(x))) if len(x) > 1 else math.nan)
+
+
 def summarize(runs, settings):
+    ok = [r for r in runs if str(r["rc"]) == "0"]
+    jam_line = JAM_FRACTION * float(np.median([float(r["P_B"]) for r in ok])) if ok else 0.0
     table = []
     for scheme, k in settings:
-        rows = [r for r in runs if r["scheme"] == scheme and int(r["k"]) == k and str(r["rc"]) == "0"]
+        rows = [r for r in ok if r["scheme"] == scheme and int(r["k"]) == k]
         failed = [r for r in runs if r["scheme"] == scheme and int(r["k"]) == k and str(r["rc"]) != "0"]
-        s = {"scheme": scheme, "k": k, "members": len(rows), "failed": len(failed)}
+        free = [r for r in rows if float(r["P_B"]) >= jam_line]
+        s = {"scheme": scheme, "k": k, "members": len(rows), "failed": len(failed), "jammed": len(rows) - len(free),
+             "jam_below_P_B": jam_line}
         if rows:
             s["dt"] = float(rows[0]["dt"])
             s["wall_s_median"] = float(np.median([float(r["wall_s"]) for r in rows]))
             s["max_overlap"] = max(float(r["max_overlap"]) for r in rows)
+            s["P_B_median"] = float(np.median([float(r["P_B"]) for r in rows]))
         for q in OBSERVABLES:
-            x = np.array([float(r[q]) for r in rows])
-            s[q + "_mean"] = float(x.mean()) if len(x) else math.nan
-            s[q + "_se"] = float(x.std(ddof=1) / math.sqrt(len(x))) if len(x) > 1 else math.nan
+            s[q + "_mean"], s[q + "_se"] = mean_se([float(r[q]) for r in rows])
+            s[q + "_free_mean"], s[q + "_free_se"] = mean_se([float(r[q]) for r in free])
         table.append(s)
     return table
-
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -188,23 +206,26 @@ def main():
     else:
         ref = max((s for s in complete if s["scheme"] == settings[0][0]), key=lambda s: s["k"])
     print(f"\nStirred paper bed (Hooke, 1600 particles), {a.duration} s from one settled bed, members perturbed by "
-          f"{a.amplitude} m/s; mean ± standard error of the mean; difference from {ref['scheme']} t_c/{ref['k']} "
-          f"± the combined standard error (* where it exceeds 2 of them)")
-    print("| scheme | k | dt [s] | members | P_B [mm/s] | diff. | <Y>_small (of H_PB) | diff. | <Y>_large (of H_PB) | diff. | max overlap / r_eff | median wall s |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          f"{a.amplitude} m/s; mean ± standard error of the mean over the free members (a member with P_B below "
+          f"{JAM_FRACTION} x the median of all runs, {ref['jam_below_P_B'] * 1e3:.1f} mm/s, is counted as jammed and "
+          f"left out); difference from {ref['scheme']} t_c/{ref['k']} ± the combined standard error (* where it "
+          f"exceeds 2 of them)")
+    print("| scheme | k | dt [s] | members | jammed | P_B median [mm/s] | P_B [mm/s] | diff. | <Y>_small (of H_PB) | diff. "
+          "| <Y>_large (of H_PB) | diff. | max overlap / r_eff | median wall s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for s in complete:
         cells = []
         for q, scale in (("P_B", 1e3), ("Y_small", 1.0), ("Y_large", 1.0)):
-            m, e = s[q + "_mean"] * scale, s[q + "_se"] * scale
+            m, e = s[q + "_free_mean"] * scale, s[q + "_free_se"] * scale
             cells.append(f"{m:.4f} ± {e:.4f}")
             if s is ref:
                 cells.append("–")
             else:
-                d = m - ref[q + "_mean"] * scale
-                c = math.hypot(e, ref[q + "_se"] * scale)
+                d = m - ref[q + "_free_mean"] * scale
+                c = math.hypot(e, ref[q + "_free_se"] * scale)
                 cells.append(f"{d:+.4f} ± {c:.4f}{' *' if abs(d) > 2 * c else ''}")
         print(f"| {s['scheme']} | {s['k']} | {s['dt']:.3e} | {s['members']}{' (' + str(s['failed']) + ' failed)' if s['failed'] else ''} | "
-              + " | ".join(cells) + f" | {s['max_overlap']:.3f} | {s['wall_s_median']:.0f} |")
+              f"{s['jammed']} | {s['P_B_median'] * 1e3:.2f} | " + " | ".join(cells) + f" | {s['max_overlap']:.3f} | {s['wall_s_median']:.0f} |")
     print(f"\nwrote {runs_csv} and {out_dir / 'ensemble.csv'}")
 
 

@@ -175,7 +175,12 @@ def table(a, out_dir):
                         cells += [f"{r['tangential_restitution_error']:.2e}", f"{r['spin_rel_error']:.2e}"]
                 print(f"| {k} | " + " | ".join(cells) + " |")
 
-    # The table a user reads.
+    # The table a user reads. The bed's statistics are those of the free members (ensemble_bias.py
+    # counts a member whose bar jammed apart; files written before it did have only all-member ones).
+    def free_stat(e, q):
+        key = q + "_free_mean" if q + "_free_mean" in e else q + "_mean"
+        return float(e[key]), float(e[key.replace("_mean", "_se")])
+
     ref = None
     if ens:
         # The finest Gear-6 setting with a full ensemble (as many members as the largest one).
@@ -199,12 +204,13 @@ def table(a, out_dir):
             if e and ref:
                 bed_ok = True
                 for q, scale in (("P_B", 1e3), ("Y_small", 1.0), ("Y_large", 1.0)):
-                    m, se = float(e[q + "_mean"]) * scale, float(e[q + "_se"]) * scale
+                    m, se = (x * scale for x in free_stat(e, q))
                     if e is ref:
                         bed_cells.append("reference")
                         continue
-                    d = m - float(ref[q + "_mean"]) * scale
-                    c = math.hypot(se, float(ref[q + "_se"]) * scale)
+                    rm, rse = (x * scale for x in free_stat(ref, q))
+                    d = m - rm
+                    c = math.hypot(se, rse)
                     bed_ok = bed_ok and abs(d) <= 2 * c
                     bed_cells.append(f"{d:+.4f} ± {c:.4f}{' *' if abs(d) > 2 * c else ''}")
             else:
