@@ -79,7 +79,7 @@ enum class DtCheck { refuse, warn, off };
 //! time.dt_safety when the scene does not give it, per scheme: the cheapest fraction of the
 //! shortest contact time t_c that keeps a binary impact's normal quantities (restitution,
 //! contact time, largest overlap) within 1 % and the stirred bed's ensemble observables within
-//! their ensemble error of Gear-6 at t_c/30 (perf/RESULTS.md, "Speed against error").
+//! their ensemble error of Gear-6 at t_c/50 (perf/RESULTS.md, "Speed against error").
 constexpr double default_dt_safety(IntegratorScheme s) { return s == IntegratorScheme::verlet ? 1.0 / 15.0 : 0.05; }
 
 struct TimeSpec {
