@@ -23,20 +23,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-//! The small paper-scene run of kSmallRun with its duration replaced.
+//! The small paper-scene run of kSmallRun with its duration replaced (a later --set of a key
+//! replaces an earlier one).
 std::vector<std::string> small_run(const std::string& duration, std::vector<std::string> extra) {
-  std::vector<std::string> args{"run",
-                                "--set",
-                                "particles.count=200",
-                                "--set",
-                                "time.settle=0.02",
-                                "--set",
-                                "time.duration=" + duration,
-                                "--set",
-                                "output.snapshot_interval=0.02",
-                                "--threads",
-                                "1",
-                                "-q"};
+  std::vector<std::string> args{"run"};
+  args.insert(args.end(), kSmallRun.begin(), kSmallRun.end());
+  args.insert(args.end(), {"--set", "time.duration=" + duration, "-q"});
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }
