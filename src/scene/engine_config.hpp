@@ -37,7 +37,7 @@ double guard_speed_limit(const Scene& scene, const BedExtent& bed);
 //! the paper's damping gives per contact (gamma_n t_c / 2 = 1.5 %) and 1.4 below the limit
 //! (a Hertz contact faster than the characteristic speed is shorter, t_c ~ v^(-1/5)); at
 //! 0.1 t_c it is negligible. The paper's dt = 1e-5 s is 0.038 t_lim (t_R = 2.64e-4 s), dt =
-//! "auto" with the default dt_safety 0.05 t_c: both pass silently.
+//! "auto" with the default dt_safety (t_c/15) 0.074 t_lim: both pass silently.
 constexpr double kDtWarnFraction = 0.1;
 constexpr double kDtRefuseFraction = 0.2;
 struct TimeStepCheck {

@@ -76,16 +76,17 @@ struct IntegratorSpec {
 //! (check_time_step, engine_config.hpp): refuse it (exit 2), only warn, or not check at all.
 enum class DtCheck { refuse, warn, off };
 
-//! time.dt_safety when the scene does not give it, per scheme: the cheapest fraction of the
-//! shortest contact time t_c that keeps a binary impact's normal quantities (restitution,
-//! contact time, largest overlap) within 1 % and the stirred bed's ensemble observables within
-//! their ensemble error of Gear-6 at t_c/50 (perf/RESULTS.md, "Speed against error").
-constexpr double default_dt_safety(IntegratorScheme s) { return s == IntegratorScheme::verlet ? 1.0 / 15.0 : 0.05; }
+//! time.dt_safety when the scene does not give it: the cheapest fraction of the shortest contact
+//! time t_c that keeps a binary impact's normal quantities (restitution, contact time, largest
+//! overlap) within 1 % and the stirred bed's ensemble observables within their ensemble error
+//! of Gear-6 at t_c/50, measured the same for both schemes (perf/RESULTS.md, "Speed against
+//! error"): t_c/10 misses the first with either, and the second with Gear-6.
+constexpr double kDefaultDtSafety = 1.0 / 15.0;
 
 struct TimeSpec {
   bool dt_auto = true;  //!< dt = "auto": dt = dt_safety * shortest contact time
   double dt = 0;        //!< [s], meaningful when !dt_auto (0 otherwise)
-  double dt_safety = default_dt_safety(IntegratorScheme::gear6);  //!< the parser sets the scheme's
+  double dt_safety = kDefaultDtSafety;
   DtCheck dt_check = DtCheck::refuse;
   double duration = 1.0;  //!< simulated time after settling [s]
   double settle = 0.0;    //!< settling time with the bar at rest [s]; 0 = start from the given state

@@ -154,7 +154,7 @@ const std::string kImpactScene = std::string(GRANMIX_SCENES_DIR) + "/impact.toml
 
 }  // namespace
 
-// Stiff material: E = 1e9 Pa (100x the paper's, wall material follows), dt = "auto" (0.05 of
+// Stiff material: E = 1e9 Pa (100x the paper's, wall material follows), dt = "auto" (1/15 of
 // the contact time, which shrinks 10x). A 150-particle bed falls for 0.1 s. Checks: the run
 // ends normally without a time-step warning, the largest overlap (by brute force over all
 // pairs of a snapshot at every row, not the engine's neighbor list) stays below 0.02 of the
@@ -173,8 +173,10 @@ TEST(Hard, StiffMaterialAutoDt) {
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   const std::string out = dir + "/stiff.h5";
-  // A snapshot at every row (101), the overlap by brute force over all pairs of each.
-  EXPECT_EQ(count_snapshots(out), 101u);
+  // A snapshot at every row (101, and one at the end where dt does not divide the duration),
+  // the overlap by brute force over all pairs of each.
+  EXPECT_GE(count_snapshots(out), 101u);
+  EXPECT_LE(count_snapshots(out), 102u);
   const double worst = brute_force_max_overlap(out);
   std::printf("  stiff: largest overlap %g of the reduced radius (brute force)\n", worst);
   EXPECT_GT(worst, 0) << "no contact at all: the case checks nothing";

@@ -158,18 +158,19 @@ TEST(AutoDt, HookePaperScene) {
   // Same material for walls: the pair (r/2, m/2) and the wall (r, m) give the same k/m.
   const double tc = kPi / std::sqrt(kn * 0.0025 / (0.5 * m) - 2500.0);
   EXPECT_NEAR(shortest_contact_time(s, paper_extent()), tc, 1e-15);
-  EXPECT_NEAR(resolve_dt(s, paper_extent()), 0.05 * tc, 1e-16);
-  EXPECT_NEAR(make_engine_config(s, paper_extent()).dt, 0.05 * tc, 1e-16);
+  EXPECT_NEAR(resolve_dt(s, paper_extent()), tc / 15.0, 1e-16);
+  EXPECT_NEAR(make_engine_config(s, paper_extent()).dt, tc / 15.0, 1e-16);
   EXPECT_NEAR(resolve_dt(default_scene({"time.dt=auto", "time.dt_safety=0.02"}), paper_extent()), 0.02 * tc, 1e-16);
   // An explicit dt is taken as given.
   EXPECT_EQ(resolve_dt(default_scene(), paper_extent()), 1e-5);
 }
 
-// The default dt_safety follows the scheme (src/scene/scene.hpp, default_dt_safety): Gear-6
-// at t_c/20, velocity Verlet at t_c/15; a given dt_safety is taken for either.
-TEST(AutoDt, DefaultSafetyPerScheme) {
+// The default dt_safety (src/scene/scene.hpp, kDefaultDtSafety) is t_c/15 with either scheme;
+// a given dt_safety is taken for either.
+TEST(AutoDt, DefaultSafetyOfBothSchemes) {
   const double tc = shortest_contact_time(default_scene({"time.dt=auto"}), paper_extent());
-  EXPECT_EQ(default_scene({"time.dt=auto"}).time.dt_safety, 0.05);
+  EXPECT_EQ(default_scene({"time.dt=auto"}).time.dt_safety, 1.0 / 15.0);
+  EXPECT_EQ(default_scene({"time.dt=auto", "integrator.scheme=\"gear6\""}).time.dt_safety, 1.0 / 15.0);
   const Scene verlet = default_scene({"time.dt=auto", "integrator.scheme=\"verlet\""});
   EXPECT_EQ(verlet.time.dt_safety, 1.0 / 15.0);
   EXPECT_NEAR(resolve_dt(verlet, paper_extent()), tc / 15.0, 1e-16);
@@ -200,7 +201,7 @@ TEST(AutoDt, HertzPaperScene) {
   const double e_star = 0.75 * kn;
   const double pair = 2.868 * std::pow(0.25 * m * m / (0.0025 * e_star * e_star * v), 0.2);
   const double wall = 2.868 * std::pow(m * m / (0.005 * e_star * e_star * v), 0.2);
-  EXPECT_NEAR(resolve_dt(s, paper_extent()) / (0.05 * std::min(pair, wall)), 1.0, 2e-4);
+  EXPECT_NEAR(resolve_dt(s, paper_extent()) / (std::min(pair, wall) / 15.0), 1.0, 2e-4);
 }
 
 TEST(AutoDt, CharacteristicSpeed) {

@@ -138,7 +138,7 @@ TEST(SceneParse, DefaultsOfTheMinimalScene) {
   EXPECT_EQ(s.integrator.scheme, IntegratorScheme::gear6);
   EXPECT_EQ(s.integrator.skin, 1e-3);
   EXPECT_TRUE(s.time.dt_auto);
-  EXPECT_EQ(s.time.dt_safety, 0.05);
+  EXPECT_EQ(s.time.dt_safety, 1.0 / 15.0);
   EXPECT_EQ(s.time.duration, 1.0);
   EXPECT_EQ(s.time.settle, 0.0);
   EXPECT_EQ(s.gravity, (std::array<double, 3>{0, -10, 0}));
