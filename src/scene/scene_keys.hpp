@@ -5,7 +5,9 @@
 //! which scenes have it. The parser (which tables and keys a file may have, how each is read
 //! and checked: scene_parse.cpp), the writer (to_toml) and Scene's equality are derived from
 //! this list; apps/scenes/README.md documents it, and a test compares its key tables with it.
-//! Adding a key: its member in scene.hpp, its entry in scene_keys.cpp, its row in the README.
+//! Adding a key: its member in scene.hpp, its entry in scene_keys.cpp, its row in the README,
+//! and a valid change of it in the test SceneRoundTrip.EqualityAndTheWriterNoticeEveryKey
+//! (tests/scene/test_parse.cpp), which names the key until it has one.
 #include "scene.hpp"
 #include "scene_reader.hpp"
 
