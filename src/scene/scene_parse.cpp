@@ -1,7 +1,8 @@
 // The scene parser: TOML text + overrides -> validated, fully resolved Scene.
 // Order of work: syntax, overrides, then every table and key against the schema (so a typo
 // is reported as a typo, not as a missing key), then the tables in the format's order: each
-// table's keys read (types, defaults, required keys), then their rules (ranges, combinations).
+// table's keys read (types and forms, defaults, required keys), then their rules (ranges,
+// combinations).
 #include "input_error.hpp"
 #include "scene.hpp"
 #include "scene_keys.hpp"

@@ -216,12 +216,13 @@ TEST(SceneValidation, MissingRequiredKeys) {
 }
 
 // Several faults: the first found is the message (apps/scenes/README.md, "Rules"): the tables in
-// the format's order, in each its values' types before its ranges; a bar's corner outside the
+// the format's order, in each its values (type and form) before its ranges; a bar's corner outside the
 // domain is the corner's fault, not the size's or the stroke's that reach beyond it from there.
 TEST(SceneValidation, OfSeveralFaultsTheFirstInTheFormatsOrder) {
   expect_input_error([] { default_scene({"time.dt=-1", "time.duration=\"x\""}); }, "time.duration");
   expect_input_error([] { default_scene({"time.duration=-1", "time.dt=-1"}); }, "time.dt");
   expect_input_error([] { default_scene({"guard.max_overlap=0", "analysis.rv=0"}); }, "analysis.rv");
+  expect_input_error([] { default_scene({"particles.count=0", "particles.seed=-1"}); }, "particles.seed");
   expect_input_error([] { default_scene({"stirrer.size=[0.5,0.05]", "stirrer.start=[0.3,0]"}); }, "stirrer.start");
   expect_input_error([] { default_scene({"stirrer.stroke=0.5", "stirrer.start=[0.3,0]"}); }, "stirrer.start");
   expect_input_error([] { default_scene({"stirrer.stroke=0.5", "stirrer.size=[0.3,0.05]"}); }, "stirrer.size");
