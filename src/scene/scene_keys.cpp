@@ -192,8 +192,10 @@ SceneKey make_key(KeyScope scope, const char* t, const char* k, Kind kind, Membe
   SceneKey key{t, k, scope, {}, {}, {}, {}};
   key.read = [=](const SceneReader& r, Scene& s) {
     const bool given = r.has(t, k);
-    if (scope == KeyScope::generated_bed && !has_key(r)) r.check(!given, t, k, kBesideBedFile);
-    if (!has_key(r)) return;
+    if (!has_key(r)) {
+      if (scope == KeyScope::generated_bed) r.check(!given, t, k, kBesideBedFile);
+      return;
+    }
     if (scope == KeyScope::bar && !s.stirrer) s.stirrer.emplace();
     if constexpr (std::is_same_v<Absent, Required>) {
       member(s) = kind.read(r, t, k);

@@ -10,7 +10,6 @@
 #include "toml_text.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
