@@ -180,20 +180,25 @@ CLI::App* add_study_command(CLI::App& app, granmix::study::StudyOptions& o) {
   study->add_flag("--no-figures", o.no_figures, "Skip the plot script")->disable_flag_override();
   study->add_flag("--settle-only", o.settle_only, "Only settle the bed (the Slurm settle job)")
       ->disable_flag_override();
-  study->add_option("--only", o.only, "Only this run (a name or an alias), from the settled bed (a Slurm array task)")
-      ->type_name("NAME");
+  study
+      ->add_option("--only", o.only,
+                   "Only this run, member (NAME_mK), alias or setting (all its members), from the settled bed; "
+                   "repeatable (a Slurm array task)")
+      ->type_name("NAME")
+      ->allow_extra_args(false)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   study
       ->add_flag("--collect-only", o.collect_only,
                  "Run nothing: summary.csv and the figures of the finished runs, and which runs are unfinished")
       ->disable_flag_override();
   study
       ->add_flag("--print-unfinished", o.print_unfinished,
-                 "Print 'settle' or 'settled', the array indices of the runs neither finished nor running, 'runs HASH' "
-                 "of the run names "
-                 "(the Slurm script's submit step)")
+                 "Print 'settle' or 'settled', the array indices of the runs and of the continuations neither "
+                 "finished nor running, 'runs HASH' of the run names (the Slurm script's submit step)")
       ->disable_flag_override();
   study->footer(
-      "Exit codes: 0 every run finished (--only: that run; --settle-only: the bed) and the figures were drawn, 1 a "
+      "Exit codes: 0 every run finished (--only: those runs; --settle-only: the bed) and the figures were drawn, 1 a "
       "run, "
       "the bed or the figures failed or a run is unfinished (--collect-only), 2 bad study file or option, 130/143 "
       "stopped (run again to resume).");

@@ -10,14 +10,21 @@
     plot.py RUN.h5 [RUN.h5 ...] -o DIR [--times 0 10 400]
     plot.py --manifest DIR/figures.toml -o DIR/figures     (what `granmix study` calls)
 
-A manifest (written by `granmix study`) maps run names to files ([runs]) and lists the
-figures ([[figure]]: name, kind, runs, and per kind: Y columns; fit x; particles times; table
-row_key, column_key). Kinds:
+A manifest (written by `granmix study`: src/study/figure_manifest.hpp) maps names (runs,
+members, settings, aliases) to the results files of their finished members ([runs], paths
+relative to the manifest), names its summary.csv and which of its rows is each setting's
+([settings]), and lists the figures ([[figure]]: name, kind, runs, and per kind: Y columns;
+fit x; particles times; table row_key, column_key). A name with several members (an ensemble)
+is drawn as the members' mean with a band of one standard error of the mean (pi, Y), and its
+P_B is the setting row's mean with its standard error from summary.csv (fit, table). Kinds:
   pi         Pi(t) of the runs                                   -> NAME.png
   Y          <Y>(t) of the runs, the chosen columns              -> NAME.png
-  fit        P_B against a scene key, least-squares line and R^2 -> NAME.png, NAME_fit.csv
-  particles  particle views of one run at the given times        -> NAME.png
+  fit        P_B against a scene key with its straight line      -> NAME.png, NAME_fit.csv
+             (least squares weighted by 1/SE^2 when every point has an error bar: slope and
+             intercept with their standard errors, R^2)
+  particles  particle views of one run (the first member) at the given times -> NAME.png
   table      P_B [cm/s], rows and columns by two scene keys      -> NAME.csv, NAME.md
+             (mean +- standard error with ensembles)
 
 Pi and <Y> come from /timeseries when the run recorded them there (finer), else from
 /analysis (written by granmix's analysis::write_analysis). Several files share the line
@@ -25,6 +32,7 @@ plots; their legend names the scene parameters that differ between them (the fil
 none do). Needs h5py, numpy and matplotlib (Debian: /usr/bin/python3).
 """
 import argparse
+import csv
 import pathlib
 import sys
 import tomllib
@@ -82,6 +90,41 @@ class Run:
             return time, g["x"][()], g["r"][()]
 
 
+class Group:
+    """A name of the manifest: its finished members (one for a run) and its summary.csv row."""
+
+    def __init__(self, name, members, row=None):
+        self.name = name
+        self.members = members
+        self.row = row or {}
+        self.scene = members[0].scene
+        self.path = members[0].path
+
+    def p_b(self):
+        """P_B [cm/s] and its standard error (None: no error bar) from the summary row, else
+        the members' own."""
+        value = self.row.get("P_B_cm_s", "")
+        if value != "":
+            sem = self.row.get("P_B_cm_s_sem", "")
+            return float(value), (float(sem) if sem != "" else None)
+        values = [100 * m.p_b for m in self.members if m.p_b is not None]
+        if not values:
+            return None, None
+        sem = float(np.std(values, ddof=1) / np.sqrt(len(values))) if len(values) > 1 else None
+        return float(np.mean(values)), sem
+
+    def series(self, name):
+        """(t, mean, standard error or None) of a measure over the members that have it."""
+        got = [m.series[name] for m in self.members if m.series[name] is not None]
+        if not got:
+            return None
+        t = got[0][0]
+        values = np.array([v if len(v) == len(t) and np.array_equal(tt, t) else np.interp(t, tt, v) for tt, v in got])
+        if len(values) == 1:
+            return t, values[0], None
+        return t, values.mean(axis=0), values.std(axis=0, ddof=1) / np.sqrt(len(values))
+
+
 def flatten(table, prefix=""):
     out = {}
     for key, value in table.items():
@@ -98,7 +141,8 @@ def labels(runs):
         return [runs[0].path.stem]
     flat = [flatten(r.scene) for r in runs]
     keys = sorted(set().union(*flat))
-    differ = [k for k in keys if not k.startswith("output.") and len({repr(f.get(k)) for f in flat}) > 1]
+    ignored = ("output.", "ensemble.member")  # where a run wrote, and which member it is
+    differ = [k for k in keys if not k.startswith(ignored) and len({repr(f.get(k)) for f in flat}) > 1]
     if not differ:
         return [r.path.stem for r in runs]
 
@@ -117,15 +161,36 @@ def labels(runs):
     return [label(f) for f in flat]
 
 
+def as_group(run):
+    return run if isinstance(run, Group) else Group(run.path.stem, [run])
+
+
+def draw_series(ax, group, name, scale=1.0, style="-", colour=None, label=None):
+    """One measure of a group: the members' mean, with a band of one standard error."""
+    s = group.series(name)
+    if s is None:
+        return False
+    t, mean, sem = s
+    line, = ax.plot(t, scale * mean, style, color=colour, label=label)
+    if sem is not None:
+        ax.fill_between(t, scale * (mean - sem), scale * (mean + sem), color=line.get_color(), alpha=0.25, lw=0)
+    return True
+
+
+def members_note(group):
+    return f", {len(group.members)} members" if len(group.members) > 1 else ""
+
+
 def plot_pi(runs, names, out, title="Mixing parameter"):
     fig, ax = plt.subplots(figsize=(7, 4))
     for run, name in zip(runs, names):
-        s = run.series["Pi"]
-        if s is None:
-            print(f"plot.py: {run.path}: no Pi in /timeseries or /analysis (run the analysis first)", file=sys.stderr)
-            continue
-        label = name if run.p_b is None else f"{name} (P_B = {100 * run.p_b:.3g} cm/s)"
-        ax.plot(s[0], 100 * s[1], label=label)
+        group = as_group(run)
+        p_b, sem = group.p_b()
+        label = name
+        if p_b is not None:
+            label += f" (P_B = {p_b:.3g}" + (f" ± {sem:.2g}" if sem is not None else "") + f" cm/s{members_note(group)})"
+        if not draw_series(ax, group, "Pi", 100, label=label):
+            print(f"plot.py: {group.path}: no Pi in /timeseries or /analysis (run the analysis first)", file=sys.stderr)
     ax.set_xlabel("t [s]")
     ax.set_ylabel(r"$\Pi$ [cm/s]")
     ax.set_title(title)
@@ -141,12 +206,11 @@ def plot_y(runs, names, out, columns=("small", "large", "all"), title="Normalise
     styles = {"Y_small": ("-", "small"), "Y_large": ("--", "large"), "Y_all": (":", "all")}
     styles = {k: v for k, v in styles.items() if v[1] in columns}
     for k, (run, name) in enumerate(zip(runs, names)):
+        group = as_group(run)
         colour = f"C{k}"
         for column, (style, _) in styles.items():
-            s = run.series[column]
-            if s is not None:
-                ax.plot(s[0], s[1], style, color=colour)
-        ax.plot([], [], "-", color=colour, label=name)  # one legend entry per file
+            draw_series(ax, group, column, 1.0, style, colour)
+        ax.plot([], [], "-", color=colour, label=name + members_note(group))  # one legend entry per run
     for style, what in styles.values():
         ax.plot([], [], style, color="0.4", label=what)
     ax.set_xlabel("t [s]")
@@ -226,21 +290,52 @@ def scene_value(run, key):
     return flatten(run.scene).get(key)
 
 
+def straight_line(x, y, sem):
+    """y = slope x + intercept by least squares, weighted by 1/sem^2 when every point has an
+    error bar (then the parameters' errors follow from the error bars alone), else unweighted
+    (their errors from the residuals). Returns slope, its error, intercept, its error, R^2 (of
+    the weighted residuals when weighted) and whether it was weighted."""
+    weighted = sem is not None and all(e is not None and e > 0 for e in sem)
+    w = 1 / np.asarray(sem, float) ** 2 if weighted else np.ones(len(x))
+    design = np.column_stack([x, np.ones(len(x))])
+    normal = design.T @ (design * w[:, None])
+    slope, intercept = np.linalg.solve(normal, design.T @ (w * y))
+    residual = y - (slope * x + intercept)
+    y_mean = np.sum(w * y) / np.sum(w)
+    total = np.sum(w * (y - y_mean) ** 2)
+    r2 = 1 - np.sum(w * residual ** 2) / total if total > 0 else float("nan")
+    covariance = np.linalg.inv(normal)
+    if not weighted:
+        covariance *= residual @ residual / (len(x) - 2) if len(x) > 2 else float("nan")
+    return slope, np.sqrt(covariance[0, 0]), intercept, np.sqrt(covariance[1, 1]), r2, weighted
+
+
 def plot_fit(runs, key, out, title=None):
-    """P_B against a scene key with the least-squares straight line and its R^2 (Fig. 6)."""
-    points = sorted((float(scene_value(r, key)), 100 * r.p_b) for r in runs if r.p_b is not None)
+    """P_B against a scene key with its straight line (Fig. 6): error bars of one standard error
+    of the members' mean, the line weighted by them."""
+    points = []
+    for r in runs:
+        group = as_group(r)
+        p_b, sem = group.p_b()
+        if p_b is not None:
+            points.append((float(scene_value(group, key)), p_b, sem))
+    points.sort(key=lambda p: p[0])
     if len(points) < 2:
         print(f"plot.py: {out.name}: fewer than two runs with P_B, no fit", file=sys.stderr)
         return None
-    x, y = np.array(points).T
-    slope, intercept = np.polyfit(x, y, 1)
-    residual = y - (slope * x + intercept)
-    total = y - y.mean()
-    r2 = 1 - residual @ residual / (total @ total) if total @ total > 0 else float("nan")
+    x = np.array([p[0] for p in points])
+    y = np.array([p[1] for p in points])
+    sem = [p[2] for p in points]
+    slope, slope_se, intercept, intercept_se, r2, weighted = straight_line(x, y, sem)
     fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot(x, y, "o", label="runs")
+    if any(e is not None for e in sem):
+        ax.errorbar(x, y, yerr=[e or 0 for e in sem], fmt="o", capsize=3, label="mean ± standard error")
+    else:
+        ax.plot(x, y, "o", label="runs")
     xs = np.linspace(x.min(), x.max(), 50)
-    ax.plot(xs, slope * xs + intercept, "-", label=f"least squares: {slope:.3g} x + {intercept:.3g}, $R^2$ = {r2:.3f}")
+    what = "weighted least squares" if weighted else "least squares"
+    ax.plot(xs, slope * xs + intercept, "-",
+            label=f"{what}: ({slope:.3g} ± {slope_se:.2g}) x + {intercept:.3g}, $R^2$ = {r2:.3f}")
     ax.set_xlabel(key)
     ax.set_ylabel(r"$P_B$ [cm/s]")
     ax.set_title(title or f"P_B against {key}")
@@ -250,60 +345,90 @@ def plot_fit(runs, key, out, title=None):
     fig.savefig(out, dpi=120)
     plt.close(fig)
     fit = out.with_name(out.stem + "_fit.csv")
-    fit.write_text("key,slope_cm_s_per_unit,intercept_cm_s,r2,runs\n"
-                   f"{key},{slope:.8g},{intercept:.8g},{r2:.8g},{len(x)}\n")
+    fit.write_text("key,slope_cm_s_per_unit,slope_se,intercept_cm_s,intercept_se,r2,weighted,runs\n"
+                   f"{key},{slope:.8g},{slope_se:.8g},{intercept:.8g},{intercept_se:.8g},{r2:.8g},"
+                   f"{int(weighted)},{len(x)}\n")
     return fit
 
 
 def write_table(runs, row_key, column_key, out_stem, title=None):
     """P_B [cm/s] with one row per value of row_key and one column per value of column_key
-    (Table 2); with two columns, also their relative difference."""
+    (Table 2), mean ± standard error with ensembles; with two columns, also their relative
+    difference (with its error from both)."""
     cells = {}
     for r in runs:
-        if r.p_b is not None:
-            cells[(scene_value(r, row_key), scene_value(r, column_key))] = 100 * r.p_b
+        group = as_group(r)
+        p_b, sem = group.p_b()
+        if p_b is not None:
+            cells[(scene_value(group, row_key), scene_value(group, column_key))] = (p_b, sem)
     rows = sorted({k[0] for k in cells}, key=lambda v: (str(type(v)), v))
     cols = sorted({k[1] for k in cells}, key=lambda v: (str(type(v)), v))
+
+    def show(cell):
+        if cell is None:
+            return ""
+        return f"{cell[0]:.4g}" + (f" ± {cell[1]:.2g}" if cell[1] is not None else "")
+
     header = [row_key] + [f"P_B [cm/s], {column_key} = {c}" for c in cols]
     if len(cols) == 2:
         header.append(f"({cols[1]} - {cols[0]}) / {cols[0]} [%]")
     lines = []
     for rv in rows:
         vals = [cells.get((rv, c)) for c in cols]
-        line = [str(rv)] + ["" if v is None else f"{v:.4g}" for v in vals]
+        line = [str(rv)] + [show(v) for v in vals]
         if len(cols) == 2:
-            line.append(f"{100 * (vals[1] - vals[0]) / vals[0]:+.2f}" if None not in vals and vals[0] else "")
+            if None not in vals and vals[0][0]:
+                (a, ea), (b, eb) = vals
+                text = f"{100 * (b - a) / a:+.2f}"
+                if ea is not None and eb is not None:  # the ratio's error, first order
+                    text += f" ± {100 * (b / a) * np.hypot(ea / a, eb / b):.2g}"
+                line.append(text)
+            else:
+                line.append("")
         lines.append(line)
-    csv = out_stem.with_suffix(".csv")
-    csv.write_text("\n".join(",".join(f'"{c}"' if "," in c else c for c in row) for row in [header] + lines) + "\n")
+    csv_path = out_stem.with_suffix(".csv")
+    csv_path.write_text("\n".join(",".join(f'"{c}"' if "," in c else c for c in row) for row in [header] + lines) + "\n")
     md = out_stem.with_suffix(".md")
     text = (f"**{title}**\n\n" if title else "") + "| " + " | ".join(header) + " |\n|" + "---|" * len(header) + "\n"
     text += "".join("| " + " | ".join(row) + " |\n" for row in lines)
     md.write_text(text)
-    return csv, md
+    return csv_path, md
 
 
 def from_manifest(path, out):
     """The figures a `granmix study` manifest asks for; returns the files written."""
+    path = pathlib.Path(path)
     with open(path, "rb") as f:
         manifest = tomllib.load(f)
-    files = manifest.get("runs", {})
+    here = path.parent
+    files = {name: [f] if isinstance(f, str) else list(f) for name, f in manifest.get("runs", {}).items()}
+    summary_rows = {}
+    summary = manifest.get("summary")
+    if summary and (here / summary).exists():
+        with open(here / summary, newline="") as f:
+            summary_rows = {row["run"]: row for row in csv.DictReader(f)}
+    settings = manifest.get("settings", {})
     loaded = {}
 
-    def run(name):
-        if name not in files:
+    def load(file):
+        if file not in loaded:
+            loaded[file] = Run(here / file)
+        return loaded[file]
+
+    def group(name):
+        if name not in files or not files[name]:
             print(f"plot.py: run {name} did not finish, left out", file=sys.stderr)
             return None
-        if files[name] not in loaded:
-            loaded[files[name]] = Run(files[name])
-        return loaded[files[name]]
+        row = summary_rows.get(settings.get(name, name))
+        return Group(name, [load(f) for f in files[name]], row)
 
     figures = manifest.get("figure", [])
-    if not figures:  # no figures asked for: every run's Pi and <Y>
-        figures = [{"name": "pi", "kind": "pi", "runs": list(files)}, {"name": "Y", "kind": "Y", "runs": list(files)}]
+    if not figures:  # no figures asked for: every setting's Pi and <Y>
+        names = list(settings) or list(files)
+        figures = [{"name": "pi", "kind": "pi", "runs": names}, {"name": "Y", "kind": "Y", "runs": names}]
     written = []
     for fig in figures:
-        runs = [r for r in (run(n) for n in fig["runs"]) if r is not None]
+        runs = [r for r in (group(n) for n in fig["runs"]) if r is not None]
         if not runs:
             print(f"plot.py: {fig['name']}: none of its runs finished, not drawn", file=sys.stderr)
             continue
@@ -321,8 +446,9 @@ def from_manifest(path, out):
                 continue
             written.append(fit)
         elif kind == "particles":
-            times = fig.get("times") or [t for t, _ in runs[0].snapshots][:: max(1, len(runs[0].snapshots) // 3)]
-            plot_particles(runs[0], times, target, title)
+            first = runs[0].members[0]
+            times = fig.get("times") or [t for t, _ in first.snapshots][:: max(1, len(first.snapshots) // 3)]
+            plot_particles(first, times, target, title)
         elif kind == "table":
             written.extend(write_table(runs, fig["row_key"], fig["column_key"], out / fig["name"], title))
             continue

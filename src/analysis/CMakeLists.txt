@@ -6,6 +6,7 @@ add_library(granmix_analysis STATIC
   segregation.cpp
   state.cpp
   stroke_ends.cpp
+  strokes.cpp
   analyze_file.cpp
 )
 target_include_directories(granmix_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -142,20 +142,33 @@ MixingParameters mixing_parameters(const std::vector<double>& x, const std::vect
   return p;
 }
 
-double integrated_square(const std::vector<double>& t, const std::vector<double>& p, double a, double b) {
-  // p^2 on the segment [t[k], t[k+1]] at time s, linear in s.
-  auto square_at = [&](std::size_t k, double s) {
-    const double lo = p[k] * p[k], hi = p[k + 1] * p[k + 1];
+double integrated(const std::vector<double>& t, const std::vector<double>& f, double a, double b) {
+  // f on the segment [t[k], t[k+1]] at time s, linear in s.
+  auto value_at = [&](std::size_t k, double s) {
+    const double lo = f[k], hi = f[k + 1];
     if (s == t[k + 1]) return hi;  // exact at the samples: the plain trapezoidal rule
     return lo + (hi - lo) * (s - t[k]) / (t[k + 1] - t[k]);
   };
   double integral = 0;
-  for (std::size_t k = 0; k + 1 < t.size() && k + 1 < p.size(); ++k) {
+  for (std::size_t k = 0; k + 1 < t.size() && k + 1 < f.size(); ++k) {
     const double lo = std::max(t[k], a), hi = std::min(t[k + 1], b);
     if (hi <= lo) continue;
-    integral += 0.5 * (hi - lo) * (square_at(k, lo) + square_at(k, hi));
+    integral += 0.5 * (hi - lo) * (value_at(k, lo) + value_at(k, hi));
   }
   return integral;
+}
+
+double integrated_square(const std::vector<double>& t, const std::vector<double>& p, double a, double b) {
+  std::vector<double> squares(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) squares[k] = p[k] * p[k];
+  return integrated(t, squares, a, b);
+}
+
+double time_mean(const std::vector<double>& t, const std::vector<double>& f, double a, double b) {
+  if (t.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double lo = std::max(a, t.front()), hi = std::min(b, t.back());
+  if (!(hi > lo)) return std::numeric_limits<double>::quiet_NaN();
+  return integrated(t, f, lo, hi) / (hi - lo);
 }
 
 TimeAverage time_averaged(const std::vector<double>& t, const std::vector<double>& Pi_x,

@@ -35,10 +35,18 @@ struct TimeAverage {
   std::size_t samples = 0;  //!< samples inside the requested window
 };
 
-//! The integral over [a, b] of p(t)^2, with p^2 piecewise linear between the samples (the
+//! The integral over [a, b] of a sampled f(t), f piecewise linear between the samples (the
 //! trapezoidal rule; interpolated where a or b falls between two samples); the part of [a, b]
-//! outside the samples counts nothing. t strictly increasing, one p per t (not checked).
+//! outside the samples counts nothing. t strictly increasing, one f per t (not checked). Every
+//! time average of the analysis (P_B, the time means of Pi and <Y>) is this integral.
+double integrated(const std::vector<double>& t, const std::vector<double>& f, double a, double b);
+
+//! integrated() of p(t)^2: p^2 piecewise linear between the samples.
 double integrated_square(const std::vector<double>& t, const std::vector<double>& p, double a, double b);
+
+//! The time mean of f over [a, b] clipped to the samples, by integrated(); NaN when the
+//! clipped window is empty.
+double time_mean(const std::vector<double>& t, const std::vector<double>& f, double a, double b);
 
 //! P_B over [t1, t2] from a sampled Pi_n(t) series (t strictly increasing). The integrand
 //! Pi_n^2 is taken as piecewise linear between samples (the trapezoidal rule); where t1 or t2

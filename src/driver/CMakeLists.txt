@@ -11,6 +11,7 @@ add_library(granmix_driver STATIC
   run_analysis.cpp
   run_job.cpp
   run_options.cpp
+  run_results.cpp
   run_summary.cpp
   schedule.cpp
   stop_signal.cpp

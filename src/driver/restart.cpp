@@ -55,8 +55,12 @@ Scene resolve_restart_scene(const RunOptions& o) {
   Scene s = parse_scene(header.scene, o.overrides, origin);
   // The window that defaulted to [0, duration] follows a new duration.
   if (s.time.duration != stored.time.duration && stored.analysis.window[0] == 0 &&
-      stored.analysis.window[1] == stored.time.duration)
+      stored.analysis.window[1] == stored.time.duration) {
+    // pi_mean_window defaults to the window, and follows it as the window does.
+    const bool pi_window_followed = stored.analysis.pi_mean_window == stored.analysis.window;
     s.analysis.window = {0.0, s.time.duration};
+    if (pi_window_followed) s.analysis.pi_mean_window = s.analysis.window;
+  }
   s.output.file = o.output_file.empty() ? restart_output_path(o.restart_file, header.output) : o.output_file;
   if (same_file(s.output.file, o.restart_file))
     throw InputError("-o", "the output " + s.output.file + " is the --restart checkpoint; it would be overwritten");

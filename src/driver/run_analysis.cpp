@@ -1,6 +1,8 @@
 // P_B of a finished run and `granmix analyze` (see run_analysis.hpp).
 #include "driver/run_analysis.hpp"
 
+#include "driver/run_results.hpp"
+
 #include <analysis/mixing.hpp>
 #include <analysis/stroke_ends.hpp>
 #include <io/io_error.hpp>
@@ -87,6 +89,7 @@ std::optional<analysis::TimeAverage> write_timeseries_summary(const std::string&
                        {"window", std::vector<double>(window.begin(), window.end())},
                        {"samples", static_cast<long long>(p.samples)},
                        {"source", std::string("timeseries")}});
+  write_summary(path, run_results(path, scene, p));
   if (scene.analysis.exclude_stroke_ends > 0) {
     std::string why;
     if (const auto a = stroke_end_average(path, scene, window, scene.analysis.exclude_stroke_ends, &why))
@@ -96,6 +99,41 @@ std::optional<analysis::TimeAverage> write_timeseries_summary(const std::string&
   }
   return p;
 }
+
+namespace {
+
+//! The run's P_B stroke by stroke and its error from the strokes (run_results.hpp): from /summary,
+//! written there first from the /timeseries rows when a file of an older granmix lacks them.
+void print_strokes(const std::string& file, const Scene& scene, const analysis::TimeAverage& run, std::ostream& out) {
+  if (!read_summary_array(file, "P_B_per_stroke") && scene.stirrer && scene.stirrer->stroke > 0)
+    write_summary(file, run_results(file, scene, run));
+  const auto p_b = read_summary_array(file, "P_B_per_stroke"), t1 = read_summary_array(file, "stroke_t1"),
+             t2 = read_summary_array(file, "stroke_t2"), stalled = read_summary_array(file, "bar_stalled_per_stroke"),
+             travel = read_summary_array(file, "bar_travel_per_stroke");
+  const auto sem = read_summary(file, {"P_B_stroke_sem", "P_B_strokes"});
+  if (!p_b || !t1 || !t2 || p_b->size() != t1->size() || p_b->size() != t2->size()) {
+    out << "  no complete stroke of the bar in the run's window: no P_B per stroke\n";
+    return;
+  }
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "  P_B per stroke (%zu complete strokes; P_B over them %.4f +- %.4f cm/s, the error from the strokes "
+                "as blocks):\n",
+                p_b->size(), sem ? 100 * (*sem)[1] : NAN, sem ? 100 * (*sem)[0] : NAN);
+  out << line;
+  std::snprintf(line, sizeof line, "  %6s %9s %9s %11s %12s %11s\n", "stroke", "t1 [s]", "t2 [s]", "P_B [cm/s]",
+                "bar stalled", "travel [m]");
+  out << line;
+  for (std::size_t k = 0; k < p_b->size(); ++k) {
+    const double s = stalled && k < stalled->size() ? (*stalled)[k] : NAN;
+    const double d = travel && k < travel->size() ? (*travel)[k] : NAN;
+    std::snprintf(line, sizeof line, "  %6zu %9.4g %9.4g %11.4f %11.1f%% %11.4f\n", k, (*t1)[k], (*t2)[k],
+                  100 * (*p_b)[k], 100 * s, d);
+    out << line;
+  }
+}
+
+}  // namespace
 
 int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
   if (o.window) {
@@ -151,6 +189,7 @@ int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
                   "  P_B = %.4f cm/s   (x %.4f, y %.4f, z %.4f cm/s): the run's, from /timeseries over [%g, %g] s\n",
                   100 * run->P_B, 100 * run->P_B_x, 100 * run->P_B_y, 100 * run->P_B_z, run->t1, run->t2);
     out << line;
+    print_strokes(o.file, scene, *run, out);
   } else {
     out << "  the run's P_B: none in /summary (the run did not finish, or its scene has no analysis)\n";
   }

@@ -7,6 +7,7 @@ add_library(granmix_io STATIC
   output_file.cpp
   output_truncation.cpp
   reader.cpp
+  results_copy.cpp
   snapshot.cpp
   snapshot_h5.cpp
   summary.cpp

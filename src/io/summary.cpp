@@ -64,4 +64,26 @@ std::optional<std::vector<double>> read_summary(const std::string& path, const s
   }
 }
 
+std::optional<std::vector<double>> read_summary_array(const std::string& path, const std::string& name) {
+  try {
+    h5::QuietErrors quiet;
+    h5::Handle file = h5::open_file(path, H5F_ACC_RDONLY);
+    if (!h5::link_exists(file.get(), layout::kSummary)) return std::nullopt;
+    h5::Handle g = h5::open_group(file.get(), layout::kSummary, path);
+    if (!h5::attribute_exists(g.get(), name)) return std::nullopt;
+    h5::Handle attr(H5Aopen(g.get(), name.c_str(), H5P_DEFAULT), H5Aclose);
+    if (attr.get() < 0) return std::nullopt;
+    h5::Handle space(H5Aget_space(attr.get()), H5Sclose);
+    h5::Handle type(H5Aget_type(attr.get()), H5Tclose);
+    if (space.get() < 0 || type.get() < 0 || H5Tget_class(type.get()) != H5T_FLOAT) return std::nullopt;
+    const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+    if (n < 0) return std::nullopt;
+    std::vector<double> values(static_cast<std::size_t>(n));
+    if (n > 0 && H5Aread(attr.get(), H5T_NATIVE_DOUBLE, values.data()) < 0) return std::nullopt;
+    return values;
+  } catch (const IoError&) {
+    return std::nullopt;
+  }
+}
+
 }  // namespace granmix

@@ -29,6 +29,10 @@ void write_summary(const std::string& path, const SummaryAttributes& attributes)
 std::optional<std::vector<double>> read_summary(const std::string& path, const std::vector<std::string>& required,
                                                 const std::vector<std::string>& optional = {});
 
+//! A 1-D float64 attribute of /summary, whatever its length (a scalar: one value); nothing
+//! when the file, /summary or the attribute cannot be read.
+std::optional<std::vector<double>> read_summary_array(const std::string& path, const std::string& name);
+
 namespace h5 {
 //! write_summary into a file already open for writing (no flush).
 void write_summary_attributes(hid_t file, const SummaryAttributes& attributes, const std::string& path);

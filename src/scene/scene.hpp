@@ -108,6 +108,9 @@ struct AnalysisSpec {
   //! Half-width [s] of the interval around each stroke end left out of the second P_B
   //! (analysis/stroke_ends.hpp); 0 = none. In [0, stirrer.period / 4).
   double exclude_stroke_ends = 0;
+  //! [t1, t2] of the plain time mean of Pi(t) in /summary (Pi_mean) [s]; default the window
+  //! (the paper's Table 2 text averages Pi(t) itself over [1, 100] s, its equation Pi^2 over [0, 100] s).
+  std::array<double, 2> pi_mean_window{0, 0};
 };
 
 //! The stability guard's limits (apps/scenes/README.md, [guard]); max_speed and energy_jump are

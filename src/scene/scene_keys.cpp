@@ -442,6 +442,12 @@ std::vector<SceneKey> make_table() {
                }, "must satisfy t1 < t2")),
       key("analysis", "exclude_stroke_ends", number, [](auto& s) -> auto& { return s.analysis.exclude_stroke_ends; },
           Defaulted{}, exclude_stroke_ends_range),
+      key("analysis", "pi_mean_window", pair_of_numbers, [](auto& s) -> auto& { return s.analysis.pi_mean_window; },
+          default_to([](const Scene& s) { return s.analysis.window; }),
+          rule([](const std::array<double, 2>& w) { return w[0] >= 0; }, "t1 must be >= 0"),
+          rule([](const std::array<double, 2>& w, const Scene& s, bool given) {
+                 return !(s.time.duration > 0 || given) || w[1] > w[0];
+               }, "must satisfy t1 < t2")),
 
       // Up to 2: below it the contact point (the middle of the overlap) stays inside both
       // spheres for every pair of radii (equal radii reach the bound first), so the contact

@@ -27,7 +27,8 @@ using Clock = std::chrono::steady_clock;
 pid_t spawn(const Command& c) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, c.log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, c.log_file.c_str(),
+                                   O_WRONLY | O_CREAT | (c.append_log ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
@@ -45,7 +46,10 @@ pid_t spawn(const Command& c) {
   for (const auto& a : c.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   pid_t pid = -1;
+  // A copy without close-on-exec is what the child inherits (the pool spawns from one thread).
+  const int shared = c.shared_fd >= 0 ? ::fcntl(c.shared_fd, F_DUPFD, 3) : -1;
   const int rc = posix_spawn(&pid, argv[0], &actions, &attr, argv.data(), environ);
+  if (shared >= 0) ::close(shared);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   if (rc != 0) throw std::runtime_error("cannot start " + c.argv[0] + ": " + std::strerror(rc));

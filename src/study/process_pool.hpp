@@ -11,7 +11,11 @@ namespace granmix::study {
 struct Command {
   std::string label;              //!< for progress lines and callbacks
   std::vector<std::string> argv;  //!< argv[0] is the program (a path; no PATH search)
-  std::string log_file;           //!< stdout + stderr of the child (truncated first)
+  std::string log_file;           //!< stdout + stderr of the child
+  bool append_log = false;        //!< append (a resumed run keeps its earlier attempts' log) instead of truncating
+  //! An open file the child shares (its claim, RunClaim::fd: a flock held by the child too stays
+  //! held while a child outlives the pool, so that no other process takes up the same run); -1: none.
+  int shared_fd = -1;
 };
 
 struct Outcome {

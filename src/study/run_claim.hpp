@@ -5,7 +5,9 @@
 //!
 //! A claim is an exclusive flock(2) on DIR/.claims/NAME.lock, taken without waiting and held
 //! until the claim is destroyed; the kernel drops it when the process ends in any way (even
-//! SIGKILL or a node's job teardown), so a stale lock cannot block a resubmission. On a file
+//! SIGKILL or a node's job teardown), so a stale lock cannot block a resubmission. A run's child
+//! shares the lock (Command::shared_fd): a child that outlives its study (the study killed
+//! alone) keeps its run claimed until it ends, and the next study completes what it left. On a file
 //! system without flock (it answers ENOLCK, ENOTSUP, EINVAL) the claim is granted unchecked:
 //! each attempt still writes in its own folder (attempt_dir), so two attempts never write
 //! the same file, and the finished output arrives in runs/ by rename.
@@ -28,6 +30,8 @@ class RunClaim {
   State state() const { return state_; }
   //! held or unchecked: this process may run it.
   bool granted() const { return state_ != State::busy; }
+  //! The lock file's descriptor (-1 without one): a child that inherits it holds the claim too.
+  int fd() const { return fd_; }
 
  private:
   int fd_ = -1;

@@ -1,6 +1,8 @@
 // The Slurm script of a study (see slurm_script.hpp).
 #include "study/slurm_script.hpp"
 
+#include "study/unfinished_report.hpp"
+
 #include <filesystem>
 #include <sstream>
 
@@ -39,9 +41,12 @@ std::string slurm_script(const StudyPlan& plan, const StudyOptions& options) {
     << "#\n"
     << "#   bash THIS_FILE   (or: sbatch THIS_FILE, a short job that does the same)\n"
     << "#       submits what is left to do: the settle job if the bed is not settled, an array of\n"
-    << "#       the runs not finished (afterok on the settle), and a collect job after the array\n"
-    << "#       (afterany) that writes summary.csv and the figures and names the failed runs.\n"
-    << "#       After a failure, run it again: only the failed or missing runs are submitted.\n"
+    << "#       the runs not finished (afterok on the settle), an array of the continuations not\n"
+    << "#       finished (afterany on the first), and a collect job after them (afterany) that\n"
+    << "#       writes summary.csv and the figures and names the failed runs.\n"
+    << "#       After a failure or a time limit, run it again: only the unfinished runs are\n"
+    << "#       submitted, and a run stopped by its time limit resumes from its checkpoint (Slurm\n"
+    << "#       sends SIGTERM " << site.signal_seconds << " s before the limit: --signal below).\n"
     << "#   bash THIS_FILE settle | task | collect\n"
     << "#       one job's work, here (task: the run of $SLURM_ARRAY_TASK_ID)\n"
     << "#\n"
@@ -60,6 +65,9 @@ std::string slurm_script(const StudyPlan& plan, const StudyOptions& options) {
   if (!site.memory.empty()) s << "#SBATCH --mem=" << site.memory << "\n";
   if (!site.partition.empty()) s << "#SBATCH --partition=" << site.partition << "\n";
   if (!site.account.empty()) s << "#SBATCH --account=" << site.account << "\n";
+  // B: to the batch shell, which is granmix itself (each job execs it): it forwards the signal
+  // to its runs, which write a checkpoint and stop.
+  s << "#SBATCH --signal=B:TERM@" << site.signal_seconds << "\n";
   if (!site.setup.empty()) {
     s << "\n# Site setup ([slurm] setup), before `set -u`: module scripts read unset variables.\n";
     for (const auto& line : site.setup) s << line << "\n";
@@ -71,7 +79,9 @@ std::string slurm_script(const StudyPlan& plan, const StudyOptions& options) {
     << "SCRIPT=$(readlink -f -- \"$0\")  # what jobs are submitted from (under Slurm: the job's copy of this file)\n"
     << "THIS_FILE=" << shell_quote(std::filesystem::absolute(options.emit_slurm).lexically_normal().string())
     << "  # for messages\n\n"
-    << "study() { \"$GRANMIX\" " << shell_words(study_args) << " \"$@\"; }\n\n"
+    << "study() { \"$GRANMIX\" " << shell_words(study_args) << " \"$@\"; }\n"
+    << "# A job's own work: granmix in place of this shell, so that Slurm's signal reaches it.\n"
+    << "exec_study() { exec \"$GRANMIX\" " << shell_words(study_args) << " \"$@\"; }\n\n"
     << "# A compute node may lack the libraries of the login node (Kokkos, HDF5): say so first.\n"
     << "check_granmix() {\n"
     << "  if ! \"$GRANMIX\" --version > /dev/null 2>&1; then\n"
@@ -86,10 +96,9 @@ std::string slurm_script(const StudyPlan& plan, const StudyOptions& options) {
     << "submit() {\n"
     << "  check_granmix\n"
     << "  mkdir -p \"$OUT/logs/slurm\"  # before any job: Slurm cannot start a job whose log folder is missing\n"
-    << "  local todo bed tasks plan settle_job='' array_job='' collect_job after=()\n"
+    << "  local todo bed tasks continuations plan settle_job='' array_job='' continue_job='' collect_job after=()\n"
     << "  todo=$(study --print-unfinished)\n"
-    << "  { read -r bed; read -r tasks; read -r plan; } <<< \"$todo\"\n"
-    << "  if [[ $plan != \"runs " << plan_runs_fingerprint(plan) << "\" ]]; then\n"
+    << unfinished_report_reader() << "  if [[ $plan != \"runs " << plan_runs_fingerprint(plan) << "\" ]]; then\n"
     << "    echo \"the study's runs changed since $THIS_FILE was written (its array indices would name other runs):\" "
        ">&2\n"
     << "    echo \"write it again: granmix study ... --emit-slurm $THIS_FILE\" >&2\n"
@@ -107,15 +116,22 @@ std::string slurm_script(const StudyPlan& plan, const StudyOptions& options) {
     << "    echo \"array job $array_job: tasks $tasks of 0-" << (n - 1)
     << " (the runs not finished; listed at the top of $THIS_FILE)\"\n"
     << "    after=(\"--dependency=afterany:$array_job\")\n"
-    << "  else\n"
-    << "    echo \"every run is finished: nothing to run\"\n"
-    << "    if [[ -n $settle_job ]]; then after=(\"--dependency=afterany:$settle_job\"); fi\n"
+    << "  elif [[ -n $settle_job ]]; then\n"
+    << "    after=(\"--dependency=afterany:$settle_job\")\n"
     << "  fi\n"
+    << "  if [[ -n $continuations ]]; then\n"
+    << "    continue_job=$(submit_job --job-name=granmix-" << name
+    << "-continue --array=\"$continuations\" --cpus-per-task=" << threads
+    << " ${after[@]+\"${after[@]}\"} --output=\"$OUT/logs/slurm/task-%A_%a.log\" \"$SCRIPT\" task)\n"
+    << "    echo \"array job $continue_job: tasks $continuations (continuations of runs; after the runs)\"\n"
+    << "    after=(\"--dependency=afterany:$continue_job\")\n"
+    << "  fi\n"
+    << "  if [[ -z $tasks && -z $continuations ]]; then echo \"every run is finished: nothing to run\"; fi\n"
     << "  collect_job=$(submit_job --job-name=granmix-" << name << "-collect --cpus-per-task=1"
     << " ${after[@]+\"${after[@]}\"} --output=\"$OUT/logs/slurm/collect-%j.log\" \"$SCRIPT\" collect)\n"
     << "  echo \"collect job $collect_job: summary.csv and figures in $OUT, failed runs in "
        "$OUT/logs/slurm/collect-$collect_job.log\"\n"
-    << "  local jobs=${settle_job:+$settle_job,}${array_job:+$array_job,}$collect_job\n"
+    << "  local jobs=${settle_job:+$settle_job,}${array_job:+$array_job,}${continue_job:+$continue_job,}$collect_job\n"
     << "  echo \"check: squeue -j $jobs    afterwards: sacct -j $jobs\"\n"
     << "  echo \"after a failure: fix it, then run this again (bash $THIS_FILE): only unfinished runs are submitted\"\n"
     << "}\n\n"
@@ -126,12 +142,12 @@ std::string slurm_script(const StudyPlan& plan, const StudyOptions& options) {
   s << "    *) echo \"no run for array task $SLURM_ARRAY_TASK_ID (0-" << (n - 1) << ")\" >&2; exit 2 ;;\n"
     << "  esac\n"
     << "  check_granmix\n"
-    << "  study --only \"$name\" --threads-per-job \"$THREADS\"\n"
+    << "  exec_study --only \"$name\" --threads-per-job \"$THREADS\"\n"
     << "}\n\n"
     << "case \"${1:-}\" in\n"
-    << "  settle) check_granmix; study --settle-only --threads-per-job \"$THREADS\" ;;\n"
+    << "  settle) check_granmix; exec_study --settle-only --threads-per-job \"$THREADS\" ;;\n"
     << "  task) task ;;\n"
-    << "  collect) check_granmix; study --collect-only" << (options.no_figures ? " --no-figures" : "") << " ;;\n"
+    << "  collect) check_granmix; exec_study --collect-only" << (options.no_figures ? " --no-figures" : "") << " ;;\n"
     << "  '') if [[ -n \"${SLURM_ARRAY_TASK_ID:-}\" ]]; then task; else submit; fi ;;\n"
     << "  *) echo \"usage: bash $0 [settle|task|collect]\" >&2; exit 2 ;;\n"
     << "esac\n";

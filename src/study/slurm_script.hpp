@@ -11,12 +11,18 @@
 //!                             settle ends the array instead of leaving it pending); a collect
 //!                             job (afterany on the array) that writes summary.csv and the
 //!                             figures and names the failed runs without rerunning them.
-//!                             Under sbatch this runs as a short job of its own.
+//!                             The continuations ([[run]] continues) are a second array,
+//!                             afterany on the first. Under sbatch this runs as a short job of
+//!                             its own. Each job execs granmix, which gets Slurm's SIGTERM
+//!                             (--signal=B:TERM@[slurm] signal seconds before the time limit)
+//!                             and stops its runs with a checkpoint: the next submission
+//!                             resumes them.
 //!   FILE settle | task | collect   one job's work (task: the run of $SLURM_ARRAY_TASK_ID)
 //!
 //! Site settings ([slurm], --slurm) go into the #SBATCH header of every job, setup lines
 //! before anything else runs.
-#include "study/study_job.hpp"
+#include "study/study_options.hpp"
+#include "study/study_plan.hpp"
 
 #include <string>
 

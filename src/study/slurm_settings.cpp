@@ -7,7 +7,7 @@
 
 namespace granmix::study {
 
-const char* slurm_setting_keys() { return "time, memory, partition, account, setup"; }
+const char* slurm_setting_keys() { return "time, memory, partition, account, signal, setup"; }
 
 void set_slurm_setting(SlurmSettings& settings, const std::string& key, const std::string& value,
                        const std::string& where, const std::string& origin) {
@@ -31,6 +31,11 @@ void set_slurm_setting(SlurmSettings& settings, const std::string& key, const st
     if (!std::regex_match(value, plain_word))
       fail("must be one word of letters, digits and _ . , - (no spaces or quotes)");
     (key == "partition" ? settings.partition : settings.account) = value;
+  } else if (key == "signal") {
+    static const std::regex seconds(R"([0-9]{1,5})");
+    if (!std::regex_match(value, seconds) || std::stoi(value) < 1 || std::stoi(value) > 65535)
+      fail("must be a whole number of seconds in [1, 65535] (how long before the time limit Slurm sends SIGTERM)");
+    settings.signal_seconds = std::stoi(value);
   } else if (key == "setup") {
     if (value.empty() || value.find('\n') != std::string::npos)
       fail("must be one non-empty shell line (one entry per line)");

@@ -11,10 +11,13 @@
 namespace granmix::study {
 
 struct SlurmSettings {
-  std::string time;                //!< --time: MINUTES, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS
-  std::string memory;              //!< --mem: a number with an optional K, M, G or T
-  std::string partition;           //!< --partition (a comma-separated list allowed)
-  std::string account;             //!< --account
+  std::string time;       //!< --time: MINUTES, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS
+  std::string memory;     //!< --mem: a number with an optional K, M, G or T
+  std::string partition;  //!< --partition (a comma-separated list allowed)
+  std::string account;    //!< --account
+  //! --signal=B:TERM@seconds: Slurm sends the job SIGTERM this long before its time limit, and
+  //! the runs stop with a checkpoint that the next submission resumes from.
+  int signal_seconds = 300;
   std::vector<std::string> setup;  //!< shell lines run before granmix in every job
 };
 

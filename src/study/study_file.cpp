@@ -7,6 +7,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -55,6 +56,15 @@ class TableReader {
     if (!s) fail(key(k), "= " + show(*n) + ": must be a string");
     if (s->get().empty()) fail(key(k), "must not be empty");
     return s->get();
+  }
+
+  //! A whole number >= 1 (members), or fallback when absent.
+  int count(const char* k, int fallback) const {
+    const toml::node* n = get(k);
+    if (!n) return fallback;
+    const auto* i = n->as_integer();
+    if (!i || i->get() < 1 || i->get() > 1000) fail(key(k), "= " + show(*n) + ": must be a whole number in [1, 1000]");
+    return static_cast<int>(i->get());
   }
 
   std::vector<std::string> strings(const char* k) const {
@@ -144,8 +154,9 @@ bool valid_name(const std::string& name) {
 //! [[sweep]]: fixed `set` plus `vary` lists; several lists give every combination, in the
 //! order written (the first key varies slowest).
 void expand_sweep(const TableReader& r, std::vector<RunSpec>& runs) {
-  r.allow_only({"name", "set", "vary"});
+  r.allow_only({"name", "set", "vary", "members"});
   const std::string name = r.string("name", "", true);
+  const int members = r.count("members", 0);
   if (!valid_name(name)) r.fail(r.key("name"), "'" + name + "': use letters, digits, '_', '-', '.' (it names files)");
   const std::vector<Override> fixed = overrides_of(r, "set");
   const toml::table* vary = r.table("vary");
@@ -170,6 +181,7 @@ void expand_sweep(const TableReader& r, std::vector<RunSpec>& runs) {
   while (true) {
     RunSpec run;
     run.overrides = fixed;
+    run.members = members;
     std::vector<std::string> texts;
     for (std::size_t a = 0; a < axes.size(); ++a) {
       run.overrides.push_back({axes[a].first, axes[a].second[index[a]]});
@@ -233,6 +245,10 @@ void for_each_table_in_array(const TableReader& root, const char* k, Fn fn) {
 
 }  // namespace
 
+bool continuation_override(const std::string& key) {
+  return key == "time.duration" || key == "output.checkpoint_interval" || key.rfind("guard.", 0) == 0;
+}
+
 Override parse_override_text(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -267,8 +283,9 @@ StudySpec parse_study(const std::string& text, const std::string& origin, const 
   if (const toml::node* n = root.get("study")) {
     if (!n->is_table()) top.fail("study", "must be a table ([study])");
     const TableReader r(*n->as_table(), "study", origin);
-    r.allow_only({"name", "scene", "set"});
+    r.allow_only({"name", "scene", "set", "members"});
     s.name = r.string("name", s.name);
+    s.members = r.count("members", 1);
     if (!valid_name(s.name)) r.fail(r.key("name"), "'" + s.name + "': use letters, digits, '_', '-', '.'");
     const std::string scene = r.string("scene", "");
     if (!scene.empty()) {
@@ -287,19 +304,35 @@ StudySpec parse_study(const std::string& text, const std::string& origin, const 
   if (const toml::node* n = root.get("slurm")) {
     if (!n->is_table()) top.fail("slurm", "must be a table ([slurm])");
     const TableReader r(*n->as_table(), "slurm", origin);
-    r.allow_only({"time", "memory", "partition", "account", "setup"});
+    r.allow_only({"time", "memory", "partition", "account", "signal", "setup"});
     for (const char* k : {"time", "memory", "partition", "account"})
       if (r.get(k)) set_slurm_setting(s.slurm, k, r.string(k, ""), r.key(k), "in " + origin);
+    if (const toml::node* n = r.get("signal")) {
+      if (!n->is_integer()) r.fail(r.key("signal"), "= " + show(*n) + ": must be a whole number of seconds");
+      set_slurm_setting(s.slurm, "signal", std::to_string(n->as_integer()->get()), r.key("signal"), "in " + origin);
+    }
     for (const std::string& line : r.strings("setup"))
       set_slurm_setting(s.slurm, "setup", line, r.key("setup"), "in " + origin);
   }
   for_each_table_in_array(top, "run", [&](const TableReader& r) {
-    r.allow_only({"name", "set"});
+    r.allow_only({"name", "set", "members", "continues"});
     RunSpec run;
     run.name = r.string("name", "", true);
     if (!valid_name(run.name))
       r.fail(r.key("name"), "'" + run.name + "': use letters, digits, '_', '-', '.' (it names files)");
     run.overrides = overrides_of(r, "set");
+    run.members = r.count("members", 0);
+    run.continues = r.string("continues", "");
+    if (!run.continues.empty()) {
+      for (const Override& o : run.overrides)
+        if (!continuation_override(o.key))
+          r.fail(r.key("set") + "." + o.key,
+                 "a run that continues another may change only time.duration, output.checkpoint_interval and the "
+                 "guard.* limits (it is a restart of that run's end checkpoint)");
+      bool longer = false;
+      for (const Override& o : run.overrides) longer = longer || o.key == "time.duration";
+      if (!longer) r.fail(r.key("set"), "a run that continues another needs its later time.duration");
+    }
     s.runs.push_back(std::move(run));
   });
   for_each_table_in_array(top, "sweep", [&](const TableReader& r) { expand_sweep(r, s.runs); });
@@ -308,6 +341,21 @@ StudySpec parse_study(const std::string& text, const std::string& origin, const 
   for (const RunSpec& run : s.runs)
     if (!names.insert(run.name).second)
       top.fail("run", "the run name '" + run.name + "' is used twice (a [[run]] name or a sweep's expansion)");
+  for (std::size_t i = 0; i < s.runs.size(); ++i) {
+    const RunSpec& run = s.runs[i];
+    if (run.continues.empty()) continue;
+    const auto base =
+        std::find_if(s.runs.begin(), s.runs.end(), [&](const RunSpec& b) { return b.name == run.continues; });
+    const std::string where = "run." + run.name + ".continues";
+    if (base == s.runs.end()) top.fail(where, "'" + run.continues + "' is not a run of this study");
+    if (!base->continues.empty())
+      top.fail(where, "'" + run.continues + "' continues another run itself; continue that one's base instead");
+    const int base_members = base->members > 0 ? base->members : s.members;
+    const int members = run.members > 0 ? run.members : base_members;
+    if (members > base_members)
+      top.fail(where, "members = " + std::to_string(members) + ": '" + run.continues + "' has only " +
+                          std::to_string(base_members) + " to continue");
+  }
   for_each_table_in_array(top, "figure", [&](const TableReader& r) {
     FigureSpec f = read_figure(r);
     for (const std::string& run : f.runs)

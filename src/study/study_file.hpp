@@ -21,6 +21,11 @@ struct Override {
 struct RunSpec {
   std::string name;
   std::vector<Override> overrides;  //!< the run's own (after the study's base overrides)
+  int members = 0;                  //!< its own [[run]]/[[sweep]] members (0: the study's)
+  //! [[run]] continues = NAME: this run continues each member of the run NAME from its end
+  //! checkpoint (granmix run --restart) to a later time.duration; overrides only the keys a
+  //! restart may change (time.duration, output.checkpoint_interval, guard.*).
+  std::string continues;
 };
 
 //! A figure request, passed on to the plot script (apps/scripts/plot.py --manifest).
@@ -41,6 +46,7 @@ struct StudySpec {
   std::string scene_file;        //!< absolute path; empty: the built-in paper scene
   std::vector<Override> base;    //!< [study] set, then the CLI's --set
   std::vector<Override> settle;  //!< [settle] set: the settle only
+  int members = 1;               //!< [study] members: each setting runs as this many ensemble members
   std::vector<RunSpec> runs;     //!< in file order, sweeps expanded, names unique
   std::vector<FigureSpec> figures;
   SlurmSettings slurm;  //!< [slurm]: the job header of --emit-slurm
@@ -51,6 +57,9 @@ struct StudySpec {
 StudySpec load_study_file(const std::string& path);
 //! The same from text; folder resolves a relative scene path.
 StudySpec parse_study(const std::string& text, const std::string& origin, const std::string& folder);
+
+//! Whether a continuation ([[run]] continues) may override key: what a restart may change.
+bool continuation_override(const std::string& key);
 
 //! "key=value" of the command line (--set) as an Override; InputError when there is no '='.
 Override parse_override_text(const std::string& text);

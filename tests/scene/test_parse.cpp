@@ -342,6 +342,7 @@ TEST(SceneRoundTrip, EqualityAndTheWriterNoticeEveryKey) {
                                                      {"analysis.rv", "0.02"},
                                                      {"analysis.window", "[0,50]"},
                                                      {"analysis.exclude_stroke_ends", "0.5"},
+                                                     {"analysis.pi_mean_window", "[1,50]"},
                                                      {"guard.max_overlap", "0.4"},
                                                      {"guard.max_speed", "0"},
                                                      {"guard.energy_jump", "0"},

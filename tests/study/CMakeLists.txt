@@ -12,6 +12,7 @@ add_executable(granmix_study_tests
   test_run_claim.cpp
   test_initial_checkpoint.cpp
   test_study_scenes.cpp
+  test_study_ensembles.cpp
   ${PROJECT_SOURCE_DIR}/tests/app/app_test_support.cpp
 )
 target_include_directories(granmix_study_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)

@@ -45,7 +45,7 @@ TEST(StudyClaims, AClaimedRunIsLeftAloneByCollectByTheStudyAndByATask) {
     const auto collect = with({"--collect-only"});
     EXPECT_EQ(collect.rc, 1);
     EXPECT_NE(collect.out.find("unfinished mu_0.2: running"), std::string::npos) << collect.out;
-    EXPECT_EQ(with({"--print-unfinished"}).out.rfind("settled\n2,3\nruns ", 0),
+    EXPECT_EQ(with({"--print-unfinished"}).out.rfind("settled\n2,3\n\nruns ", 0),
               0u);  // not mu_0.2 (index 0): it is running
     const auto direct = with({"--jobs", "2"});
     EXPECT_EQ(direct.rc, 1) << direct.out;
@@ -92,7 +92,8 @@ TEST(StudyClaims, ATaskStoppedBySigtermIsNamedByTheCollect) {
   EXPECT_FALSE(fs::exists(out + "/runs/mu_0.2.h5"));
   const auto collect = run_granmix(with({"--collect-only"}));
   EXPECT_NE(
-      collect.out.find("unfinished mu_0.2: failed, exit status 143 (SIGTERM: under Slurm, the time limit or scancel)"),
+      collect.out.find("unfinished mu_0.2: failed, exit status 143 (SIGTERM: under Slurm, the time limit or scancel; "
+                       "it resumes)"),
       std::string::npos)
       << collect.out;
   EXPECT_NE(collect.out.find("array tasks 0,1,2,3)"), std::string::npos) << collect.out;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -22,6 +23,7 @@ using apptest::read_text;
 using apptest::run_granmix;
 using apptest::scratch_dir;
 using apptest::write_text;
+using studytest::lines_of;
 
 int shell(const std::string& command) {
   const int status = std::system(command.c_str());
@@ -34,18 +36,11 @@ int with_stub_slurm(const std::string& dir, const std::string& command) {
                command);
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
-//! The state column (the last) of a run's row in summary.csv; "" when there is no row.
+//! The state column of a run's row in summary.csv; "" when there is no row.
 std::string csv_state(const std::string& csv_path, const std::string& run) {
-  for (const auto& line : lines_of(read_text(csv_path)))
-    if (line.rfind(run + ",", 0) == 0) return line.substr(line.rfind(',') + 1);
-  return "";
+  const auto rows = studytest::read_csv(csv_path);
+  const auto row = rows.find(run);
+  return row == rows.end() ? "" : row->second.at("state");
 }
 
 //! The sbatch calls the stub recorded (arguments tab-separated), and the jobs' end states.
@@ -112,7 +107,7 @@ setup = ["module load hdf5", "export OMP_PROC_BIND=spread"]
     EXPECT_NE(b.err.find(key), std::string::npos) << b.err;
   }
   const auto allowed = run_granmix({"study", dir + "/tiny.toml", "--slurm", "tim=1"});
-  EXPECT_NE(allowed.err.find("time, memory, partition, account, setup"), std::string::npos) << allowed.err;
+  EXPECT_NE(allowed.err.find("time, memory, partition, account, signal, setup"), std::string::npos) << allowed.err;
   write_text(dir + "/bad.toml", "[[run]]\nname = \"a\"\n[slurm]\ntime = \"1 hour\"\n");
   const auto in_file = run_granmix({"study", dir + "/bad.toml", "--emit-slurm", dir + "/bad.sbatch"});
   EXPECT_EQ(in_file.rc, 2);
@@ -188,6 +183,40 @@ TEST(Slurm, SbatchRunsSettleArrayAndCollectAndResubmittingRunsOnlyTheFailedRun) 
   EXPECT_NE(read_text(out + "/logs/slurm/task-1005_0.log").find("FAILED broken"), std::string::npos);
 }
 
+TEST(Slurm, ATimeLimitShorterThanTheRunsIsResumedByResubmittingToTheSameResults) {
+  const std::string dir = scratch_dir();
+  // Two runs of about 5 s each (here, one thread; more under a sanitizer), a time limit of
+  // 6 s with the signal 3 s before it: each task stops after about 3 s with a checkpoint.
+  write_text(dir + "/slow.toml", R"(
+[study]
+name = "slow"
+set = { "particles.count" = 200, "time.duration" = 3.0, "analysis.window" = [0.0, 100.0] }
+[settle]
+set = { "time.settle" = 0.05 }
+[[sweep]]
+name = "mu"
+vary = { "material.friction" = [0.3, 0.9] }
+)");
+  const std::string script = dir + "/slow.sbatch", out = dir + "/out";
+  ASSERT_EQ(run_granmix({"study", dir + "/slow.toml", "-o", out, "--emit-slurm", script, "--no-figures", "--slurm",
+                         "time=0:06", "--slurm", "signal=3"})
+                .rc,
+            0);
+  EXPECT_NE(read_text(script).find("#SBATCH --signal=B:TERM@3\n"), std::string::npos);
+  int submissions = 0;
+  for (; submissions < 30 && csv_state(out + "/summary.csv", "mu_0.9") != "skipped"; ++submissions)
+    ASSERT_EQ(with_stub_slurm(dir, "bash '" + script + "' > submit.log 2>&1"), 0) << read_text(dir + "/submit.log");
+  ASSERT_EQ(csv_state(out + "/summary.csv", "mu_0.3"), "skipped") << read_text(out + "/summary.csv");
+  EXPECT_GT(submissions, 1);  // the time limit stopped a task at least once
+  EXPECT_NE(job_states(dir).find(" granmix-slow TIMEOUT"), std::string::npos) << job_states(dir);
+  const std::string done = read_text(out + "/runs/mu_0.3.done");
+  EXPECT_NE(done.find("resumed="), std::string::npos) << done;
+  // The same results as a direct study that was never stopped, bit for bit.
+  ASSERT_EQ(run_granmix({"study", dir + "/slow.toml", "-o", dir + "/direct", "--jobs", "2", "--no-figures"}).rc, 0);
+  for (const char* run : {"mu_0.3", "mu_0.9"})
+    studytest::expect_same_output(out + "/runs/" + run + ".h5", dir + "/direct/runs/" + run + ".h5");
+}
+
 TEST(Slurm, AFailedSettleCancelsTheArrayAndTheCollectSaysSo) {
   const std::string dir = scratch_dir();
   write_text(dir + "/tiny.toml", studytest::kTinyStudy);
@@ -220,7 +249,7 @@ TEST(Slurm, JobsRunByHandWithBashAndCollectRunsNothing) {
   EXPECT_NE(read_text(dir + "/task2.log").find("skip mu_0.5"), std::string::npos) << read_text(dir + "/task2.log");
   EXPECT_EQ(shell("cd '" + dir + "' && SLURM_ARRAY_TASK_ID=7 bash '" + script + "' > bad.log 2>&1"), 2);
   const auto todo = run_granmix({"study", dir + "/tiny.toml", "-o", out, "--print-unfinished"});
-  EXPECT_EQ(todo.out.rfind("settled\n0,2,3\nruns ", 0), 0u) << todo.out;
+  EXPECT_EQ(todo.out.rfind("settled\n0,2,3\n\nruns ", 0), 0u) << todo.out;
   EXPECT_EQ(shell("cd '" + dir + "' && bash '" + script + "' collect > collect.log 2>&1"), 1);
   const std::string collect = read_text(dir + "/collect.log");
   EXPECT_NE(collect.find("unfinished mu_0.2: not run"), std::string::npos) << collect;

@@ -6,6 +6,8 @@
 #include <study/study_file.hpp>
 #include <study/study_job.hpp>
 
+#include <scene/input_error.hpp>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -78,8 +80,60 @@ vary = { "material.friction" = [0.5] }
   EXPECT_EQ(base.runs[0].name, "base");
   EXPECT_EQ(base.runs[0].aliases, (std::vector<std::string>{"rho_700.0", "mu_0.5"}));
   EXPECT_EQ(base.runs[1].name, "rho_500");
-  EXPECT_NE(base.runs[0].fingerprint, base.runs[1].fingerprint);
+  EXPECT_NE(study::run_fingerprint(base, base.runs[0], "bed"), study::run_fingerprint(base, base.runs[1], "bed"));
+  EXPECT_NE(study::run_fingerprint(base, base.runs[0], "bed"), study::run_fingerprint(base, base.runs[0], "other bed"));
   EXPECT_EQ(base.parameter_keys, (std::vector<std::string>{"material.density", "material.friction"}));
+}
+
+TEST(StudyFile, MembersAreRunsOfTheirOwnAndContinuationsFollowTheirBases) {
+  const std::string dir = scratch_dir();
+  write_text(dir + "/ens.toml", R"(
+[study]
+members = 3
+set = { "ensemble.velocity_perturbation" = 1e-9 }
+[[run]]
+name = "long"
+continues = "mu_0.5"
+members = 2
+set = { "time.duration" = 80.0 }
+[[sweep]]
+name = "mu"
+vary = { "material.friction" = [0.2, 0.5] }
+[[sweep]]
+name = "law"
+members = 2
+vary = { "contact.normal" = ["hooke"], "material.friction" = [0.5] }
+)");
+  study::StudyOptions o;
+  o.study_file = dir + "/ens.toml";
+  o.out_dir = dir + "/out";
+  const study::StudyPlan plan = study::plan_study(o);
+  EXPECT_TRUE(plan.ensembles);
+  std::vector<std::string> names;
+  for (const auto& r : plan.runs) names.push_back(r.name);
+  // The runs from the bed first; a base's members before its continuations.
+  EXPECT_EQ(names, (std::vector<std::string>{"mu_0.2_m1", "mu_0.2_m2", "mu_0.2_m3", "mu_0.5_m1", "mu_0.5_m2",
+                                             "mu_0.5_m3", "long_m1", "long_m2"}));
+  for (int m = 0; m < 3; ++m) EXPECT_EQ(plan.runs[static_cast<std::size_t>(m)].member, m + 1);
+  // law_hooke_0.5's two members are mu_0.5's first two: aliases, and its setting shares them.
+  EXPECT_EQ(plan.runs[3].aliases, (std::vector<std::string>{"law_hooke_0.5_m1"}));
+  ASSERT_EQ(plan.settings.size(), 4u);
+  EXPECT_EQ(plan.settings[2].name, "law_hooke_0.5");
+  EXPECT_EQ(plan.settings[2].runs, (std::vector<std::size_t>{3, 4}));
+  EXPECT_EQ(plan.settings[3].name, "long");
+  // Members differ by their ensemble.member alone.
+  EXPECT_NE(plan.runs[0].scene_toml, plan.runs[1].scene_toml);
+  EXPECT_NE(plan.runs[0].scene_toml.find("member = 1"), std::string::npos);
+  // A continuation restarts its base's member to its own time.duration.
+  EXPECT_EQ(plan.runs[6].continues, std::optional<std::size_t>(3));
+  EXPECT_EQ(plan.runs[7].continues, std::optional<std::size_t>(4));
+  EXPECT_EQ(plan.runs[6].continue_overrides, (std::vector<std::string>{"time.duration=80.0"}));
+  EXPECT_TRUE(plan.runs[6].run_args.empty());
+  EXPECT_NE(study::run_fingerprint(plan, plan.runs[6], "bed"), study::run_fingerprint(plan, plan.runs[3], "bed"));
+  // --only: a setting is its members, a member itself.
+  EXPECT_EQ(study::select_runs(plan, {"law_hooke_0.5"}), (std::vector<std::size_t>{3, 4}));
+  EXPECT_EQ(study::select_runs(plan, {"long_m2", "mu_0.2"}), (std::vector<std::size_t>{0, 1, 2, 7}));
+  EXPECT_THROW(study::select_runs(plan, {"mu_0.3"}), InputError);
 }
 
 struct BadStudy {
@@ -108,6 +162,19 @@ TEST(StudyFile, BadStudyFilesExitWith2NamingTheKey) {
       {"no settle", "[settle]\nset = { \"time.settle\" = 0.0 }\n[[run]]\nname = \"a\"\n", "time.settle"},
       {"no runs", "[study]\nname = \"x\"\n", "run"},
       {"TOML syntax", "[[run]\nname = \"a\"\n", "bad.toml:1"},
+      {"members 0", "[study]\nmembers = 0\n[[run]]\nname = \"a\"\n", "study.members"},
+      {"members of an unperturbed scene", "[study]\nmembers = 2\n[[run]]\nname = \"a\"\n", "velocity_perturbation"},
+      {"continues an unknown run", "[[run]]\nname = \"a\"\ncontinues = \"b\"\nset = { \"time.duration\" = 50.0 }\n",
+       "run.a.continues"},
+      {"a continuation that changes physics",
+       "[[run]]\nname = \"b\"\n[[run]]\nname = \"a\"\ncontinues = \"b\"\nset = { \"material.friction\" = 0.2 }\n",
+       "run[1].set.material.friction"},
+      {"a continuation without its duration", "[[run]]\nname = \"b\"\n[[run]]\nname = \"a\"\ncontinues = \"b\"\n",
+       "run[1].set"},
+      {"more members than the base",
+       "[[run]]\nname = \"b\"\n[[run]]\nname = \"a\"\ncontinues = \"b\"\nmembers = 2\n"
+       "set = { \"time.duration\" = 50.0 }\n",
+       "run.a.continues"},
   };
   for (const BadStudy& c : cases) {
     SCOPED_TRACE(c.what);

@@ -20,47 +20,8 @@ using apptest::read_text;
 using apptest::run_granmix;
 using apptest::scratch_dir;
 using apptest::write_text;
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
-//! One CSV line's cells (RFC 4180 quoting: "a, b" and "" inside quotes).
-std::vector<std::string> cells_of(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-      out.back() += '"';
-      ++i;
-    } else if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      out.emplace_back();
-    } else {
-      out.back() += c;
-    }
-  }
-  return out;
-}
-
-//! summary.csv as run name -> column -> cell.
-std::map<std::string, std::map<std::string, std::string>> read_csv(const std::string& path) {
-  const auto lines = lines_of(read_text(path));
-  std::map<std::string, std::map<std::string, std::string>> rows;
-  if (lines.empty()) return rows;
-  const auto header = cells_of(lines[0]);
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    const auto cells = cells_of(lines[i]);
-    EXPECT_EQ(cells.size(), header.size()) << lines[i];
-    for (std::size_t c = 0; c < header.size() && c < cells.size(); ++c) rows[cells[0]][header[c]] = cells[c];
-  }
-  return rows;
-}
+using studytest::lines_of;
+using studytest::read_csv;
 
 //! The tiny study in dir/out; figures only where a test looks at them (Python costs seconds).
 std::vector<std::string> study_args(const std::string& dir, bool figures = false) {
@@ -146,12 +107,15 @@ TEST(StudyRun, SecondInvocationSkipsFinishedRunsAndRedoesBrokenOnes) {
   EXPECT_EQ(fs::last_write_time(dir + "/out/bed.h5"), bed_stamp);
   EXPECT_EQ(read_csv(dir + "/out/summary.csv").at("mu_0.2").at("state"), "skipped");
 
-  // A truncated output, an output without its completion marker, and a marker of a different
-  // scene (the study file changed the run): all three are run again, the fourth is not.
+  // Truncated results (the copy that the tables are made from, and the output), an output
+  // without its completion marker, and a marker of a run from another bed: all three are run
+  // again, the fourth is not.
+  const std::string results = dir + "/out/results/";
+  fs::resize_file(results + "mu_1.0.h5", fs::file_size(results + "mu_1.0.h5") / 2);
   fs::resize_file(runs + "mu_1.0.h5", fs::file_size(runs + "mu_1.0.h5") / 2);
   fs::remove(runs + "mu_0.2.done");
   std::string marker = read_text(runs + "law_hertz_0.5.done");
-  marker.replace(marker.find("fingerprint=") + 12, 4, "0000");
+  marker.replace(marker.find("bed=") + 4, 4, "0000");
   write_text(runs + "law_hertz_0.5.done", marker);
   const auto third = run_granmix(study_args(dir));
   ASSERT_EQ(third.rc, 0) << third.out << third.err;
