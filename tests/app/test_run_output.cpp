@@ -4,6 +4,7 @@
 
 #include <driver/backend.hpp>
 #include <driver/run_job.hpp>
+#include <driver/run_results.hpp>
 #include <driver/timeseries_row.hpp>
 #include <io/reader.hpp>
 
@@ -120,6 +121,21 @@ TEST(RunOutput, ReadmeNamesEveryTimeseriesColumn) {
   ASSERT_EQ(timeseries_column_names().size(), run_columns().size() + analysis::state_measures().size());
   for (const std::string& c : timeseries_column_names())
     EXPECT_NE(layout.find("`" + c + "`"), std::string::npos) << c << " is not in README.md's /timeseries paragraph";
+}
+
+// And its /summary paragraph every result of the run's list (driver/run_results.hpp), which
+// the study's summary.csv tabulates.
+TEST(RunOutput, ReadmeNamesEveryRunResult) {
+  std::ifstream in(std::string(GRANMIX_SCENES_DIR) + "/../../README.md");
+  ASSERT_TRUE(in) << "README.md next to apps/";
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t from = readme.find("- `/summary`"), to = readme.find("The file is flushed", from);
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  const std::string layout = readme.substr(from, to - from);
+  for (const RunResultField& f : run_result_fields())
+    EXPECT_NE(layout.find("`" + std::string(f.name) + "`"), std::string::npos)
+        << f.name << " is not in README.md's /summary paragraph";
 }
 
 TEST(RunOutput, SettleOnlyWritesTheSettledBedAtTimeZero) {
