@@ -241,6 +241,17 @@ TEST(StudyResume, RunsStoppedAtRandomPointsEndBitwiseEqualToRunsNeverStopped) {
   }
   ASSERT_EQ(run_granmix(cut).rc, 0);
   EXPECT_GT(resumed, 0) << "no run was ever resumed: stop later";
+  // A resumed run continued its own checkpoint (its child says so in its log), and its marker
+  // names the times it resumed from.
+  int continued = 0;
+  for (const char* run : {"mu_0.3_m1", "mu_0.3_m2", "mu_0.9_m1", "mu_0.9_m2", "long_m1"}) {
+    const std::string marker = read_text(dir + "/cut/runs/" + run + ".done");
+    if (marker.find("resumed=") == std::string::npos) continue;
+    ++continued;
+    EXPECT_NE(read_text(dir + "/cut/logs/" + run + ".log").find("--restart: continuing from"), std::string::npos)
+        << run;
+  }
+  EXPECT_GT(continued, 0);
   for (const char* run : {"mu_0.3_m1", "mu_0.3_m2", "mu_0.9_m1", "mu_0.9_m2", "long_m1"}) {
     studytest::expect_same_output(dir + "/ref/runs/" + run + ".h5", dir + "/cut/runs/" + run + ".h5");
     studytest::expect_same_output(dir + "/ref/results/" + run + ".h5", dir + "/cut/results/" + run + ".h5");

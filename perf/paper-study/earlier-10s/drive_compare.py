@@ -2,7 +2,7 @@
 """The main job with the rigid drive and with the force-limited one, side by side, from the
 output files alone (REPORT.md, "The force-limited drive"):
 
-  /usr/bin/python3 perf/paper-study/drive_compare.py FIGURE.png LABEL=FILE.h5 [LABEL=FILE.h5 ...]
+  /usr/bin/python3 perf/paper-study/earlier-10s/drive_compare.py FIGURE.png LABEL=FILE.h5 [LABEL=FILE.h5 ...]
 
 Each file is a `granmix run` output with the bar columns (bar_x, bar_position, bar_force_x,
 bar_stalled_steps) and, for the P_B without the stroke ends, `granmix analyze FILE

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The numbers of REPORT.md from a paper study folder (granmix study apps/studies/paper.toml -o DIR).
 
-    /usr/bin/python3 perf/paper-study/compare.py perf/paper-study/run [--figure OUT.png]
+    /usr/bin/python3 perf/paper-study/earlier-10s/compare.py perf/paper-study/run [--figure OUT.png]
 
 A run that failed part way (the engine's stability guard) leaves its rows in
 DIR/.partial/NAME/NAME.h5; it has no /summary. So that every run is compared over the same
