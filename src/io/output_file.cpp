@@ -165,21 +165,10 @@ OutputFile OutputFile::create(const std::string& path, const Attributes& attribu
         H5Fclose);
   }
   const hid_t root = impl->file.get();
-  h5::write_string_attribute(root, "scene", attributes.scene, path);
-  h5::write_string_attribute(root, layout::kVersionAttribute, attributes.version, path);
-  h5::write_string_attribute(root, "backend", attributes.backend, path);
-  h5::write_int_attribute(root, "threads", attributes.threads, path);
-  h5::write_double_attribute(root, "dt", attributes.dt, path);
-  h5::write_int_attribute(root, layout::kLayoutVersionAttribute, layout::kLayoutVersion, path);
+  output_layout::write_root_attributes(root, attributes, path);
 
   {
-    // Tracking creation order keeps the declared column order (HDF5 lists by name otherwise).
-    h5::Handle gcpl(h5::check(H5Pcreate(H5P_GROUP_CREATE), path, "cannot create /timeseries in"), H5Pclose);
-    h5::check_status(H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), path,
-                     "cannot create /timeseries in");
-    impl->timeseries = h5::Handle(h5::check(H5Gcreate2(root, layout::kTimeseries, H5P_DEFAULT, gcpl.get(), H5P_DEFAULT),
-                                            path, "cannot create /timeseries in"),
-                                  H5Gclose);
+    impl->timeseries = h5::Handle(output_layout::create_timeseries_group(root, path), H5Gclose);
   }
   impl->snapshots = h5::Handle(h5::check(H5Gcreate2(root, layout::kSnapshots, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                                          path, "cannot create /snapshots in"),
@@ -269,5 +258,28 @@ void OutputFile::close() {
   auto impl = std::move(impl_);
   impl->close();
 }
+
+namespace output_layout {
+
+void write_root_attributes(long long root_id, const RunAttributes& attributes, const std::string& path) {
+  const hid_t root = static_cast<hid_t>(root_id);
+  h5::write_string_attribute(root, "scene", attributes.scene, path);
+  h5::write_string_attribute(root, layout::kVersionAttribute, attributes.version, path);
+  h5::write_string_attribute(root, "backend", attributes.backend, path);
+  h5::write_int_attribute(root, "threads", attributes.threads, path);
+  h5::write_double_attribute(root, "dt", attributes.dt, path);
+  h5::write_int_attribute(root, layout::kLayoutVersionAttribute, layout::kLayoutVersion, path);
+}
+
+long long create_timeseries_group(long long root, const std::string& path) {
+  // Tracking creation order keeps the declared column order (HDF5 lists by name otherwise).
+  h5::Handle gcpl(h5::check(H5Pcreate(H5P_GROUP_CREATE), path, "cannot create /timeseries in"), H5Pclose);
+  h5::check_status(H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), path,
+                   "cannot create /timeseries in");
+  return h5::check(H5Gcreate2(static_cast<hid_t>(root), layout::kTimeseries, H5P_DEFAULT, gcpl.get(), H5P_DEFAULT),
+                   path, "cannot create /timeseries in");
+}
+
+}  // namespace output_layout
 
 }  // namespace granmix

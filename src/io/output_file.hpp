@@ -83,4 +83,12 @@ class OutputFile {
   std::unique_ptr<Impl> impl_;
 };
 
+namespace output_layout {
+//! The root attributes of an output file (scene, granmix_version, backend, threads, dt,
+//! layout_version) into the open file root; shared by the output and its results copy.
+void write_root_attributes(long long root, const RunAttributes& attributes, const std::string& path);
+//! A new /timeseries group that keeps its columns in creation order; its hid_t (close it with H5Gclose).
+long long create_timeseries_group(long long root, const std::string& path);
+}  // namespace output_layout
+
 }  // namespace granmix

@@ -76,12 +76,7 @@ void write_results_copy(const std::string& src, const std::string& dst, const Re
     h5::Handle out(h5::check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), tmp, "cannot create"),
                    H5Fclose);
     const hid_t root = out.get();
-    h5::write_string_attribute(root, "scene", attributes.scene, tmp);
-    h5::write_string_attribute(root, layout::kVersionAttribute, attributes.version, tmp);
-    h5::write_string_attribute(root, "backend", attributes.backend, tmp);
-    h5::write_int_attribute(root, "threads", attributes.threads, tmp);
-    h5::write_double_attribute(root, "dt", attributes.dt, tmp);
-    h5::write_int_attribute(root, layout::kLayoutVersionAttribute, layout::kLayoutVersion, tmp);
+    output_layout::write_root_attributes(root, attributes, tmp);
 
     h5::Handle lcpl(h5::check(H5Pcreate(H5P_LINK_CREATE), tmp, "cannot copy"), H5Pclose);
     h5::check_status(H5Pset_create_intermediate_group(lcpl.get(), 1), tmp, "cannot copy");
@@ -89,12 +84,7 @@ void write_results_copy(const std::string& src, const std::string& dst, const Re
       h5::check_status(H5Ocopy(in.get(), layout::kSummary, root, layout::kSummary, H5P_DEFAULT, lcpl.get()), tmp,
                        "cannot copy /summary into");
     {
-      h5::Handle gcpl(h5::check(H5Pcreate(H5P_GROUP_CREATE), tmp, "cannot create /timeseries in"), H5Pclose);
-      h5::check_status(H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), tmp,
-                       "cannot create /timeseries in");  // the columns in the run's order
-      h5::Handle ts(h5::check(H5Gcreate2(root, layout::kTimeseries, H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), tmp,
-                              "cannot create /timeseries in"),
-                    H5Gclose);
+      h5::Handle ts(output_layout::create_timeseries_group(root, tmp), H5Gclose);
       for (const std::string& c : columns) {
         const std::vector<double> all = read_timeseries(src, c);
         std::vector<double> kept;

@@ -40,20 +40,25 @@ Snapshot particles_moving_apart(double t) {
   return s;
 }
 
-//! A paper-scene file (window [0, 20] s) with rows every 0.5 s: Pi_x = 1, spiking to 10 at the
-//! rows 9.5, 10, 10.5 around the stroke end at 10 s, and 3 snapshots (t = 0, 10, 20) of 8
-//! particles moving apart; the run's /summary as a run writes it.
-std::string write_run_file(const std::string& name) {
-  const std::string path = std::string(GRANMIX_ANALYSIS_SCRATCH) + "/" + name;
+//! A new output file of the paper's scene with one override (its analysis window), dt = 1e-5 s.
+OutputFile new_paper_output(const std::string& path, const std::string& window, const std::vector<std::string>& columns) {
   std::remove(path.c_str());
   RunAttributes attributes;
-  attributes.scene = to_toml(default_scene({"analysis.window=[0.0, 20.0]"}));
+  attributes.scene = to_toml(default_scene({window}));
   attributes.version = "test";
   attributes.backend = "serial";
   attributes.dt = 1e-5;
   OutputOptions options;
   options.write_xdmf = false;
-  OutputFile out = OutputFile::create(path, attributes, {"t", "Pi_x", "Pi_y", "Pi_z"}, options);
+  return OutputFile::create(path, attributes, columns, options);
+}
+
+//! A paper-scene file (window [0, 20] s) with rows every 0.5 s: Pi_x = 1, spiking to 10 at the
+//! rows 9.5, 10, 10.5 around the stroke end at 10 s, and 3 snapshots (t = 0, 10, 20) of 8
+//! particles moving apart; the run's /summary as a run writes it.
+std::string write_run_file(const std::string& name) {
+  const std::string path = std::string(GRANMIX_ANALYSIS_SCRATCH) + "/" + name;
+  OutputFile out = new_paper_output(path, "analysis.window=[0.0, 20.0]", {"t", "Pi_x", "Pi_y", "Pi_z"});
   for (int i = 0; i <= 40; ++i) {
     const double t = 0.5 * i;
     out.append_row({t, t >= 9.5 && t <= 10.5 ? 10.0 : 1.0, 0.5, 0.0});
@@ -134,16 +139,8 @@ TEST(AnalyzeJob, TheRunWritesPBWithoutStrokeEndsWhenTheSceneAsks) {
 //! other step of the second stroke (bar_stalled_steps = half the row's steps there).
 std::string write_stroke_file(const std::string& name) {
   const std::string path = std::string(GRANMIX_ANALYSIS_SCRATCH) + "/" + name;
-  std::remove(path.c_str());
-  RunAttributes attributes;
-  attributes.scene = to_toml(default_scene({"analysis.window=[0.0, 30.0]"}));
-  attributes.version = "test";
-  attributes.backend = "serial";
-  attributes.dt = 1e-5;
-  OutputOptions options;
-  options.write_xdmf = false;
-  OutputFile out = OutputFile::create(
-      path, attributes, {"t", "Pi_x", "Pi_y", "Pi_z", "Pi", "bar_position", "bar_stalled_steps"}, options);
+  OutputFile out = new_paper_output(path, "analysis.window=[0.0, 30.0]",
+                                    {"t", "Pi_x", "Pi_y", "Pi_z", "Pi", "bar_position", "bar_stalled_steps"});
   for (int i = 0; i <= 60; ++i) {
     const double t = 0.5 * i, px = 1 + t / 10;
     const double stalled = t > 10 && t <= 20 ? 25000 : 0;  // 0.5 s is 50000 steps

@@ -110,14 +110,17 @@ TEST(RunOutput, ShortRunWritesTheLayout) {
 // The README's layout paragraph names every /timeseries column of the column lists
 // (driver/timeseries_row.hpp, analysis/state.hpp), so a column added to a list and not to the
 // user's documentation fails here.
-TEST(RunOutput, ReadmeNamesEveryTimeseriesColumn) {
+//! The text of README.md from the first `from` to the following `to` ("" when either is missing).
+std::string readme_between(const std::string& from, const std::string& to) {
   std::ifstream in(std::string(GRANMIX_SCENES_DIR) + "/../../README.md");
-  ASSERT_TRUE(in) << "README.md next to apps/";
   const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t from = readme.find("`/timeseries/`"), to = readme.find("`/snapshots/", from);
-  ASSERT_NE(from, std::string::npos);
-  ASSERT_NE(to, std::string::npos);
-  const std::string layout = readme.substr(from, to - from);
+  const std::size_t a = readme.find(from), b = readme.find(to, a);
+  return a == std::string::npos || b == std::string::npos ? "" : readme.substr(a, b - a);
+}
+
+TEST(RunOutput, ReadmeNamesEveryTimeseriesColumn) {
+  const std::string layout = readme_between("`/timeseries/`", "`/snapshots/");
+  ASSERT_FALSE(layout.empty()) << "README.md next to apps/, with its /timeseries paragraph";
   ASSERT_EQ(timeseries_column_names().size(), run_columns().size() + analysis::state_measures().size());
   for (const std::string& c : timeseries_column_names())
     EXPECT_NE(layout.find("`" + c + "`"), std::string::npos) << c << " is not in README.md's /timeseries paragraph";
@@ -126,13 +129,8 @@ TEST(RunOutput, ReadmeNamesEveryTimeseriesColumn) {
 // And its /summary paragraph every result of the run's list (driver/run_results.hpp), which
 // the study's summary.csv tabulates.
 TEST(RunOutput, ReadmeNamesEveryRunResult) {
-  std::ifstream in(std::string(GRANMIX_SCENES_DIR) + "/../../README.md");
-  ASSERT_TRUE(in) << "README.md next to apps/";
-  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t from = readme.find("- `/summary`"), to = readme.find("The file is flushed", from);
-  ASSERT_NE(from, std::string::npos);
-  ASSERT_NE(to, std::string::npos);
-  const std::string layout = readme.substr(from, to - from);
+  const std::string layout = readme_between("- `/summary`", "The file is flushed");
+  ASSERT_FALSE(layout.empty()) << "README.md next to apps/, with its /summary paragraph";
   for (const RunResultField& f : run_result_fields())
     EXPECT_NE(layout.find("`" + std::string(f.name) + "`"), std::string::npos)
         << f.name << " is not in README.md's /summary paragraph";
