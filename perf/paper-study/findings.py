@@ -100,7 +100,7 @@ for r in rows.values():
           f"{show(value(r['run'], 'Y_large_final'))} | {wall:.1f} |")
 
 print("\n## The time step: dt = \"auto\" (t_c/15) against the paper's 1e-5 s\n")
-for auto, paper in (("mu_0.5", "dt_paper_hooke_0.5"), ("law_hertz_0.8", "dt_paper_hertz_0.8")):
+for paper, auto in (("mu_0.5", "dt_auto_hooke_0.5"), ("law_hertz_0.8", "dt_auto_hertz_0.8")):
     for column in ("P_B_cm_s", "Y_small_final", "Y_large_final", "Y_small_mean", "Y_large_mean"):
         print(f"- {auto} against {paper}, {column}: auto {show(value(auto, column))}, paper's dt "
               f"{show(value(paper, column))}; {compare(value(paper, column), value(auto, column), 'auto - paper')}")

@@ -118,7 +118,12 @@ Attempt prepare_attempt(const StudyPlan& plan, const StudyFolder& folder, std::s
       return a;
     }
     folder.clear_work(r.name, claim);
-    a.stem = plan.runs[base].name;  // the base's checkpoint continues the base's output by that name
+    // The base's checkpoint continues the output it recorded, by that name, beside it.
+    try {
+      a.stem = fs::path(read_checkpoint_header(base_checkpoint).output).stem().string();
+    } catch (const IoError&) {
+      a.stem = plan.runs[base].name;
+    }
     fs::copy_file(base_output, a.work_dir + "/" + a.stem + ".h5");
     fs::copy_file(base_checkpoint, a.work_dir + "/" + a.stem + ".checkpoint.h5");
     std::vector<std::string> args{"--restart", a.work_dir + "/" + a.stem + ".checkpoint.h5"};
