@@ -21,6 +21,7 @@
 #include <CLI/CLI.hpp>
 
 #include <array>
+#include <cstdint>
 #include <exception>
 #include <iostream>
 
@@ -87,23 +88,33 @@ CLI::App* add_run_command(CLI::App& app, granmix::RunOptions& o) {
 struct AnalyzeCommand {
   granmix::AnalyzeOptions options;
   std::vector<double> window;
-  double rv = 0, exclude_stroke_ends = 0;
+  double rv = 0, exclude_stroke_ends = 0, lacey_cell = 0;
+  std::string mixing_classes, lacey_fraction;
+  std::int64_t lacey_min_count = 0, neighbours = 0;
   CLI::Option *window_opt = nullptr, *rv_opt = nullptr, *exclude_opt = nullptr;
+  CLI::Option *classes_opt = nullptr, *cell_opt = nullptr, *fraction_opt = nullptr, *min_count_opt = nullptr,
+              *neighbours_opt = nullptr;
 
   granmix::AnalyzeOptions given() const {
     granmix::AnalyzeOptions o = options;
     if (*window_opt) o.window = std::array<double, 2>{window[0], window[1]};
     if (*rv_opt) o.rv = rv;
     if (*exclude_opt) o.exclude_stroke_ends = exclude_stroke_ends;
+    if (*classes_opt) o.mixing_classes = mixing_classes;
+    if (*cell_opt) o.lacey_cell = lacey_cell;
+    if (*fraction_opt) o.lacey_fraction = lacey_fraction;
+    if (*min_count_opt) o.lacey_min_count = lacey_min_count;
+    if (*neighbours_opt) o.neighbours = neighbours;
     return o;
   }
 };
 
 CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
-  CLI::App* analyze =
-      app.add_subcommand("analyze",
-                         "Mixing and segregation of a granmix output file: Pi, <Y>, H_PB per snapshot and P_B; "
-                         "stores /analysis and /summary in the file");
+  CLI::App* analyze = app.add_subcommand(
+      "analyze",
+      "Mixing and segregation of a granmix output file: Pi, <Y>, H_PB and the mixing indices (Lacey, "
+      "NNM, Doucet) per snapshot and P_B; "
+      "stores /analysis and /summary in the file");
   analyze->add_option("file", c.options.file, "granmix output file (.h5)")->required();
   c.window_opt = analyze->add_option("--window", c.window, "P_B time window [s] (default: the scene's analysis.window)")
                      ->type_name("T1 T2")
@@ -117,10 +128,37 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
                        "t_k = k period / 2 of the bar's schedule, beside the full P_B; H in [0, period / 4) "
                        "(default: the scene's analysis.exclude_stroke_ends; 0 there: not computed)")
           ->type_name("H");
+  // The mixing indices' keys: their ranges are the scene keys' (apps/scenes/README.md, [analysis]).
+  c.classes_opt = analyze
+                      ->add_option("--mixing-classes", c.mixing_classes,
+                                   "The two size classes of Lacey and NNM: median or y_classes (default: the scene's "
+                                   "analysis.mixing_classes)")
+                      ->type_name("SPLIT");
+  c.cell_opt = analyze
+                   ->add_option("--lacey-cell", c.lacey_cell,
+                                "Lacey's sample cell edge in largest particle diameters (default: the scene's "
+                                "analysis.lacey_cell)")
+                   ->type_name("C");
+  c.fraction_opt =
+      analyze
+          ->add_option("--lacey-fraction", c.lacey_fraction,
+                       "Lacey's cell fraction by volume or count (default: the scene's analysis.lacey_fraction)")
+          ->type_name("BASIS");
+  c.min_count_opt = analyze
+                        ->add_option("--lacey-min-count", c.lacey_min_count,
+                                     "Lacey's least particles per sample cell (default: the scene's "
+                                     "analysis.lacey_min_count)")
+                        ->type_name("N");
+  c.neighbours_opt =
+      analyze
+          ->add_option("--neighbours", c.neighbours,
+                       "Nearest neighbours per particle of NNM (default: the scene's analysis.neighbours)")
+          ->type_name("K");
   analyze->footer(
       "The run's own P_B (from its /timeseries rows, written at the end of the run) stays in /summary; the P_B\n"
       "recomputed from the snapshots goes beside it as P_B_snapshots, ..., and P_B without the stroke ends as\n"
-      "P_B_without_stroke_ends, ... (README.md, \"Layout of the output file\").\n"
+      "P_B_without_stroke_ends, ... (README.md, \"Layout of the output file\"). A mixing-index option (--lacey-cell,\n"
+      "--lacey-fraction, --lacey-min-count, --neighbours) also computes its index where the run had it off.\n"
       "Exit codes: 0 success, 2 unreadable file or bad option, 1 the results cannot be written.");
   return analyze;
 }
@@ -139,7 +177,8 @@ struct PlotCommand {
 
 CLI::App* add_plot_command(CLI::App& app, PlotCommand& c) {
   CLI::App* plot = app.add_subcommand(
-      "plot", "Figures of granmix output files (apps/scripts/plot.py): pi.png, Y.png, particles_<stem>.png");
+      "plot",
+      "Figures of granmix output files (apps/scripts/plot.py): pi.png, Y.png, mixing.png, particles_<stem>.png");
   plot->add_option("files", c.files, "granmix output files (.h5)")->required();
   plot->add_option("-o,--output", c.dir, "Folder for the PNGs (created)")->required();
   plot->add_option("--times", c.times, "Times of the particle views [s] (nearest snapshot)")->expected(1, 64);

@@ -4,6 +4,9 @@
   pi.png                Pi(t) in cm/s (Fig. 4), one line per file, P_B in the legend
   Y.png                 <Y>(t) of small (solid), large (dashed) and all (dotted) particles
                         (Figs. 5, 7, 8)
+  mixing.png            the mixing indices of the field beside the paper's, one panel each
+                        (MIXING_INDICES: Lacey, NNM, Doucet_radius, Doucet_position), one line
+                        per file
   particles_<stem>.png  x-y projection of the particles at chosen times, drawn to scale and
                         coloured by radius, with the bar and H_PB (Fig. 2)
 
@@ -19,6 +22,8 @@ is drawn as the members' mean with a band of one standard error of the mean (pi,
 P_B is the setting row's mean with its standard error from summary.csv (fit, table). Kinds:
   pi         Pi(t) of the runs                                   -> NAME.png
   Y          <Y>(t) of the runs, the chosen columns              -> NAME.png
+  lacey      Lacey's mixing index M(t) of the runs               -> NAME.png
+  series     any /timeseries column of the runs against t (column) -> NAME.png
   fit        P_B against a scene key with its straight line      -> NAME.png, NAME_fit.csv
              (least squares weighted by 1/SE^2 when every point has an error bar: slope and
              intercept with their standard errors, R^2)
@@ -26,8 +31,9 @@ P_B is the setting row's mean with its standard error from summary.csv (fit, tab
   table      P_B [cm/s], rows and columns by two scene keys      -> NAME.csv, NAME.md
              (mean +- standard error with ensembles)
 
-Pi and <Y> come from /timeseries when the run recorded them there (finer), else from
-/analysis (written by granmix's analysis::write_analysis). Several files share the line
+Every measure is read by its column name from the file: from /timeseries when the run
+recorded it there (finer), else from /analysis (written by granmix's analysis::write_analysis);
+which columns there are is the file's (granmix's analysis::state_measures()). Several files share the line
 plots; their legend names the scene parameters that differ between them (the file name when
 none do). Needs h5py, numpy and matplotlib (Debian: /usr/bin/python3).
 """
@@ -46,7 +52,27 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
-SERIES = ("Pi", "Y_small", "Y_large", "Y_all", "H_PB")
+# The mixing indices' columns (0 segregated, 1 random for Lacey and NNM; 0 mixed for Doucet's),
+# one panel each in mixing.png, with their axis labels.
+MIXING_INDICES = {
+    "Lacey": "Lacey $M$",
+    "NNM": "nearest-neighbour index",
+    "Doucet_radius": r"Doucet $\lambda$ (radius)",
+    "Doucet_position": r"Doucet $\lambda$ (t = 0 position)",
+}
+
+
+def column_names(f):
+    """The measures a file holds: its /timeseries and /analysis columns, t aside."""
+    names = []
+    for group in ("timeseries", "analysis"):
+        g = f.get(group)
+        if g is None:
+            continue
+        for name, item in g.items():
+            if name != "t" and name not in names and isinstance(item, h5py.Dataset) and item.ndim == 1:
+                names.append(name)
+    return names
 
 
 class Run:
@@ -56,9 +82,7 @@ class Run:
         self.path = pathlib.Path(path)
         with h5py.File(self.path, "r") as f:
             self.scene = tomllib.loads(f.attrs["scene"])
-            self.series = {}
-            for name in SERIES:
-                self.series[name] = self._column(f, name)
+            self.series = {name: self._column(f, name) for name in column_names(f)}
             summary = f.get("summary")
             self.p_b = float(summary.attrs["P_B"]) if summary is not None and "P_B" in summary.attrs else None
             self.snapshots = sorted((float(g.attrs["t"]), name) for name, g in f.get("snapshots", {}).items())
@@ -115,7 +139,7 @@ class Group:
 
     def series(self, name):
         """(t, mean, standard error or None) of a measure over the members that have it."""
-        got = [m.series[name] for m in self.members if m.series[name] is not None]
+        got = [m.series[name] for m in self.members if m.series.get(name) is not None]
         if not got:
             return None
         t = got[0][0]
@@ -223,6 +247,46 @@ def plot_y(runs, names, out, columns=("small", "large", "all"), title="Normalise
     plt.close(fig)
 
 
+def plot_column(runs, names, column, out, ylabel=None, title=None):
+    """One /timeseries (or /analysis) column of each run against t, the members' mean with a
+    band of one standard error."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for run, name in zip(runs, names):
+        group = as_group(run)
+        if not draw_series(ax, group, column, label=name + members_note(group)):
+            print(f"plot.py: {group.path}: no {column} in /timeseries or /analysis", file=sys.stderr)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel(ylabel or column)
+    ax.set_title(title or column)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def plot_indices(runs, names, out, title="Mixing indices"):
+    """The mixing indices (MIXING_INDICES) that any of the runs holds, one panel each."""
+    groups = [as_group(r) for r in runs]
+    shown = [c for c in MIXING_INDICES if any(g.series(c) is not None for g in groups)]
+    if not shown:
+        print(f"plot.py: {out.name}: no mixing index in the files, not drawn", file=sys.stderr)
+        return False
+    fig, axes = plt.subplots(len(shown), 1, figsize=(7, 2.4 * len(shown) + 0.6), sharex=True, squeeze=False)
+    for ax, column in zip(axes[:, 0], shown):
+        for k, (group, name) in enumerate(zip(groups, names)):
+            draw_series(ax, group, column, colour=f"C{k}", label=name + members_note(group))
+        ax.set_ylabel(MIXING_INDICES[column])
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize="small")
+    axes[-1, 0].set_xlabel("t [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return True
+
+
 def bar_at(run, t):
     """Lower-left (x, y) and size of the bar at time t, or None."""
     bar = run.scene.get("stirrer")
@@ -256,7 +320,7 @@ def plot_particles(run, times, out, suptitle=None):
     panel = 3.0  # inches per panel width; the height follows the bed's aspect ratio
     fig, axes = plt.subplots(1, len(shown), figsize=(panel * len(shown) + 1.2, panel * (y_hi - lo[1]) / width + 1.2),
                              squeeze=False, sharey=True, layout="constrained")
-    h_pb = run.series["H_PB"]
+    h_pb = run.series.get("H_PB")
     for ax, (t, x, r) in zip(axes[0], shown):
         order = np.argsort(-x[:, 2])  # projection along z: the nearer particles (small z) on top
         circles = EllipseCollection(2 * r[order], 2 * r[order], np.zeros(len(r)), units="xy",
@@ -440,6 +504,10 @@ def from_manifest(path, out):
         elif kind == "Y":
             plot_y(runs, labels(runs), target, fig.get("columns") or ("small", "large", "all"),
                    title or "Normalised mean height by particle size")
+        elif kind == "lacey":
+            plot_column(runs, labels(runs), "Lacey", target, MIXING_INDICES["Lacey"], title or "Lacey's mixing index")
+        elif kind == "series":
+            plot_column(runs, labels(runs), fig["column"], target, None, title)
         elif kind == "fit":
             fit = plot_fit(runs, fig["x"], target, title)
             if fit is None:
@@ -481,6 +549,8 @@ def main(argv=None):
     plot_pi(runs, names, out / "pi.png")
     plot_y(runs, names, out / "Y.png")
     written = ["pi.png", "Y.png"]
+    if plot_indices(runs, names, out / "mixing.png"):
+        written.append("mixing.png")
     stems = set()
     for k, run in enumerate(runs):
         if not run.snapshots:

@@ -22,20 +22,23 @@ std::vector<double> AnalysisSeries::column(double StateAnalysis::*member) const 
 }
 
 AnalysisResult analyze_file(const std::string& path, std::optional<std::array<double, 2>> window,
-                            std::optional<double> rv) {
-  const Scene scene = parse_scene(read_root_string_attribute(path, "scene"), {}, path + ":/scene");
+                            std::optional<double> rv, const std::vector<std::string>& scene_overrides) {
+  const Scene scene = parse_scene(read_root_string_attribute(path, "scene"), scene_overrides, path + ":/scene");
   const std::vector<std::size_t> indices = snapshot_indices(path);
   if (indices.empty()) throw IoError(path, "no snapshot to analyse in '" + path + "'");
 
   AnalysisResult result;
   result.window = window.value_or(scene.analysis.window);
+  std::optional<PositionReference> reference;
   for (std::size_t k = 0; k < indices.size(); ++k) {
     const Snapshot s = read_snapshot(path, indices[k]);
     if (k == 0) {
       result.params = analysis_params(scene, s.r);
       if (rv) result.params.rv = *rv;
+      if (s.t == 0 && result.params.doucet) reference = make_position_reference(s.x, s.id);
+      result.position_reference = reference.has_value();
     }
-    result.series.push(s.t, analyze_state(s.x, s.v, s.r, result.params));
+    result.series.push(s.t, analyze_state(s.x, s.v, s.r, s.id, result.params, reference ? &*reference : nullptr));
   }
   const AnalysisSeries& a = result.series;
   result.summary = time_averaged(a.t, a.column(&StateAnalysis::Pi_x), a.column(&StateAnalysis::Pi_y),

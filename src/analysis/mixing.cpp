@@ -1,7 +1,7 @@
 // Local mean velocity, mixing parameters and their time average (see mixing.hpp).
 #include "analysis/mixing.hpp"
 
-#include <granmix/float_index.hpp>
+#include "analysis/radius_search_grid.hpp"
 
 #include <Eigen/Core>
 
@@ -28,93 +28,20 @@ void check_state(const std::vector<double>& x, const std::vector<double>& v, dou
   }
 }
 
-//! The analysis's search within rv, on the host: particles binned into a regular grid over
-//! their bounding box, cells of edge >= rv per axis, so every j within rv of i lies in the
-//! 3 x 3 x 3 block of cells around i's cell.
-class RadiusSearchGrid {
- public:
-  RadiusSearchGrid(const Rows& x, double rv) {
-    const std::size_t n = static_cast<std::size_t>(x.rows());
-    std::array<double, 3> extent{};
-    for (int k = 0; k < 3; ++k) {
-      lo_[k] = n > 0 ? x.col(k).minCoeff() : 0.0;
-      extent[k] = n > 0 ? x.col(k).maxCoeff() - lo_[k] : 0.0;
-    }
-    // The margin keeps the edge strictly above rv, so rounding in the cell index of a pair at
-    // distance exactly rv cannot put them two cells apart.
-    double edge = rv * (1 + 1e-9);
-    // A stray far-away particle would make the grid huge: coarsen (still correct, slower)
-    // until there are at most a few cells per particle.
-    const double max_cells = 4.0 * static_cast<double>(n) + 64.0;
-    for (;;) {
-      double cells = 1;
-      for (int k = 0; k < 3; ++k) cells *= std::max(1.0, std::floor(extent[k] / edge));
-      if (cells <= max_cells) break;
-      edge *= 2;
-    }
-    for (int k = 0; k < 3; ++k) {
-      n_[k] = clamped_count(extent[k] / edge, 1, std::numeric_limits<int>::max());
-      edge_[k] = extent[k] > 0 ? extent[k] / n_[k] : 1.0;
-    }
-    // Counting sort by cell: within a cell the particles keep increasing index order.
-    cell_of_.resize(n);
-    start_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2] + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::array<int, 3> c = coords(x.row(static_cast<Eigen::Index>(i)));
-      cell_of_[i] = linear(c);
-      ++start_[cell_of_[i] + 1];
-    }
-    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-    order_.resize(n);
-    std::vector<std::size_t> next(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order_[next[cell_of_[i]]++] = i;
-  }
-
-  std::array<int, 3> coords(const Eigen::Ref<const Eigen::RowVector3d>& p) const {
-    std::array<int, 3> c{};
-    for (int k = 0; k < 3; ++k) {
-      c[k] = clamped_cell((p[k] - lo_[k]) / edge_[k], n_[k]);
-    }
-    return c;
-  }
-
-  //! Calls f(j) for every particle j in the cells next to (and including) cell c.
-  template <class F>
-  void for_each_near(const std::array<int, 3>& c, F&& f) const {
-    for (int cz = std::max(0, c[2] - 1); cz <= std::min(n_[2] - 1, c[2] + 1); ++cz) {
-      for (int cy = std::max(0, c[1] - 1); cy <= std::min(n_[1] - 1, c[1] + 1); ++cy) {
-        for (int cx = std::max(0, c[0] - 1); cx <= std::min(n_[0] - 1, c[0] + 1); ++cx) {
-          const std::size_t cell = linear({cx, cy, cz});
-          for (std::size_t s = start_[cell]; s < start_[cell + 1]; ++s) f(order_[s]);
-        }
-      }
-    }
-  }
-
- private:
-  std::size_t linear(const std::array<int, 3>& c) const {
-    return (static_cast<std::size_t>(c[2]) * n_[1] + c[1]) * n_[0] + c[0];
-  }
-
-  std::array<double, 3> lo_{}, edge_{};
-  std::array<int, 3> n_{};
-  std::vector<std::size_t> cell_of_, start_, order_;
-};
-
 }  // namespace
 
 std::vector<double> local_mean_velocity(const std::vector<double>& x, const std::vector<double>& v, double rv) {
   check_state(x, v, rv, "local_mean_velocity");
   const Eigen::Index n = static_cast<Eigen::Index>(x.size() / 3);
   const Rows pos(x.data(), n, 3), vel(v.data(), n, 3);
-  const RadiusSearchGrid grid(pos, rv);
+  const RadiusSearchGrid grid(x, rv);
   const double rv2 = rv * rv;
   std::vector<double> mean(x.size());
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::RowVector3d xi = pos.row(i);
     Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
     std::size_t count = 0;
-    grid.for_each_near(grid.coords(xi), [&](std::size_t j) {
+    grid.for_each_near(grid.coords(&x[3 * static_cast<std::size_t>(i)]), [&](std::size_t j) {
       const double dx = x[3 * j] - xi[0], dy = x[3 * j + 1] - xi[1], dz = x[3 * j + 2] - xi[2];
       if (dx * dx + dy * dy + dz * dz <= rv2) {
         sum += vel.row(static_cast<Eigen::Index>(j));

@@ -15,7 +15,7 @@ namespace granmix::analysis {
 
 //! V_i for every particle, 3 per particle (row-major). j counts as a neighbour of i when
 //! dx*dx + dy*dy + dz*dz <= rv*rv (evaluated in that order, no contraction). A cell list with cells of edge >= rv
-//! over the particles' bounding box makes it O(N); for each i the neighbours are summed in a
+//! over the particles' bounding box (radius_search_grid.hpp) makes it O(N); for each i the neighbours are summed in a
 //! fixed order (cells by z, y, x, then particle index), so equal input gives equal output.
 //! Throws std::invalid_argument for x, v of different or non-multiple-of-3 size, rv <= 0 or
 //! a non-finite position.

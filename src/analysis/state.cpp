@@ -2,10 +2,12 @@
 #include "analysis/state.hpp"
 
 #include "analysis/mixing.hpp"
+#include "analysis/nearest_neighbour.hpp"
 #include "scene/scene.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 namespace granmix::analysis {
@@ -39,12 +41,33 @@ AnalysisParams analysis_params(const Scene& scene, const std::vector<double>& ra
     ++k;
   }
   p.bed.column = 2 * p.radius_max;
+
+  const AnalysisSpec& a = scene.analysis;
+  p.lacey = a.lacey;
+  p.nearest_neighbour = a.nearest_neighbour;
+  p.doucet = a.doucet;
+  p.classes = a.mixing_classes == MixingClasses::median ? ClassSplit::median : ClassSplit::y_classes;
+  p.lacey_params.lo = scene.domain.min;
+  p.lacey_params.hi = scene.domain.max;
+  p.lacey_params.cell = a.lacey_cell * 2 * p.radius_max;
+  p.lacey_params.fraction = a.lacey_fraction == LaceyBasis::volume ? LaceyFraction::volume : LaceyFraction::count;
+  p.lacey_params.min_count = a.lacey_min_count;
+  p.neighbours = static_cast<int>(a.neighbours);
   return p;
 }
 
 StateAnalysis analyze_state(const std::vector<double>& x, const std::vector<double>& v, const std::vector<double>& r,
                             const AnalysisParams& params) {
+  std::vector<std::int64_t> index(r.size());
+  std::iota(index.begin(), index.end(), std::int64_t{0});
+  return analyze_state(x, v, r, index, params, nullptr);
+}
+
+StateAnalysis analyze_state(const std::vector<double>& x, const std::vector<double>& v, const std::vector<double>& r,
+                            const std::vector<std::int64_t>& id, const AnalysisParams& params,
+                            const PositionReference* reference) {
   if (x.size() != 3 * r.size()) throw std::invalid_argument("analyze_state: x must hold 3 values per radius");
+  if (id.size() != r.size()) throw std::invalid_argument("analyze_state: id must hold one value per radius");
   StateAnalysis row;
   const MixingParameters pi = mixing_parameters(x, v, params.rv);
   row.Pi = pi.Pi;
@@ -61,15 +84,48 @@ StateAnalysis analyze_state(const std::vector<double>& x, const std::vector<doub
   row.Y_small = mean_height(height, r, c.small[0], c.small[1]) / row.H_PB;
   row.Y_large = mean_height(height, r, c.large[0], c.large[1]) / row.H_PB;
   row.Y_all = mean_height(height, r, -inf, inf) / row.H_PB;
+
+  if (params.lacey || params.nearest_neighbour) {
+    const std::vector<SizeClass> classes = size_classes(r, params.classes, c);
+    if (params.lacey) row.Lacey = lacey_index(x, r, id, classes, params.lacey_params).M;
+    if (params.nearest_neighbour) row.NNM = nearest_neighbour_index(x, id, classes, params.neighbours);
+  }
+  if (params.doucet) {
+    const DoucetIndex d = doucet_radius(x, r, id);
+    row.Doucet_radius = d.lambda;
+    row.Doucet_radius_dx = d.direction[0];
+    row.Doucet_radius_dy = d.direction[1];
+    row.Doucet_radius_dz = d.direction[2];
+    if (reference) {
+      const DoucetIndex p = doucet_position(x, id, *reference);
+      row.Doucet_position = p.lambda;
+      row.Doucet_position_dx = p.direction[0];
+      row.Doucet_position_dy = p.direction[1];
+      row.Doucet_position_dz = p.direction[2];
+    }
+  }
   return row;
 }
 
 const std::vector<StateMeasure>& state_measures() {
-  static const std::vector<StateMeasure> measures = {
-      {"Pi", "m/s", &StateAnalysis::Pi},         {"Pi_x", "m/s", &StateAnalysis::Pi_x},
-      {"Pi_y", "m/s", &StateAnalysis::Pi_y},     {"Pi_z", "m/s", &StateAnalysis::Pi_z},
-      {"Y_small", "1", &StateAnalysis::Y_small}, {"Y_large", "1", &StateAnalysis::Y_large},
-      {"Y_all", "1", &StateAnalysis::Y_all},     {"H_PB", "m", &StateAnalysis::H_PB}};
+  static const std::vector<StateMeasure> measures = {{"Pi", "m/s", &StateAnalysis::Pi},
+                                                     {"Pi_x", "m/s", &StateAnalysis::Pi_x},
+                                                     {"Pi_y", "m/s", &StateAnalysis::Pi_y},
+                                                     {"Pi_z", "m/s", &StateAnalysis::Pi_z},
+                                                     {"Y_small", "1", &StateAnalysis::Y_small},
+                                                     {"Y_large", "1", &StateAnalysis::Y_large},
+                                                     {"Y_all", "1", &StateAnalysis::Y_all},
+                                                     {"H_PB", "m", &StateAnalysis::H_PB},
+                                                     {"Lacey", "1", &StateAnalysis::Lacey},
+                                                     {"NNM", "1", &StateAnalysis::NNM},
+                                                     {"Doucet_radius", "1", &StateAnalysis::Doucet_radius},
+                                                     {"Doucet_radius_dx", "1", &StateAnalysis::Doucet_radius_dx},
+                                                     {"Doucet_radius_dy", "1", &StateAnalysis::Doucet_radius_dy},
+                                                     {"Doucet_radius_dz", "1", &StateAnalysis::Doucet_radius_dz},
+                                                     {"Doucet_position", "1", &StateAnalysis::Doucet_position},
+                                                     {"Doucet_position_dx", "1", &StateAnalysis::Doucet_position_dx},
+                                                     {"Doucet_position_dy", "1", &StateAnalysis::Doucet_position_dy},
+                                                     {"Doucet_position_dz", "1", &StateAnalysis::Doucet_position_dz}};
   return measures;
 }
 

@@ -6,6 +6,7 @@ add_library(granmix_driver STATIC
   backend.cpp
   energy_jump.cpp
   observables.cpp
+  position_reference.cpp
   progress.cpp
   restart.cpp
   run_analysis.cpp

@@ -135,6 +135,29 @@ void print_strokes(const std::string& file, const Scene& scene, const analysis::
 
 }  // namespace
 
+std::vector<std::pair<std::string, std::string>> analysis_overrides(const AnalyzeOptions& o) {
+  std::vector<std::pair<std::string, std::string>> set;
+  if (o.mixing_classes)
+    set.emplace_back("--mixing-classes", "analysis.mixing_classes=" + scene_detail::quote(*o.mixing_classes));
+  if (o.lacey_cell) {
+    set.emplace_back("--lacey-cell", "analysis.lacey_cell=" + scene_detail::format_double(*o.lacey_cell));
+    set.emplace_back("--lacey-cell", "analysis.lacey=true");
+  }
+  if (o.lacey_fraction) {
+    set.emplace_back("--lacey-fraction", "analysis.lacey_fraction=" + scene_detail::quote(*o.lacey_fraction));
+    set.emplace_back("--lacey-fraction", "analysis.lacey=true");
+  }
+  if (o.lacey_min_count) {
+    set.emplace_back("--lacey-min-count", "analysis.lacey_min_count=" + std::to_string(*o.lacey_min_count));
+    set.emplace_back("--lacey-min-count", "analysis.lacey=true");
+  }
+  if (o.neighbours) {
+    set.emplace_back("--neighbours", "analysis.neighbours=" + std::to_string(*o.neighbours));
+    set.emplace_back("--neighbours", "analysis.nearest_neighbour=true");
+  }
+  return set;
+}
+
 int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
   if (o.window) {
     const auto& w = *o.window;
@@ -145,16 +168,35 @@ int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
     throw InputError("analyze", "analyze: --rv must be a finite length > 0 [m]");
   analysis::AnalysisResult r;
   Scene scene;
-  try {
-    r = analysis::analyze_file(o.file, o.window, o.rv);
-    scene = parse_scene(read_root_string_attribute(o.file, "scene"), {}, o.file + ":/scene");
-  } catch (const IoError& e) {
-    throw InputError("analyze", std::string("analyze: ") + e.what());
-  } catch (const InputError& e) {
-    throw InputError("analyze", "analyze: " + o.file + ": the stored scene: " + e.what());
-  } catch (const std::invalid_argument& e) {
-    throw InputError("analyze", "analyze: " + o.file + ": " + e.what());
+  std::string stored;
+  // Runs `run`, its failures as analyze's bad input.
+  const auto as_analyze_error = [&o](const auto& run) {
+    try {
+      run();
+    } catch (const IoError& e) {
+      throw InputError("analyze", std::string("analyze: ") + e.what());
+    } catch (const InputError& e) {
+      throw InputError("analyze", "analyze: " + o.file + ": the stored scene: " + e.what());
+    } catch (const std::invalid_argument& e) {
+      throw InputError("analyze", "analyze: " + o.file + ": " + e.what());
+    }
+  };
+  as_analyze_error([&] {
+    stored = read_root_string_attribute(o.file, "scene");
+    scene = parse_scene(stored, {}, o.file + ":/scene");
+  });
+  // Each option alone against the stored scene, so that a bad value names its option.
+  std::vector<std::string> overrides;
+  for (const auto& [option, text] : analysis_overrides(o)) {
+    try {
+      parse_scene(stored, {text}, o.file + ":/scene");
+    } catch (const InputError& e) {
+      throw InputError(option, "analyze: " + option + ": " + e.what());
+    }
+    overrides.push_back(text);
   }
+  as_analyze_error([&] { r = analysis::analyze_file(o.file, o.window, o.rv, overrides); });
+  const Scene analysed = parse_scene(stored, overrides, o.file + ":/scene");  // the keys the indices used
   // --exclude-stroke-ends, or the scene's analysis.exclude_stroke_ends: checked, and computed
   // from the run's rows, before anything is written.
   const double h = o.exclude_stroke_ends.value_or(scene.analysis.exclude_stroke_ends);
@@ -209,13 +251,25 @@ int analyze_job(const AnalyzeOptions& o, std::ostream& out) {
   } else if (h > 0) {
     out << "  no P_B without the stroke ends: " << strokes_note << "\n";
   }
-  std::snprintf(line, sizeof line, "  %10s %11s %9s %9s %9s %10s\n", "t [s]", "Pi [cm/s]", "Y_small", "Y_large",
-                "Y_all", "H_PB [m]");
+  const analysis::AnalysisParams& a = r.params;
+  out << "  mixing indices: classes " << (a.classes == analysis::ClassSplit::median ? "median" : "y_classes")
+      << "; Lacey " << (a.lacey ? "" : "off (") << "cells of " << analysed.analysis.lacey_cell
+      << " largest diameters, by " << (a.lacey_params.fraction == analysis::LaceyFraction::volume ? "volume" : "count")
+      << ", at least " << a.lacey_params.min_count << " particles" << (a.lacey ? "" : ")") << "; NNM "
+      << (a.nearest_neighbour ? "" : "off (") << a.neighbours << " neighbours" << (a.nearest_neighbour ? "" : ")")
+      << "; Doucet "
+      << (!a.doucet              ? "off"
+          : r.position_reference ? "(position: against snapshot 000000 at t = 0)"
+                                 : "(position: NaN, no snapshot at t = 0)")
+      << "\n";
+  std::snprintf(line, sizeof line, "  %10s %11s %9s %9s %9s %10s %8s %8s %10s %10s\n", "t [s]", "Pi [cm/s]", "Y_small",
+                "Y_large", "Y_all", "H_PB [m]", "Lacey", "NNM", "D_radius", "D_position");
   out << line;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const analysis::StateAnalysis& m = s.rows[i];
-    std::snprintf(line, sizeof line, "  %10.4g %11.4f %9.4f %9.4f %9.4f %10.5f\n", s.t[i], 100 * m.Pi, m.Y_small,
-                  m.Y_large, m.Y_all, m.H_PB);
+    std::snprintf(line, sizeof line, "  %10.4g %11.4f %9.4f %9.4f %9.4f %10.5f %8.4f %8.4f %10.4f %10.4f\n", s.t[i],
+                  100 * m.Pi, m.Y_small, m.Y_large, m.Y_all, m.H_PB, m.Lacey, m.NNM, m.Doucet_radius,
+                  m.Doucet_position);
     out << line;
   }
   out << "wrote /analysis and the *_snapshots attributes of /summary" << (strokes ? " (and *_without_stroke_ends)" : "")

@@ -5,9 +5,12 @@
 #include <analysis/stroke_ends.hpp>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace granmix {
 
@@ -51,7 +54,18 @@ struct AnalyzeOptions {
   std::optional<std::array<double, 2>> window;  //!< --window T1 T2 [s]
   std::optional<double> rv;                     //!< --rv R [m]
   std::optional<double> exclude_stroke_ends;    //!< --exclude-stroke-ends H [s]
+  // The mixing indices' keys (the stored scene's analysis.* otherwise); each given also turns
+  // its index on where the run had it off.
+  std::optional<std::string> mixing_classes;    //!< --mixing-classes median|y_classes
+  std::optional<double> lacey_cell;             //!< --lacey-cell C [largest diameters]
+  std::optional<std::string> lacey_fraction;    //!< --lacey-fraction volume|count
+  std::optional<std::int64_t> lacey_min_count;  //!< --lacey-min-count N
+  std::optional<std::int64_t> neighbours;       //!< --neighbours K
 };
+
+//! The scene overrides of the options' mixing-index keys, with the option each comes from:
+//! (option, "analysis.key=value").
+std::vector<std::pair<std::string, std::string>> analysis_overrides(const AnalyzeOptions& options);
 
 //! `granmix analyze`: analyze_file + write_analysis (the snapshot-based P_B goes to the
 //! *_snapshots attributes of /summary, beside the run's own P_B from /timeseries, which stays),
@@ -59,10 +73,12 @@ struct AnalyzeOptions {
 //! analysis.exclude_stroke_ends > 0 (from the /timeseries rows over the analysis window: the
 //! --window or the scene's; write_stroke_end_summary), and a short table on out: the run's P_B,
 //! the snapshots' P_B, the P_B without the stroke ends, in cm/s, then one line per snapshot
-//! (t, Pi in cm/s, Y_small, Y_large, Y_all, H_PB). Throws InputError before writing anything
-//! (key "analyze") when the file cannot be read or analysed (missing, not HDF5, truncated, not
-//! a granmix file, bad stored scene, a window with fewer than 2 snapshots, bad --window or
-//! --rv), or (key "--exclude-stroke-ends" or "analysis.exclude_stroke_ends") for a half-width
+//! (t, Pi in cm/s, Y_small, Y_large, Y_all, H_PB, Lacey, NNM, Doucet_radius, Doucet_position).
+//! Throws InputError before writing anything (key "analyze") when the file cannot be read or
+//! analysed (missing, not HDF5, truncated, not a granmix file, bad stored scene, a window with
+//! fewer than 2 snapshots, bad --window or --rv), (key: the option) for a mixing-index option
+//! outside its key's range (the scene's rule, apps/scenes/README.md [analysis]),
+//! or (key "--exclude-stroke-ends" or "analysis.exclude_stroke_ends") for a half-width
 //! outside [0, stirrer.period / 4), a scene without a moving stirrer, or (option given) rows
 //! that cannot give it; IoError when the results cannot be written.
 int analyze_job(const AnalyzeOptions& options, std::ostream& out);

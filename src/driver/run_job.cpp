@@ -4,6 +4,7 @@
 #include "driver/backend.hpp"
 #include "driver/dispatch_backend.hpp"
 #include "driver/observables.hpp"
+#include "driver/position_reference.hpp"
 #include "driver/run_analysis.hpp"
 #include "driver/stop_signal.hpp"
 
@@ -22,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace granmix {
@@ -89,6 +91,13 @@ void RunJob<ExecSpace>::build_from_restart() {
   sim_->set_bar_moving(c.bar_moving);
   sim_->set_bar_drive(c.bar_drive);
   row_stalled_steps_ = c.bar_drive.stalled_steps;
+  if (scene_.analysis.doucet) {
+    std::string why;
+    reference_ = restart_position_reference(c, restart_output_path(options_.restart_file, c.output), &why);
+    if (!reference_ && log_)
+      *log_ << "note: --restart: the checkpoint holds no t = 0 positions, and " << why
+            << ": Doucet_position holds NaN from here on\n";
+  }
   if (log_)
     *log_ << "note: --restart: continuing from " << options_.restart_file << " at t = " << c.time() << " s (step "
           << c.step << ") to t = " << static_cast<double>(schedule_.total_steps) * schedule_.dt << " s\n";
@@ -261,7 +270,8 @@ void RunJob<ExecSpace>::write_row(const HostParticles& host, const Snapshot& sna
           << "); the time series max_overlap_ratio has every row\n";
     overlap_noted_ = true;
   }
-  std::vector<double> row = timeseries_row(engine, e, row_stalled_steps_, snap, analysis_);
+  std::vector<double> row =
+      timeseries_row(engine, e, row_stalled_steps_, snap, analysis_, reference_ ? &*reference_ : nullptr);
   row_stalled_steps_ = engine.stalled_steps;
   out_->append_row(row);
   last_row_ = std::move(row);
@@ -328,6 +338,7 @@ std::string RunJob<ExecSpace>::write_checkpoint_of(const HostParticles& particle
   c.history = history;
   c.row_columns = out_->columns();
   c.last_row = last_row_;
+  if (reference_) store_position_reference(*reference_, c);
   granmix::write_checkpoint(checkpoint_path_, c);
   last_checkpoint_ = checkpoint_path_;
   return checkpoint_path_;
@@ -356,12 +367,15 @@ void RunJob<ExecSpace>::start_restart() {
       throw InputError("--restart",
                        std::string("--restart: ") + e.what() + "; to continue into a new file instead, give -o NEW.h5");
     }
+    add_newer_columns();
     if (out_->columns() != timeseries_column_names())
       throw InputError("--restart", "--restart: the /timeseries columns of " + path +
                                         " differ from this granmix's; give -o NEW.h5 to continue into a new file");
     snapshots_ = out_->snapshot_count();
     last_snapshot_step_ = r.last_snapshot_step;
     last_row_ = r.last_row;
+    // A column added to an older output has no value in the checkpoint's row either: NaN, as the file reads.
+    last_row_.resize(out_->columns().size(), std::numeric_limits<double>::quiet_NaN());
     row_energy_ = row_energy(last_row_);
     keep_good_state(sim_->host_state());
     if (log_)
@@ -379,6 +393,17 @@ void RunJob<ExecSpace>::start_restart() {
             << backend_name<ExecSpace>() << ", dt = " << schedule_.dt << " s; a new output " << path
             << " from the checkpoint's state at t = " << sim_->time() << " s\n";
   }
+}
+
+template <class ExecSpace>
+void RunJob<ExecSpace>::add_newer_columns() {
+  const std::vector<std::string>& want = timeseries_column_names();
+  const std::vector<std::string> have = out_->columns();
+  if (have.size() >= want.size() || !std::equal(have.begin(), have.end(), want.begin())) return;
+  for (std::size_t k = have.size(); k < want.size(); ++k) out_->add_column(want[k]);
+  if (log_)
+    *log_ << "note: --restart: " << out_->path() << " was written by an older granmix: its /timeseries gains "
+          << want.size() - have.size() << " columns (" << want[have.size()] << " ...), NaN in its earlier rows\n";
 }
 
 template <class ExecSpace>
@@ -400,6 +425,7 @@ void RunJob<ExecSpace>::start() {
     sim_->set_bar_moving(true);
     const auto host = sim_->host_state();
     const Snapshot snap = snapshot_of(host);
+    if (scene_.analysis.doucet) reference_ = position_reference(snap);
     write_row(host, snap);
     write_snapshot(snap);
   }

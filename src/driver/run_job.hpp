@@ -120,6 +120,9 @@ class RunJob {
   //! The snapshot of a host copy of the current state, with the domain box and bar_position().
   Snapshot snapshot_of(const HostParticles& host) const;
   void start_restart();
+  //! An output of an older granmix continued by a restart lacks the columns added since (the
+  //! list only grows at its end): they join it, NaN in its earlier rows.
+  void add_newer_columns();
   //! The engine and schedule of a restart (restart.hpp).
   void build_from_restart();
   //! The engine and schedule of a new run, on the bed of --initial, --initial-checkpoint or the scene.
@@ -136,6 +139,8 @@ class RunJob {
   std::unique_ptr<Simulation<ExecSpace>> sim_;
   BedExtent extent_;                                  //!< what the EngineConfig was made from (checkpointed)
   std::optional<analysis::AnalysisParams> analysis_;  //!< none: the analysis columns are NaN
+  //! The positions at t = 0, Doucet_position's reference (position_reference.hpp); none: NaN.
+  std::optional<analysis::PositionReference> reference_;
   std::optional<RestartPoint> restart_;
   std::vector<std::string> resettle_keys_;  //!< --initial-checkpoint: why the run re-settles (none: it does not)
   std::string checkpoint_path_, last_checkpoint_;

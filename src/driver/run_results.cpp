@@ -35,6 +35,14 @@ const std::vector<RunResultField>& run_result_fields() {
       {"Y_all_mean", "1", "time mean of <Y> of all particles over P_B's window"},
       {"bar_stalled_fraction", "1", "fraction of the strokes' steps in which the bar stood still"},
       {"bar_travel_min", "m", "the shortest travel of the bar in one stroke"},
+      {"Lacey_final", "1", "Lacey's mixing index at the last row (0 segregated, 1 random)"},
+      {"Lacey_mean", "1", "time mean of Lacey's mixing index over P_B's window"},
+      {"NNM_final", "1", "the nearest-neighbour mixing index at the last row (0 segregated, 1 random)"},
+      {"NNM_mean", "1", "time mean of the nearest-neighbour mixing index over P_B's window"},
+      {"Doucet_radius_final", "1", "Doucet's radius-position correlation at the last row (0 mixed)"},
+      {"Doucet_radius_mean", "1", "time mean of Doucet's radius-position correlation over P_B's window"},
+      {"Doucet_position_final", "1", "Doucet's correlation with the t = 0 positions at the last row (0 mixed)"},
+      {"Doucet_position_mean", "1", "time mean of Doucet's correlation with the t = 0 positions over P_B's window"},
   };
   return fields;
 }
@@ -52,11 +60,14 @@ SummaryAttributes run_results(const std::string& path, const Scene& scene, const
   const auto& w = scene.analysis.pi_mean_window;
   out.push_back({"Pi_mean", pi.size() == t.size() ? analysis::time_mean(t, pi, w[0], w[1]) : kNaN});
   out.push_back({"pi_mean_window", std::vector<double>{std::max(w[0], t.front()), std::min(w[1], t.back())}});
-  for (const char* name : {"Y_small", "Y_large", "Y_all"}) {
+  // The last row's value and the time mean over P_B's window of a column.
+  const auto final_and_mean = [&](const char* name) {
     const std::vector<double> y = column(name);
     out.push_back({std::string(name) + "_final", y.empty() ? kNaN : y.back()});
     out.push_back({std::string(name) + "_mean", y.size() == t.size() ? analysis::time_mean(t, y, p.t1, p.t2) : kNaN});
-  }
+  };
+  for (const char* name : {"Y_small", "Y_large", "Y_all"}) final_and_mean(name);
+  for (const char* name : {"Lacey", "NNM", "Doucet_radius", "Doucet_position"}) final_and_mean(name);
   analysis::StrokeBlocks blocks;
   blocks.p_b = blocks.p_b_sem = kNaN;
   if (scene.stirrer && scene.stirrer->stroke > 0 && scene.stirrer->period > 0) {

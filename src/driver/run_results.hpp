@@ -12,6 +12,11 @@
 //!   strokes                         the number of complete strokes in [t1, t2]
 //!   bar_stalled_fraction            the fraction of the strokes' steps the bar stood still
 //!   bar_travel_min [m]              the shortest travel of a stroke (the stroke with the rigid drive)
+//!   Lacey_final, NNM_final, Doucet_radius_final, Doucet_position_final    the mixing indices
+//!                                   (analysis/state.hpp) at the last row
+//!   Lacey_mean, NNM_mean, Doucet_radius_mean, Doucet_position_mean        their time means over
+//!                                   P_B's window (NaN where a row in it holds NaN: an index turned
+//!                                   off, or rows of an older granmix before a restart)
 //! Arrays, one value per complete stroke k in [t1, t2]:
 //!   stroke_t1, stroke_t2 [s], P_B_per_stroke [m/s], Pi_mean_per_stroke [m/s],
 //!   bar_stalled_per_stroke (fraction of its steps), bar_travel_per_stroke [m].

@@ -34,13 +34,15 @@ const std::vector<std::string>& timeseries_column_names() {
 }
 
 std::vector<double> timeseries_row(const EngineRowState& e, const BedEnergies& b, std::int64_t stalled_at_previous_row,
-                                   const Snapshot& snap, const std::optional<analysis::AnalysisParams>& analysis) {
+                                   const Snapshot& snap, const std::optional<analysis::AnalysisParams>& analysis,
+                                   const analysis::PositionReference* reference) {
   const RunRowValues values{e, b, e.stalled_steps - stalled_at_previous_row};
   std::vector<double> row;
   row.reserve(timeseries_column_names().size());
   for (const RunColumn& c : run_columns()) row.push_back(c.value(values));
   if (analysis) {
-    const std::vector<double> a = analysis::to_row(analysis::analyze_state(snap.x, snap.v, snap.r, *analysis));
+    const std::vector<double> a =
+        analysis::to_row(analysis::analyze_state(snap.x, snap.v, snap.r, snap.id, *analysis, reference));
     row.insert(row.end(), a.begin(), a.end());
   } else {
     row.resize(timeseries_column_names().size(), std::numeric_limits<double>::quiet_NaN());

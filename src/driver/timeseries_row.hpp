@@ -69,10 +69,12 @@ EngineRowState engine_row_state(const Sim& sim) {
 }
 
 //! The row of a state: the engine's values, the bed's energies, the stalled steps since the
-//! previous row's count, and the analysis of snap (NaN without analysis parameters).
+//! previous row's count, and the analysis of snap (NaN without analysis parameters), with
+//! reference as Doucet_position's t = 0 positions (none: that column reads NaN).
 std::vector<double> timeseries_row(const EngineRowState& engine, const BedEnergies& energies,
                                    std::int64_t stalled_at_previous_row, const Snapshot& snap,
-                                   const std::optional<analysis::AnalysisParams>& analysis);
+                                   const std::optional<analysis::AnalysisParams>& analysis,
+                                   const analysis::PositionReference* reference = nullptr);
 
 //! kinetic_energy + rotational_energy of a row (0 for a row too short to hold them).
 double row_energy(const std::vector<double>& row);

@@ -23,6 +23,7 @@ namespace {
 constexpr const char* kCheckpointAttribute = "granmix_checkpoint";
 constexpr const char* kParticles = "particles";
 constexpr const char* kHistory = "pair_history";
+constexpr const char* kT0Positions = "t0_positions";
 
 template <class T>
 constexpr bool is_real = std::is_floating_point_v<T>;
@@ -100,8 +101,9 @@ void read_field(hid_t group, const std::string& name, V& view, const std::string
 }
 
 template <class T>
-std::vector<T> read_vector(hid_t group, const std::string& name, std::size_t columns, const std::string& path) {
-  const std::string what = std::string("/") + kHistory + "/" + name;
+std::vector<T> read_vector(hid_t group, const std::string& name, std::size_t columns, const std::string& path,
+                           const char* group_name = kHistory) {
+  const std::string what = std::string("/") + group_name + "/" + name;
   h5::Handle dset = h5::open_dataset(group, name, path);
   const std::vector<hsize_t> dims = h5::dataset_dims(dset.get(), path, what);
   if (dims.empty() || dims.size() > 2 || (dims.size() == 2) != (columns > 1) || (columns > 1 && dims[1] != columns))
@@ -168,6 +170,15 @@ void write_contents(hid_t root, const Checkpoint& c, const std::string& path) {
     h5::write_dataset(group.get(), "owner", H5T_STD_I64LE, H5T_NATIVE_INT64, {m}, h.owner.data(), path);
     h5::write_dataset(group.get(), "partner", H5T_STD_I64LE, H5T_NATIVE_INT64, {m}, h.partner.data(), path);
     h5::write_dataset(group.get(), "delta", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {m, 3}, h.delta.data(), path);
+  }
+  if (!c.t0_id.empty()) {
+    if (c.t0_x.size() != 3 * c.t0_id.size()) h5::fail_with(path, "cannot write", "t0 positions and ids differ in size");
+    h5::Handle group(h5::check(H5Gcreate2(root, kT0Positions, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path,
+                               "cannot create /t0_positions in"),
+                     H5Gclose);
+    const hsize_t n = c.t0_id.size();
+    h5::write_dataset(group.get(), "id", H5T_STD_I64LE, H5T_NATIVE_INT64, {n}, c.t0_id.data(), path);
+    h5::write_dataset(group.get(), "x", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3}, c.t0_x.data(), path);
   }
 }
 
@@ -314,6 +325,16 @@ Checkpoint read_checkpoint(const std::string& path) {
       bad("/pair_history: owner, partner and delta differ in length");
     for (double d : c.history.delta)
       if (!std::isfinite(d)) bad("/pair_history/delta: non-finite values");
+  }
+  if (h5::link_exists(root, kT0Positions)) {
+    h5::Handle group = h5::open_group(root, kT0Positions, path);
+    c.t0_id = read_vector<std::int64_t>(group.get(), "id", 1, path, kT0Positions);
+    c.t0_x = read_vector<double>(group.get(), "x", 3, path, kT0Positions);
+    if (c.t0_x.size() != 3 * c.t0_id.size()) bad("/t0_positions: id and x differ in length");
+    for (std::size_t k = 1; k < c.t0_id.size(); ++k)
+      if (!(c.t0_id[k] > c.t0_id[k - 1])) bad("/t0_positions/id: ids must increase");
+    for (double x : c.t0_x)
+      if (!std::isfinite(x)) bad("/t0_positions/x: non-finite values");
   }
   return c;
 }

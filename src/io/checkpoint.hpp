@@ -34,6 +34,14 @@
 //!                          so a field added to the store is checkpointed without a change here
 //!   /pair_history/owner, partner (M int64), delta (M x 3 float64)
 //!                          the particle-particle tangential history (Simulation::export_history)
+//!   /t0_positions/id (N int64, increasing), x (N x 3 float64)   optional
+//!                          the particles' positions at the run's t = 0 (the settled bed): the
+//!                          reference of the Doucet_position index (analysis/doucet.hpp), which
+//!                          a restart carries on. A checkpoint without it (one of an older
+//!                          granmix, or of a run with analysis.doucet = false) is still read: the
+//!                          restart then takes the reference from its output's snapshot 000000
+//!                          (driver/position_reference.hpp). Adding it kept the layout version:
+//!                          a reader that does not know the group ignores it.
 //!
 //! No random number generator is used during a run: the only randomness is the bed insertion,
 //! which happens before settling, so there is no RNG state to save. Wall and bar history are
@@ -77,6 +85,10 @@ struct Checkpoint {
   PairHistory history;
   std::vector<std::string> row_columns;  //!< the output's /timeseries columns
   std::vector<double> last_row;          //!< their values in the row at this state
+  //! The positions at the run's t = 0 by id (/t0_positions): t0_id increasing, t0_x 3 per id;
+  //! both empty where the checkpoint has none.
+  std::vector<std::int64_t> t0_id;
+  std::vector<double> t0_x;
 
   double time() const { return static_cast<double>(step) * dt; }
 

@@ -102,6 +102,18 @@ struct OutputSpec {
   double checkpoint_interval = 10.0;  //!< [s]
 };
 
+//! The two size classes of the mixing indices (analysis.mixing_classes): a split at the median
+//! radius, or the classes of <Y> (the lowest and the highest fifth of the radius range).
+enum class MixingClasses { median, y_classes };
+//! What a Lacey sample cell's fraction counts (analysis.lacey_fraction): the particles' volume or their number.
+enum class LaceyBasis { volume, count };
+
+//! Ranges of the mixing indices' keys (apps/scenes/README.md, [analysis]), shared by the scene's
+//! rules and `granmix analyze`'s options.
+constexpr double kMinLaceyCell = 0.5, kMaxLaceyCell = 100;  //!< [largest diameters]
+constexpr std::int64_t kMaxLaceyMinCount = 1'000'000;
+constexpr std::int64_t kMaxNeighbours = 100;
+
 struct AnalysisSpec {
   double rv = 0.03;                    //!< averaging radius R_V [m]
   std::array<double, 2> window{0, 0};  //!< [t1, t2] for P_B [s]; default [0, duration]
@@ -111,6 +123,17 @@ struct AnalysisSpec {
   //! [t1, t2] of the plain time mean of Pi(t) in /summary (Pi_mean) [s]; default the window
   //! (the paper's Table 2 text averages Pi(t) itself over [1, 100] s, its equation Pi^2 over [0, 100] s).
   std::array<double, 2> pi_mean_window{0, 0};
+
+  // The mixing indices of the field beside the paper's (each a /timeseries column; off: NaN, not computed).
+  MixingClasses mixing_classes = MixingClasses::median;
+  bool lacey = true;
+  //! Lacey's sample cell edge in largest diameters (2 r_max): about 30 particles per cell in the paper's bed.
+  double lacey_cell = 2;
+  LaceyBasis lacey_fraction = LaceyBasis::volume;
+  std::int64_t lacey_min_count = 5;  //!< cells with fewer particles of the two classes are left out
+  bool nearest_neighbour = true;
+  std::int64_t neighbours = 12;  //!< k of the nearest-neighbour index
+  bool doucet = true;
 };
 
 //! The stability guard's limits (apps/scenes/README.md, [guard]); max_speed and energy_jump are
@@ -181,6 +204,8 @@ const char* to_string(Distribution d);
 const char* to_string(IntegratorScheme s);
 const char* to_string(TangentialStart t);
 const char* to_string(DtCheck c);
+const char* to_string(MixingClasses c);
+const char* to_string(LaceyBasis b);
 
 //! The scene format's tables and the keys each allows (what parse_scene accepts; a key not in
 //! this list is refused with the nearest allowed name), in the format's order.

@@ -40,6 +40,11 @@ struct Unsigned {
   Text write(std::uint64_t n) const { return std::to_string(n); }
 };
 
+struct Boolean {
+  bool read(const SceneReader& r, const char* t, const char* k) const { return r.boolean(t, k); }
+  Text write(bool b) const { return std::string(b ? "true" : "false"); }
+};
+
 struct String {
   std::string read(const SceneReader& r, const char* t, const char* k) const { return r.text(t, k); }
   Text write(const std::string& s) const { return quote(s); }
@@ -448,6 +453,26 @@ std::vector<SceneKey> make_table() {
           rule([](const std::array<double, 2>& w, const Scene& s, bool given) {
                  return !(s.time.duration > 0 || given) || w[1] > w[0];
                }, "must satisfy t1 < t2")),
+      key("analysis", "mixing_classes", Choice<MixingClasses, 2>{{MixingClasses::median, MixingClasses::y_classes}},
+          [](auto& s) -> auto& { return s.analysis.mixing_classes; }, Defaulted{}),
+      key("analysis", "lacey", Boolean{}, [](auto& s) -> auto& { return s.analysis.lacey; }, Defaulted{}),
+      // Below half a diameter a cell holds at most a few centres; above 100 diameters one cell is the bed.
+      key("analysis", "lacey_cell", number, [](auto& s) -> auto& { return s.analysis.lacey_cell; }, Defaulted{},
+          rule([](double c) { return c >= kMinLaceyCell && c <= kMaxLaceyCell; },
+               "must be in [" + format_double(kMinLaceyCell) + ", " + format_double(kMaxLaceyCell) +
+                   "] largest particle diameters (2 particles.radius_max)")),
+      key("analysis", "lacey_fraction", Choice<LaceyBasis, 2>{{LaceyBasis::volume, LaceyBasis::count}},
+          [](auto& s) -> auto& { return s.analysis.lacey_fraction; }, Defaulted{}),
+      key("analysis", "lacey_min_count", Integer{}, [](auto& s) -> auto& { return s.analysis.lacey_min_count; },
+          Defaulted{},
+          rule([](std::int64_t n) { return n >= 1 && n <= kMaxLaceyMinCount; },
+               "must be an integer in [1, " + std::to_string(kMaxLaceyMinCount) + "] (particles per sample cell)")),
+      key("analysis", "nearest_neighbour", Boolean{}, [](auto& s) -> auto& { return s.analysis.nearest_neighbour; },
+          Defaulted{}),
+      key("analysis", "neighbours", Integer{}, [](auto& s) -> auto& { return s.analysis.neighbours; }, Defaulted{},
+          rule([](std::int64_t k) { return k >= 1 && k <= kMaxNeighbours; },
+               "must be an integer in [1, " + std::to_string(kMaxNeighbours) + "] (nearest neighbours per particle)")),
+      key("analysis", "doucet", Boolean{}, [](auto& s) -> auto& { return s.analysis.doucet; }, Defaulted{}),
 
       // Up to 2: below it the contact point (the middle of the overlap) stays inside both
       // spheres for every pair of radii (equal radii reach the bound first), so the contact

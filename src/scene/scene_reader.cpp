@@ -81,6 +81,13 @@ std::string SceneReader::text(const std::string& t, const std::string& k) const 
   return s->get();
 }
 
+bool SceneReader::boolean(const std::string& t, const std::string& k) const {
+  const toml::node* n = node(t, k);
+  const auto* b = n->as_boolean();
+  if (!b) fail(t + "." + k, n, "expected true or false");
+  return b->get();
+}
+
 std::size_t SceneReader::choice(const std::string& t, const std::string& k,
                                 const std::vector<const char*>& names) const {
   const std::string v = text(t, k);

@@ -44,6 +44,7 @@ class SceneReader {
   double number(const std::string& t, const std::string& k) const;  //!< finite; an integer is taken
   std::int64_t integer(const std::string& t, const std::string& k) const;
   std::string text(const std::string& t, const std::string& k) const;
+  bool boolean(const std::string& t, const std::string& k) const;  //!< true or false
   //! One of `names`: its index.
   std::size_t choice(const std::string& t, const std::string& k, const std::vector<const char*>& names) const;
   template <std::size_t N>

@@ -78,6 +78,8 @@ const char* to_string(Distribution d) { return d == Distribution::uniform ? "uni
 const char* to_string(IntegratorScheme s) { return s == IntegratorScheme::verlet ? "verlet" : "gear6"; }
 const char* to_string(TangentialStart t) { return t == TangentialStart::touch ? "touch" : "step"; }
 const char* to_string(DtCheck c) { return c == DtCheck::refuse ? "refuse" : c == DtCheck::warn ? "warn" : "off"; }
+const char* to_string(MixingClasses c) { return c == MixingClasses::median ? "median" : "y_classes"; }
+const char* to_string(LaceyBasis b) { return b == LaceyBasis::volume ? "volume" : "count"; }
 
 std::string to_toml(const Scene& s) {
   std::string out = "# granmix scene, resolved (every default filled in)\n";

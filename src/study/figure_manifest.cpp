@@ -57,6 +57,7 @@ std::string figure_manifest(const StudyPlan& plan, const StudyFolder& folder, co
       for (const auto& x : f.columns) c.push_back(x);
       t.insert("columns", std::move(c));
     }
+    if (!f.column.empty()) t.insert("column", f.column);
     if (!f.x.empty()) t.insert("x", f.x);
     if (!f.row_key.empty()) t.insert("row_key", f.row_key);
     if (!f.column_key.empty()) t.insert("column_key", f.column_key);

@@ -7,8 +7,8 @@
 //!               files of its finished members (one for a run or member)
 //!   [settings]  a setting's name or alias -> its row's `run` in summary.csv (the setting rows
 //!               with ensembles, the run's row otherwise)
-//!   [[figure]]  the study file's figures (name, kind, runs, and per kind: columns, x, row_key,
-//!               column_key, times)
+//!   [[figure]]  the study file's figures (name, kind, runs, and per kind: columns, column, x,
+//!               row_key, column_key, times)
 #include "study/run_state.hpp"
 #include "study/study_folder.hpp"
 #include "study/study_plan.hpp"

@@ -1,6 +1,7 @@
 // The study file parser (see study_file.hpp and apps/studies/README.md).
 #include "study/study_file.hpp"
 
+#include <driver/timeseries_row.hpp>
 #include <scene/input_error.hpp>
 #include <scene/scene.hpp>
 #include <scene/toml_text.hpp>
@@ -198,9 +199,11 @@ void expand_sweep(const TableReader& r, std::vector<RunSpec>& runs) {
 FigureSpec read_figure(const TableReader& r) {
   FigureSpec f;
   f.kind = r.string("kind", "", true);
-  static const std::set<std::string> kinds{"pi", "Y", "fit", "particles", "table"};
-  if (!kinds.count(f.kind)) r.fail(r.key("kind"), "= \"" + f.kind + "\": must be one of pi, Y, fit, particles, table");
-  if (f.kind == "pi") r.allow_only({"name", "kind", "title", "runs"});
+  static const std::set<std::string> kinds{"pi", "Y", "lacey", "series", "fit", "particles", "table"};
+  if (!kinds.count(f.kind))
+    r.fail(r.key("kind"), "= \"" + f.kind + "\": must be one of pi, Y, lacey, series, fit, particles, table");
+  if (f.kind == "pi" || f.kind == "lacey") r.allow_only({"name", "kind", "title", "runs"});
+  if (f.kind == "series") r.allow_only({"name", "kind", "title", "runs", "column"});
   if (f.kind == "Y") r.allow_only({"name", "kind", "title", "runs", "columns"});
   if (f.kind == "fit") r.allow_only({"name", "kind", "title", "runs", "x"});
   if (f.kind == "particles") r.allow_only({"name", "kind", "title", "runs", "times"});
@@ -216,6 +219,16 @@ FigureSpec read_figure(const TableReader& r) {
     for (const auto& c : f.columns)
       if (c != "small" && c != "large" && c != "all")
         r.fail(r.key("columns"), "'" + c + "': must be small, large or all");
+  }
+  if (f.kind == "series") {
+    f.column = r.string("column", "", true);
+    const std::vector<std::string>& names = timeseries_column_names();
+    if (f.column == "t" || std::find(names.begin(), names.end(), f.column) == names.end()) {
+      std::string allowed;
+      for (const std::string& n : names)
+        if (n != "t") allowed += (allowed.empty() ? "" : ", ") + n;
+      r.fail(r.key("column"), "= \"" + f.column + "\": not a /timeseries column (allowed: " + allowed + ")");
+    }
   }
   if (f.kind == "fit") f.x = r.string("x", "", true);
   if (f.kind == "particles") {

@@ -31,10 +31,11 @@ struct RunSpec {
 //! A figure request, passed on to the plot script (apps/scripts/plot.py --manifest).
 struct FigureSpec {
   std::string name;                  //!< file stem of the PNG (and table) it writes
-  std::string kind;                  //!< pi, Y, fit, particles, table
+  std::string kind;                  //!< pi, Y, lacey, series, fit, particles, table
   std::string title;                 //!< optional
   std::vector<std::string> runs;     //!< run names (a duplicate's names work too)
   std::vector<std::string> columns;  //!< Y: which of small, large, all (default all three)
+  std::string column;                //!< series: the /timeseries column drawn against t
   std::string x;                     //!< fit: the scene key on the x axis
   std::string row_key, column_key;   //!< table: scene keys of the rows and the columns
   std::vector<double> times;         //!< particles: times of the views [s]

@@ -1,5 +1,7 @@
 # Host-only tests of granmix_analysis: cell list against brute force, analytic velocity
-# fields, the P_B window integral, bed heights, and the file layer on synthetic files.
+# fields, the P_B window integral, bed heights, the mixing indices (Lacey, nearest-neighbour,
+# Doucet) on hand-built beds and against references written from their definitions, and the
+# file layer on synthetic files.
 add_executable(granmix_analysis_tests
   test_mixing.cpp
   test_time_average.cpp
@@ -7,6 +9,10 @@ add_executable(granmix_analysis_tests
   test_bed_height_median.cpp
   test_analyze_file.cpp
   test_stroke_ends.cpp
+  test_lacey.cpp
+  test_nearest_neighbour.cpp
+  test_doucet.cpp
+  test_state_indices.cpp
   test_analyze_job.cpp
 )
 # granmix_driver: `granmix analyze` (run_analysis.hpp) on synthetic files.

@@ -1,15 +1,18 @@
 // The analysis in a run: the /timeseries analysis columns (one value per row, equal to
 // analyze_state of the state at that row), the end-of-run /summary (P_B from the rows), and
-// `granmix analyze FILE` (table, /analysis + /summary, exit codes).
+// `granmix analyze FILE` (table, /analysis + /summary, the mixing indices' options, exit codes).
 #include "app_test_support.hpp"
 
 #include <analysis/mixing.hpp>
 #include <analysis/state.hpp>
 #include <driver/run_job.hpp>
+#include <io/h5_util.hpp>
 #include <io/reader.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -26,6 +29,15 @@ std::vector<std::string> small_run(std::vector<std::string> extra) {
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+//! /analysis/<name> of an output file (what granmix analyze wrote).
+std::vector<double> read_analysis(const std::string& path, const std::string& name) {
+  h5::Handle file = h5::open_file(path, H5F_ACC_RDONLY);
+  h5::Handle dset = h5::open_dataset(file.get(), "analysis/" + name, path);
+  std::vector<double> values(h5::dataset_dims(dset.get(), path, name).at(0));
+  if (!values.empty()) H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+  return values;
+}
 
 TEST(AnalysisRun, ColumnsHaveOneValuePerRowAndMatchTheState) {
   const std::string dir = scratch_dir();
@@ -49,14 +61,18 @@ TEST(AnalysisRun, ColumnsHaveOneValuePerRowAndMatchTheState) {
     EXPECT_GT(H[i], 0.0);
     EXPECT_LT(H[i], 0.4);  // below the box's top
   }
-  // The row at a snapshot's time is analyze_state of that snapshot, bit for bit (SI units).
+  // The row at a snapshot's time is analyze_state of that snapshot, bit for bit (SI units),
+  // Doucet_position against the t = 0 snapshot (the settled bed the run keeps).
   const Scene scene = parse_scene(read_run_attributes(file).scene);
+  const Snapshot t0 = read_snapshot(file, 0);
+  ASSERT_EQ(t0.t, 0.0);
+  const analysis::PositionReference reference = analysis::make_position_reference(t0.x, t0.id);
   for (std::size_t k : {std::size_t{0}, std::size_t{2}}) {
     const Snapshot s = read_snapshot(file, k);
     const std::size_t row = k * 2;  // a snapshot every 2 rows
     ASSERT_EQ(t[row], s.t);
-    const auto expected =
-        analysis::to_row(analysis::analyze_state(s.x, s.v, s.r, analysis::analysis_params(scene, s.r)));
+    const auto expected = analysis::to_row(
+        analysis::analyze_state(s.x, s.v, s.r, s.id, analysis::analysis_params(scene, s.r), &reference));
     for (std::size_t c = 0; c < analysis::state_columns().size(); ++c) {
       const std::string& name = analysis::state_columns()[c];
       EXPECT_TRUE(same_bits(read_timeseries(file, name)[row], expected[c])) << name << " at row " << row;
@@ -115,6 +131,54 @@ TEST(AnalysisRun, AnalyzePrintsPBOfAFinishedRun) {
   EXPECT_NE(w.out.find("[0, 0.04] s used (3 snapshots)"), std::string::npos) << w.out;
   EXPECT_NE(w.out.find("R_V = 0.02 m"), std::string::npos) << w.out;
   EXPECT_EQ(summary_attribute(file, "rv_snapshots"), 0.02);
+}
+
+// The mixing indices of granmix analyze: the run's own keys by default (its /timeseries row at
+// a snapshot's time, bit for bit), each option in place of its key, an option computing an
+// index the run had off, and bad values exit 2 naming the option, the key and its range.
+TEST(AnalysisRun, AnalyzeTakesTheMixingIndicesKeys) {
+  const std::string dir = scratch_dir();
+  ASSERT_EQ(run_granmix(small_run({"-q", "-o", "run.h5", "--set", "analysis.lacey=false"}), dir).rc, 0);
+  const std::string file = dir + "/run.h5";
+  for (const double v : read_timeseries(file, "Lacey")) EXPECT_TRUE(std::isnan(v));
+  Result r = run_granmix({"analyze", "run.h5"}, dir);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("Lacey off"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("against snapshot 000000 at t = 0"), std::string::npos) << r.out;
+  const auto nnm = read_analysis(file, "NNM"), doucet = read_analysis(file, "Doucet_position");
+  const auto rows_nnm = read_timeseries(file, "NNM"), rows_doucet = read_timeseries(file, "Doucet_position");
+  ASSERT_EQ(nnm.size(), 4u);
+  for (std::size_t k : {std::size_t{0}, std::size_t{1}}) {  // snapshots at 0 and 0.02 s: rows 0 and 2
+    EXPECT_TRUE(same_bits(nnm[k], rows_nnm[2 * k])) << k;
+    EXPECT_TRUE(same_bits(doucet[k], rows_doucet[2 * k])) << k;
+  }
+  for (const double v : read_analysis(file, "Lacey")) EXPECT_TRUE(std::isnan(v));
+
+  r = run_granmix({"analyze", "run.h5", "--lacey-cell", "3", "--lacey-fraction", "count", "--lacey-min-count", "2",
+                   "--neighbours", "4", "--mixing-classes", "y_classes"},
+                  dir);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("classes y_classes; Lacey cells of 3 largest diameters, by count, at least 2 particles; "
+                       "NNM 4 neighbours"),
+            std::string::npos)
+      << r.out;
+  for (const double v : read_analysis(file, "Lacey")) EXPECT_FALSE(std::isnan(v));
+  EXPECT_FALSE(same_bits(read_analysis(file, "NNM")[1], nnm[1]));
+
+  for (const auto& [option, value, range] :
+       std::vector<std::array<std::string, 3>>{{"--lacey-cell", "0.2", "[0.5, 100.0]"},
+                                               {"--lacey-fraction", "mass", "volume, count"},
+                                               {"--lacey-min-count", "0", "[1, 1000000]"},
+                                               {"--neighbours", "101", "[1, 100]"},
+                                               {"--mixing-classes", "mean", "median, y_classes"}}) {
+    const Result bad = run_granmix({"analyze", "run.h5", option, value}, dir);
+    EXPECT_EQ(bad.rc, 2) << option << ": " << bad.err;
+    EXPECT_NE(bad.err.find(option), std::string::npos) << bad.err;
+    std::string key = "analysis." + option.substr(2);
+    std::replace(key.begin(), key.end(), '-', '_');
+    EXPECT_NE(bad.err.find(key), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find(range), std::string::npos) << bad.err;
+  }
 }
 
 TEST(AnalysisRun, AnalyzeOfBadInputIsExit2) {

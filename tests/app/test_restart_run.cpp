@@ -4,14 +4,18 @@
 // SIGKILL leaves a readable output and a checkpoint that restarts to completion.
 #include "app_test_support.hpp"
 
+#include <analysis/state.hpp>
 #include <io/checkpoint.hpp>
 #include <driver/run_job.hpp>
 #include <driver/stop_signal.hpp>
+#include <io/h5_util.hpp>
 #include <io/reader.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -124,6 +128,96 @@ TEST(Restart, ContinuedRunIsBitwiseEqualToTheUninterruptedRun) {
   // The end checkpoint of the restart is at 0.08 s.
   const CheckpointHeader h = read_checkpoint_header(dir + "/run.checkpoint.h5");
   EXPECT_EQ(h.step, 8000);
+}
+
+// Doucet_position's reference (the t = 0 positions) goes through the checkpoint: the restarted
+// rows above hold it bitwise; here it is there and not NaN.
+TEST(Restart, TheCheckpointCarriesTheT0PositionsOfDoucetPosition) {
+  const std::string dir = scratch_dir();
+  ASSERT_EQ(run_granmix(small_run("0.04", {"-o", "run.h5"}), dir).rc, 0);
+  const Checkpoint c = read_checkpoint(dir + "/run.checkpoint.h5");
+  const Snapshot t0 = read_snapshot(dir + "/run.h5", 0);
+  EXPECT_EQ(c.t0_id, t0.id);
+  EXPECT_TRUE(bitwise_equal(c.t0_x, t0.x));
+  for (const double d : read_timeseries(dir + "/run.h5", "Doucet_position")) EXPECT_FALSE(std::isnan(d));
+  // A run without the index keeps no reference.
+  ASSERT_EQ(run_granmix(small_run("0.02", {"-o", "off.h5", "--set", "analysis.doucet=false"}), dir).rc, 0);
+  EXPECT_TRUE(read_checkpoint(dir + "/off.checkpoint.h5").t0_id.empty());
+}
+
+//! Makes a checkpoint and its output look like an older granmix's: the checkpoint without
+//! /t0_positions and, with `columns`, the output's /timeseries and the checkpoint's row without
+//! the mixing indices' columns (those after H_PB).
+void as_older_granmix(const std::string& output, const std::string& checkpoint, bool columns) {
+  Checkpoint c = read_checkpoint(checkpoint);
+  c.t0_id.clear();
+  c.t0_x.clear();
+  if (columns) {
+    const auto last = std::find(c.row_columns.begin(), c.row_columns.end(), "H_PB") + 1;
+    const std::vector<std::string> dropped(last, c.row_columns.end());
+    ASSERT_FALSE(dropped.empty());
+    c.last_row.resize(static_cast<std::size_t>(last - c.row_columns.begin()));
+    c.row_columns.erase(last, c.row_columns.end());
+    h5::Handle file = h5::open_file(output, H5F_ACC_RDWR);
+    h5::Handle ts = h5::open_group(file.get(), "timeseries", output);
+    for (const std::string& name : dropped) ASSERT_GE(H5Ldelete(ts.get(), name.c_str(), H5P_DEFAULT), 0) << name;
+  }
+  write_checkpoint(checkpoint, c);
+}
+
+// A checkpoint of an older granmix has no t = 0 positions: the restart takes them from its
+// output's snapshot 000000 (the same doubles), so Doucet_position continues bitwise; an output
+// of an older granmix without the mixing indices' columns gains them, NaN in its earlier rows.
+TEST(Restart, AnOlderCheckpointTakesTheT0PositionsFromItsOutput) {
+  const std::string dir = scratch_dir();
+  ASSERT_EQ(run_granmix(small_run("0.08", {"-o", "ref.h5"}), dir).rc, 0);
+  ASSERT_EQ(run_granmix(small_run("0.04", {"-o", "run.h5"}), dir).rc, 0);
+  as_older_granmix(dir + "/run.h5", dir + "/run.checkpoint.h5", false);
+  Result rest =
+      run_granmix({"run", "--restart", "run.checkpoint.h5", "--set", "time.duration=0.08", "--threads", "1"}, dir);
+  ASSERT_EQ(rest.rc, 0) << rest.err;
+  expect_timeseries_equal(dir + "/run.h5", dir + "/ref.h5");
+
+  ASSERT_EQ(run_granmix(small_run("0.04", {"-o", "old.h5"}), dir).rc, 0);
+  as_older_granmix(dir + "/old.h5", dir + "/old.checkpoint.h5", true);
+  rest = run_granmix({"run", "--restart", "old.checkpoint.h5", "--set", "time.duration=0.08", "--threads", "1"}, dir);
+  ASSERT_EQ(rest.rc, 0) << rest.err;
+  EXPECT_NE(rest.err.find("was written by an older granmix"), std::string::npos) << rest.err;
+  ASSERT_EQ(timeseries_columns(dir + "/old.h5"), timeseries_columns(dir + "/ref.h5"));
+  for (const std::string& c : timeseries_columns(dir + "/ref.h5")) {
+    const auto got = read_timeseries(dir + "/old.h5", c), want = read_timeseries(dir + "/ref.h5", c);
+    ASSERT_EQ(got.size(), 9u) << c;
+    const auto& measures = analysis::state_columns();
+    const auto at = std::find(measures.begin(), measures.end(), c);
+    const bool added = at != measures.end() && at - measures.begin() > 7;  // after H_PB
+    for (std::size_t k = 0; k < 9; ++k) {
+      if (added && k < 5)
+        EXPECT_TRUE(std::isnan(got[k])) << c << " row " << k << ": written before the restart";
+      else
+        EXPECT_EQ(std::memcmp(&got[k], &want[k], sizeof got[k]), 0) << c << " row " << k;
+    }
+  }
+  EXPECT_TRUE(std::isnan(summary_attribute(dir + "/old.h5", "NNM_mean")));  // the window holds the NaN rows
+  EXPECT_EQ(summary_attribute(dir + "/old.h5", "NNM_final"), summary_attribute(dir + "/ref.h5", "NNM_final"));
+}
+
+// Where neither the checkpoint nor its output has them (the checkpoint moved away from its
+// output), the run goes on and Doucet_position reads NaN from the restart on.
+TEST(Restart, WithoutAnyT0PositionsDoucetPositionIsNaN) {
+  const std::string dir = scratch_dir();
+  ASSERT_EQ(run_granmix(small_run("0.04", {"-o", "run.h5"}), dir).rc, 0);
+  as_older_granmix(dir + "/run.h5", dir + "/run.checkpoint.h5", false);
+  fs::create_directories(dir + "/away");
+  fs::rename(dir + "/run.checkpoint.h5", dir + "/away/run.checkpoint.h5");
+  const Result rest = run_granmix(
+      {"run", "--restart", "away/run.checkpoint.h5", "--set", "time.duration=0.08", "--threads", "1", "-o", "new.h5"},
+      dir);
+  ASSERT_EQ(rest.rc, 0) << rest.err;
+  EXPECT_NE(rest.err.find("Doucet_position holds NaN"), std::string::npos) << rest.err;
+  const auto d = read_timeseries(dir + "/new.h5", "Doucet_position");
+  ASSERT_EQ(d.size(), 5u);
+  for (const double v : d) EXPECT_TRUE(std::isnan(v));
+  for (const double v : read_timeseries(dir + "/new.h5", "Doucet_radius")) EXPECT_FALSE(std::isnan(v));
 }
 
 // The same with velocity Verlet and the tangential start at the touch: the checkpoint carries

@@ -53,8 +53,8 @@ TEST(RunOutput, ShortRunWritesTheLayout) {
   EXPECT_EQ(a.threads, 1);
   EXPECT_EQ(a.dt, 1e-5);  // the paper's dt, as given
 
-  // /timeseries: the eight run columns and the eight analysis columns, equal lengths, a row per
-  // 0.01 s from t = 0 to 0.05 s.
+  // /timeseries: the eight run columns and the eighteen analysis columns (the paper's eight, the
+  // mixing indices ten), equal lengths, a row per 0.01 s from t = 0 to 0.05 s.
   const std::vector<std::string> columns{"t",
                                          "kinetic_energy",
                                          "rotational_energy",
@@ -70,7 +70,17 @@ TEST(RunOutput, ShortRunWritesTheLayout) {
                                          "Y_small",
                                          "Y_large",
                                          "Y_all",
-                                         "H_PB"};
+                                         "H_PB",
+                                         "Lacey",
+                                         "NNM",
+                                         "Doucet_radius",
+                                         "Doucet_radius_dx",
+                                         "Doucet_radius_dy",
+                                         "Doucet_radius_dz",
+                                         "Doucet_position",
+                                         "Doucet_position_dx",
+                                         "Doucet_position_dy",
+                                         "Doucet_position_dz"};
   EXPECT_EQ(timeseries_columns(file), columns);
   const auto t = read_timeseries(file, "t");
   ASSERT_EQ(t.size(), 6u);

@@ -1,9 +1,10 @@
 # granmix_io tests: write/read round trips, an independent h5py + XML check of the file and
-# its XDMF sidecar, a kill -9 crash test, error reporting and append (restart) mode: one CTest
-# test, io.all.
+# its XDMF sidecar, a kill -9 crash test, error reporting, append (restart) mode and the
+# checkpoint's optional t = 0 positions: one CTest test, io.all.
 add_executable(granmix_io_tests
   io_test_support.cpp
   test_append.cpp
+  test_checkpoint.cpp
   test_crash.cpp
   test_errors.cpp
   test_independent_reader.cpp

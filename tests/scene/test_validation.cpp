@@ -228,6 +228,34 @@ TEST(SceneValidation, OfSeveralFaultsTheFirstInTheFormatsOrder) {
   expect_input_error([] { default_scene({"stirrer.stroke=0.5", "stirrer.size=[0.3,0.05]"}); }, "stirrer.size");
 }
 
+TEST(SceneValidation, TheMixingIndicesKeys) {
+  const Scene d = default_scene();
+  EXPECT_TRUE(d.analysis.lacey && d.analysis.nearest_neighbour && d.analysis.doucet);  // on in every run
+  EXPECT_EQ(d.analysis.mixing_classes, MixingClasses::median);
+  EXPECT_EQ(d.analysis.lacey_fraction, LaceyBasis::volume);
+  EXPECT_EQ(d.analysis.lacey_cell, 2.0);
+  EXPECT_EQ(d.analysis.lacey_min_count, 5);
+  EXPECT_EQ(d.analysis.neighbours, 12);
+  EXPECT_EQ(default_scene({"analysis.lacey_cell=0.5", "analysis.neighbours=100"}).analysis.neighbours, 100);
+  const std::string cell =
+      expect_input_error([] { default_scene({"analysis.lacey_cell=0.4"}); }, "analysis.lacey_cell");
+  EXPECT_NE(cell.find("must be in [0.5, 100.0] largest particle diameters"), std::string::npos) << cell;
+  expect_input_error([] { default_scene({"analysis.lacey_cell=101"}); }, "analysis.lacey_cell");
+  const std::string count =
+      expect_input_error([] { default_scene({"analysis.lacey_min_count=0"}); }, "analysis.lacey_min_count");
+  EXPECT_NE(count.find("[1, 1000000]"), std::string::npos) << count;
+  expect_input_error([] { default_scene({"analysis.lacey_min_count=2.5"}); }, "analysis.lacey_min_count");
+  const std::string k = expect_input_error([] { default_scene({"analysis.neighbours=101"}); }, "analysis.neighbours");
+  EXPECT_NE(k.find("[1, 100]"), std::string::npos) << k;
+  const std::string on = expect_input_error([] { default_scene({"analysis.lacey=yes"}); }, "analysis.lacey");
+  EXPECT_NE(on.find("expected true or false"), std::string::npos) << on;
+  expect_input_error([] { default_scene({"analysis.doucet=1"}); }, "analysis.doucet");
+  const std::string basis =
+      expect_input_error([] { default_scene({"analysis.lacey_fraction=mass"}); }, "analysis.lacey_fraction");
+  EXPECT_NE(basis.find("volume, count"), std::string::npos) << basis;
+  expect_input_error([] { default_scene({"analysis.mixing_classes=mean"}); }, "analysis.mixing_classes");
+}
+
 TEST(SceneValidation, IntegersForFloatKeysButNotTheReverse) {
   EXPECT_EQ(default_scene({"stirrer.stroke=0", "material.youngs_modulus=10000000"}).material.youngs_modulus, 1e7);
   expect_input_error([] { default_scene({"particles.count=1e3"}); }, "particles.count");

@@ -136,6 +136,28 @@ vary = { "contact.normal" = ["hooke"], "material.friction" = [0.5] }
   EXPECT_THROW(study::select_runs(plan, {"mu_0.3"}), InputError);
 }
 
+// The mixing indices' figures: kind "lacey" (M(t)), and "series" of any /timeseries column by name.
+TEST(StudyFile, FiguresOfTheMixingIndices) {
+  const auto s = study::parse_study(R"(
+[[run]]
+name = "a"
+[[figure]]
+name = "m"
+kind = "lacey"
+runs = ["a"]
+[[figure]]
+name = "nn"
+kind = "series"
+column = "NNM"
+runs = ["a"]
+)",
+                                    "inline.toml", ".");
+  ASSERT_EQ(s.figures.size(), 2u);
+  EXPECT_EQ(s.figures[0].kind, "lacey");
+  EXPECT_EQ(s.figures[1].kind, "series");
+  EXPECT_EQ(s.figures[1].column, "NNM");
+}
+
 struct BadStudy {
   const char* what;
   const char* text;
@@ -159,6 +181,14 @@ TEST(StudyFile, BadStudyFilesExitWith2NamingTheKey) {
        "figure[0].runs"},
       {"figure kind", "[[run]]\nname = \"a\"\n[[figure]]\nname = \"f\"\nkind = \"pie\"\nruns = [\"a\"]\n",
        "figure[0].kind"},
+      {"series without its column",
+       "[[run]]\nname = \"a\"\n[[figure]]\nname = \"f\"\nkind = \"series\"\nruns = [\"a\"]\n", "figure[0].column"},
+      {"series of no column",
+       "[[run]]\nname = \"a\"\n[[figure]]\nname = \"f\"\nkind = \"series\"\nruns = [\"a\"]\ncolumn = \"Lacy\"\n",
+       "allowed: kinetic_energy"},
+      {"lacey with a column",
+       "[[run]]\nname = \"a\"\n[[figure]]\nname = \"f\"\nkind = \"lacey\"\nruns = [\"a\"]\ncolumn = \"NNM\"\n",
+       "figure[0].column"},
       {"no settle", "[settle]\nset = { \"time.settle\" = 0.0 }\n[[run]]\nname = \"a\"\n", "time.settle"},
       {"no runs", "[study]\nname = \"x\"\n", "run"},
       {"TOML syntax", "[[run]\nname = \"a\"\n", "bad.toml:1"},
