@@ -102,6 +102,19 @@ TEST(NearestNeighbour, MatchesAllPairs) {
       EXPECT_NEAR(got, want, 1e-12) << "k = " << k << (split == ClassSplit::median ? ", median" : ", y_classes");
     }
   }
+  // A dense cluster beside a sparse cloud: the search grid's cells, sized for the mean density,
+  // hold a sparse particle's first candidates while nearer ones lie outside its block.
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> u(0, 1), radius(0.010, 0.024);
+  Bed clustered;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 10; ++k) clustered.add(0.01 * i, 0.01 * j, 0.01 * k, radius(rng));
+  for (int i = 0; i < 200; ++i) clustered.add(2 * u(rng), 2 * u(rng), 2 * u(rng), radius(rng));
+  const auto mixed = size_classes(clustered.r, ClassSplit::median, layer_y_classes());
+  for (const int k : {6, 12, 40})
+    EXPECT_NEAR(nearest_neighbour_index(clustered.x, clustered.id, mixed, k), all_pairs(clustered, mixed, k), 1e-12)
+        << "clustered, k = " << k;
   // A layered bed without a gap: only the particles at the interface see the other class.
   Bed layered = granmix::test::lattice(8, 8, 8, 0.125);
   granmix::test::layer_radii(layered, 1, 0.5);

@@ -154,6 +154,11 @@ TEST(AnalysisRun, AnalyzeTakesTheMixingIndicesKeys) {
   }
   for (const double v : read_analysis(file, "Lacey")) EXPECT_TRUE(std::isnan(v));
 
+  // An option of the index alone computes it where the run had it off.
+  r = run_granmix({"analyze", "run.h5", "--lacey-cell", "3"}, dir);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  for (const double v : read_analysis(file, "Lacey")) EXPECT_FALSE(std::isnan(v));
+
   r = run_granmix({"analyze", "run.h5", "--lacey-cell", "3", "--lacey-fraction", "count", "--lacey-min-count", "2",
                    "--neighbours", "4", "--mixing-classes", "y_classes"},
                   dir);
