@@ -98,20 +98,27 @@ std::vector<RunStatus> states_on_disk(const StudyPlan& plan, const StudyFolder& 
 }
 
 //! Runs the selected runs that are neither finished nor claimed elsewhere, up to --jobs at a
-//! time, resuming each from its own checkpoint where it has one; the continuations after the
-//! runs from the bed (they start from their bases' ends).
+//! time, resuming each from its own checkpoint where it has one. A continuation starts from
+//! its base's end: first of all when its base has finished already (it is the longest run),
+//! else after the runs from the bed.
 void run_runs(const StudyPlan& plan, const StudyOptions& options, const StudyFolder& folder,
               const std::string& bed_fingerprint, const std::vector<std::size_t>& selected,
               std::vector<RunStatus>& status, std::ostream& out) {
-  for (const bool continuations : {false, true}) {
+  std::vector<std::size_t> now, later;
+  for (const bool continuation : {true, false})
+    for (const std::size_t i : selected) {
+      const PlannedRun& r = plan.runs[i];
+      if (r.continues.has_value() != continuation) continue;
+      (!r.continues || folder.finished(*r.continues) ? now : later).push_back(i);
+    }
+  for (const std::vector<std::size_t>* pass : {&now, &later}) {
     if (stop_signal()) return;
     std::vector<Command> commands;
     std::vector<std::size_t> command_run;
     std::vector<RunClaim> claims;  // held until every child has ended
     std::vector<Attempt> attempts;
-    for (const std::size_t i : selected) {
+    for (const std::size_t i : *pass) {
       const PlannedRun& r = plan.runs[i];
-      if (r.continues.has_value() != continuations) continue;
       if (const auto m = folder.finished(i)) {
         status[i] = {RunState::skipped, *m};
         out << "skip " << r.name << " (finished earlier)\n";
