@@ -11,6 +11,8 @@
 //!   exit_status   0, or how the last attempt ended (128 + signal when a signal ended it)
 //!   resumed       the simulated times [s] its attempts resumed from, comma-separated ("" none)
 //!   stem          (started only) the output's stem in the work folder
+//! A `started` marker (run_attempt.hpp) has fingerprint, bed, start, stem and the attempts' wall
+//! time and resume points so far.
 #include <cmath>
 #include <optional>
 #include <string>

@@ -67,10 +67,19 @@ Attempt prepare_attempt(const StudyPlan& plan, const StudyFolder& folder, std::s
   Attempt a;
   a.work_dir = folder.work_dir(r.name, claim);
   const std::string fingerprint = run_fingerprint(plan, r, bed_fingerprint);
+  // Where the run starts from: the bed, or its base's finished run.
+  std::string bed = bed_fingerprint, start = "bed";
+  if (r.continues) {
+    const auto base = folder.finished(*r.continues);
+    bed.clear();
+    start = "continues " + (base ? base->fingerprint : std::string("?"));
+  }
   const bool resumable = claim.state() == RunClaim::State::held;
   const auto started = resumable ? read_marker(started_marker(a.work_dir)) : std::nullopt;
 
-  if (started && started->fingerprint == fingerprint && !started->stem.empty()) {
+  // Its own checkpoint, when it started from the same place and the checkpoint's scene is, read
+  // by today's granmix, the planned one (a continuation's first: its base's end).
+  if (started && started->bed == bed && started->start == start && !started->stem.empty()) {
     a.started = *started;
     a.stem = started->stem;
     const std::string output = a.work_dir + "/" + a.stem + ".h5";
@@ -80,7 +89,10 @@ Attempt prepare_attempt(const StudyPlan& plan, const StudyFolder& folder, std::s
       const Scene scene = parse_scene(h.scene, {}, checkpoint + ":/scene");
       const double t = static_cast<double>(h.step) * h.dt;
       const bool at_end = std::llround(scene.time.duration / h.dt) <= h.step;
-      const bool own = canonical_scene_text(h.scene, checkpoint) == r.scene_toml;  // a continuation's base's: not yet
+      const std::string recorded = canonical_scene_text(h.scene, checkpoint);
+      const bool own = recorded == r.scene_toml;
+      if (!own && !(r.continues && recorded == plan.runs[*r.continues].scene_toml))
+        throw InputError("", "another scene");
       if (own && at_end) {
         a.kind = Attempt::Kind::complete;
         a.note = "complete " + r.name + " (it had reached its end at t = " + seconds_text(t) + " s)";
@@ -97,15 +109,17 @@ Attempt prepare_attempt(const StudyPlan& plan, const StudyFolder& folder, std::s
     } catch (const IoError&) {
       a.note = r.name + ": no readable checkpoint in " + a.work_dir + ": starting again";
     } catch (const InputError&) {
-      a.note = r.name + ": its checkpoint's scene does not read: starting again";
+      a.note = r.name + ": its checkpoint is of another scene (the study changed the run): starting again";
     }
   } else if (started) {
-    a.note = r.name + ": its scene, its bed or its base changed since its checkpoint: starting again";
+    a.note = r.name + ": its bed or its base changed since its checkpoint: starting again";
   }
 
   a.kind = Attempt::Kind::fresh;
   a.started = Marker{};
   a.started.fingerprint = fingerprint;
+  a.started.bed = bed;
+  a.started.start = start;
   a.started.wall_seconds = 0;
   if (r.continues) {
     const std::size_t base = *r.continues;

@@ -6,14 +6,16 @@
 //! fingerprint, its output stem); the child writes its output and its checkpoints there (every
 //! output.checkpoint_interval, and on SIGTERM/SIGINT). The next attempt, after a stop of any
 //! kind (SIGTERM: a Slurm time limit; SIGKILL; the loss of the machine), finds
-//!   - `started` with this fingerprint and a readable checkpoint: it resumes,
+//!   - `started` from the same bed (a continuation: the same base) and a readable checkpoint
+//!     whose scene today's granmix reads as the planned one (so a newer granmix, with new keys
+//!     at their defaults, resumes an older one's run): it resumes,
 //!     `granmix run --restart` of that checkpoint, which cuts the output back to the
 //!     checkpoint's row and continues it bit for bit (driver/restart.hpp); the study's log
 //!     names the run and the time it resumed from;
 //!   - the same with the checkpoint at the run's end and the output without /summary (stopped
 //!     while finishing): it writes /summary from the rows, nothing is run again;
-//!   - `started` with another fingerprint (the scene, the bed or the base changed since the
-//!     checkpoint): it starts again, and says so;
+//!   - `started` of another bed or base, or a checkpoint of another scene (the study file
+//!     changed the run): it starts again, and says so;
 //!   - anything else: it starts from the bed (a continuation: from copies of its base's output
 //!     and end checkpoint, restarted to its longer time.duration).
 //! A run whose claim could not be checked (no flock) works in a folder of its own attempt and
