@@ -356,9 +356,11 @@ def scene_value(run, key):
 
 def straight_line(x, y, sem):
     """y = slope x + intercept by least squares, weighted by 1/sem^2 when every point has an
-    error bar (then the parameters' errors follow from the error bars alone), else unweighted
-    (their errors from the residuals). Returns slope, its error, intercept, its error, R^2 (of
-    the weighted residuals when weighted) and whether it was weighted."""
+    error bar, else unweighted. The parameters' errors: weighted, from the error bars, scaled
+    by the reduced chi^2 when the points scatter more than their bars say (max(1, chi^2/(n-2)):
+    a standard error of three members is itself uncertain by half); unweighted, from the
+    residuals. Returns slope, its error, intercept, its error, R^2 (of the weighted residuals
+    when weighted), whether it was weighted, and chi^2 per degree of freedom (weighted only)."""
     weighted = sem is not None and all(e is not None and e > 0 for e in sem)
     w = 1 / np.asarray(sem, float) ** 2 if weighted else np.ones(len(x))
     design = np.column_stack([x, np.ones(len(x))])
@@ -369,9 +371,13 @@ def straight_line(x, y, sem):
     total = np.sum(w * (y - y_mean) ** 2)
     r2 = 1 - np.sum(w * residual ** 2) / total if total > 0 else float("nan")
     covariance = np.linalg.inv(normal)
-    if not weighted:
-        covariance *= residual @ residual / (len(x) - 2) if len(x) > 2 else float("nan")
-    return slope, np.sqrt(covariance[0, 0]), intercept, np.sqrt(covariance[1, 1]), r2, weighted
+    dof = len(x) - 2
+    chi2_per_dof = float(np.sum(w * residual ** 2) / dof) if weighted and dof > 0 else float("nan")
+    if weighted:
+        covariance *= max(1.0, chi2_per_dof) if dof > 0 else 1.0
+    else:
+        covariance *= residual @ residual / dof if dof > 0 else float("nan")
+    return slope, np.sqrt(covariance[0, 0]), intercept, np.sqrt(covariance[1, 1]), r2, weighted, chi2_per_dof
 
 
 def plot_fit(runs, key, out, title=None):
@@ -390,7 +396,7 @@ def plot_fit(runs, key, out, title=None):
     x = np.array([p[0] for p in points])
     y = np.array([p[1] for p in points])
     sem = [p[2] for p in points]
-    slope, slope_se, intercept, intercept_se, r2, weighted = straight_line(x, y, sem)
+    slope, slope_se, intercept, intercept_se, r2, weighted, chi2_per_dof = straight_line(x, y, sem)
     fig, ax = plt.subplots(figsize=(6, 4))
     if any(e is not None for e in sem):
         ax.errorbar(x, y, yerr=[e or 0 for e in sem], fmt="o", capsize=3, label="mean ± standard error")
@@ -409,9 +415,9 @@ def plot_fit(runs, key, out, title=None):
     fig.savefig(out, dpi=120)
     plt.close(fig)
     fit = out.with_name(out.stem + "_fit.csv")
-    fit.write_text("key,slope_cm_s_per_unit,slope_se,intercept_cm_s,intercept_se,r2,weighted,runs\n"
+    fit.write_text("key,slope_cm_s_per_unit,slope_se,intercept_cm_s,intercept_se,r2,weighted,chi2_per_dof,runs\n"
                    f"{key},{slope:.8g},{slope_se:.8g},{intercept:.8g},{intercept_se:.8g},{r2:.8g},"
-                   f"{int(weighted)},{len(x)}\n")
+                   f"{int(weighted)},{chi2_per_dof:.8g},{len(x)}\n")
     return fit
 
 

@@ -13,18 +13,35 @@ namespace granmix {
 
 namespace {
 
-//! The overrides a restart accepts: the rest of the scene is the checkpoint's.
+//! Whether the override text key=value sets a key a restart may change.
 bool restart_override_allowed(const std::string& o) {
   const auto eq = o.find('=');
   std::string key = o.substr(0, eq);
   key.erase(0, key.find_first_not_of(" \t"));
   key.erase(key.find_last_not_of(" \t") + 1);
+  return restart_may_change(key);
+}
+
+}  // namespace
+
+bool restart_may_change(const std::string& key) {
   // The guard's limits only decide when a run stops, not its trajectory: after a trip, the
   // last good state continues with a changed limit.
   return key == "time.duration" || key == "output.checkpoint_interval" || key.rfind("guard.", 0) == 0;
 }
 
-}  // namespace
+Scene continued_scene(const Scene& stored, const std::vector<std::string>& overrides, const std::string& origin) {
+  Scene s = parse_scene(to_toml(stored), overrides, origin);
+  // The window that defaulted to [0, duration] follows a new duration.
+  if (s.time.duration != stored.time.duration && stored.analysis.window[0] == 0 &&
+      stored.analysis.window[1] == stored.time.duration) {
+    // pi_mean_window defaults to the window, and follows it as the window does.
+    const bool pi_window_followed = stored.analysis.pi_mean_window == stored.analysis.window;
+    s.analysis.window = {0.0, s.time.duration};
+    if (pi_window_followed) s.analysis.pi_mean_window = s.analysis.window;
+  }
+  return s;
+}
 
 std::string restart_output_path(const std::string& checkpoint, const std::string& recorded_output) {
   return (std::filesystem::path(checkpoint).parent_path() / std::filesystem::path(recorded_output).filename()).string();
@@ -51,16 +68,7 @@ Scene resolve_restart_scene(const RunOptions& o) {
     throw InputError("--restart", std::string("--restart: ") + e.what());
   }
   const std::string origin = o.restart_file + ":/scene";
-  const Scene stored = parse_scene(header.scene, {}, origin);
-  Scene s = parse_scene(header.scene, o.overrides, origin);
-  // The window that defaulted to [0, duration] follows a new duration.
-  if (s.time.duration != stored.time.duration && stored.analysis.window[0] == 0 &&
-      stored.analysis.window[1] == stored.time.duration) {
-    // pi_mean_window defaults to the window, and follows it as the window does.
-    const bool pi_window_followed = stored.analysis.pi_mean_window == stored.analysis.window;
-    s.analysis.window = {0.0, s.time.duration};
-    if (pi_window_followed) s.analysis.pi_mean_window = s.analysis.window;
-  }
+  Scene s = continued_scene(parse_scene(header.scene, {}, origin), o.overrides, origin);
   s.output.file = o.output_file.empty() ? restart_output_path(o.restart_file, header.output) : o.output_file;
   if (same_file(s.output.file, o.restart_file))
     throw InputError("-o", "the output " + s.output.file + " is the --restart checkpoint; it would be overwritten");

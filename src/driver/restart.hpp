@@ -29,6 +29,16 @@ namespace granmix {
 //! later than the checkpoint.
 Scene resolve_restart_scene(const RunOptions& options);
 
+//! Whether a restart may override the scene key key: time.duration, output.checkpoint_interval,
+//! guard.* (the rest of the scene is the checkpoint's).
+bool restart_may_change(const std::string& key);
+
+//! The scene a restart of a run of scene `stored` runs with these overrides (of the keys above):
+//! the overrides applied, and an analysis window that was [0, duration] following a new
+//! duration (pi_mean_window with it, when it was the window). What a study plans for a
+//! continuation. Throws InputError as parse_scene; origin names the source in messages.
+Scene continued_scene(const Scene& stored, const std::vector<std::string>& overrides, const std::string& origin);
+
 //! The output a restart continues when -o is not given: the checkpoint's recorded output name
 //! in the checkpoint's folder.
 std::string restart_output_path(const std::string& checkpoint, const std::string& recorded_output);

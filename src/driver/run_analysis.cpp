@@ -14,23 +14,29 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <variant>
 #include <initializer_list>
 #include <stdexcept>
 
 namespace granmix {
 
 void write_stroke_end_summary(const std::string& path, const analysis::StrokeEndAverage& a) {
+  write_summary(path, stroke_end_attributes(a));
+}
+
+SummaryAttributes stroke_end_attributes(const analysis::StrokeEndAverage& a) {
   const std::string x = kWithoutStrokeEnds;
-  write_summary(path, {{"P_B" + x, a.without.P_B},
-                       {"P_B_x" + x, a.without.P_B_x},
-                       {"P_B_y" + x, a.without.P_B_y},
-                       {"P_B_z" + x, a.without.P_B_z},
-                       {"P_B_with_stroke_ends", a.full.P_B},
-                       {"exclude_stroke_ends", a.half_width},
-                       {"kept_time" + x, a.kept_time},
-                       {"window" + x, std::vector<double>{a.full.t1, a.full.t2}},
-                       {"samples" + x, static_cast<long long>(a.without.samples)},
-                       {"stroke_ends", static_cast<long long>(a.stroke_ends)}});
+  return SummaryAttributes{{"P_B" + x, a.without.P_B},
+                           {"P_B_x" + x, a.without.P_B_x},
+                           {"P_B_y" + x, a.without.P_B_y},
+                           {"P_B_z" + x, a.without.P_B_z},
+                           {"P_B_with_stroke_ends", a.full.P_B},
+                           {"exclude_stroke_ends", a.half_width},
+                           {"kept_time" + x, a.kept_time},
+                           {"window" + x, std::vector<double>{a.full.t1, a.full.t2}},
+                           {"samples" + x, static_cast<long long>(a.without.samples)},
+                           {"stroke_ends", static_cast<long long>(a.stroke_ends)}};
 }
 
 std::optional<analysis::StrokeEndAverage> stroke_end_average(const std::string& path, const Scene& scene,
@@ -80,55 +86,73 @@ std::optional<analysis::TimeAverage> write_timeseries_summary(const std::string&
   } catch (const std::invalid_argument& e) {
     return skip(e.what());
   }
-  write_summary(path, {{"P_B", p.P_B},
-                       {"P_B_x", p.P_B_x},
-                       {"P_B_y", p.P_B_y},
-                       {"P_B_z", p.P_B_z},
-                       {"t1", p.t1},
-                       {"t2", p.t2},
-                       {"window", std::vector<double>(window.begin(), window.end())},
-                       {"samples", static_cast<long long>(p.samples)},
-                       {"source", std::string("timeseries")}});
-  write_summary(path, run_results(path, scene, p));
+  // Everything in one write, P_B last: a /summary with P_B (what marks a finished run) holds
+  // all the rest too, whenever the process stops.
+  SummaryAttributes all{{"P_B_x", p.P_B_x},
+                        {"P_B_y", p.P_B_y},
+                        {"P_B_z", p.P_B_z},
+                        {"t1", p.t1},
+                        {"t2", p.t2},
+                        {"window", std::vector<double>(window.begin(), window.end())},
+                        {"samples", static_cast<long long>(p.samples)},
+                        {"source", std::string("timeseries")}};
+  const SummaryAttributes results = run_results(path, scene, p);
+  all.insert(all.end(), results.begin(), results.end());
   if (scene.analysis.exclude_stroke_ends > 0) {
     std::string why;
-    if (const auto a = stroke_end_average(path, scene, window, scene.analysis.exclude_stroke_ends, &why))
-      write_stroke_end_summary(path, *a);
-    else if (note)
+    if (const auto a = stroke_end_average(path, scene, window, scene.analysis.exclude_stroke_ends, &why)) {
+      const SummaryAttributes without = stroke_end_attributes(*a);
+      all.insert(all.end(), without.begin(), without.end());
+    } else if (note) {
       *note = "no P_B without the stroke ends: " + why;
+    }
   }
+  all.push_back({"P_B", p.P_B});
+  write_summary(path, all);
   return p;
 }
 
 namespace {
 
 //! The run's P_B stroke by stroke and its error from the strokes (run_results.hpp): from /summary,
-//! written there first from the /timeseries rows when a file of an older granmix lacks them.
+//! or, for a file of an older granmix without them, computed from its rows (not written: the
+//! file's /summary stays the run's own).
 void print_strokes(const std::string& file, const Scene& scene, const analysis::TimeAverage& run, std::ostream& out) {
-  if (!read_summary_array(file, "P_B_per_stroke") && scene.stirrer && scene.stirrer->stroke > 0)
-    write_summary(file, run_results(file, scene, run));
-  const auto p_b = read_summary_array(file, "P_B_per_stroke"), t1 = read_summary_array(file, "stroke_t1"),
-             t2 = read_summary_array(file, "stroke_t2"), stalled = read_summary_array(file, "bar_stalled_per_stroke"),
-             travel = read_summary_array(file, "bar_travel_per_stroke");
-  const auto sem = read_summary(file, {"P_B_stroke_sem", "P_B_strokes"});
-  if (!p_b || !t1 || !t2 || p_b->size() != t1->size() || p_b->size() != t2->size()) {
+  std::map<std::string, std::vector<double>> value;
+  const char* names[] = {"P_B_per_stroke",        "stroke_t1",      "stroke_t2",  "bar_stalled_per_stroke",
+                         "bar_travel_per_stroke", "P_B_stroke_sem", "P_B_strokes"};
+  for (const char* n : names)
+    if (const auto v = read_summary_array(file, n)) value[n] = *v;
+  const bool computed = !value.count("P_B_per_stroke") && scene.stirrer && scene.stirrer->stroke > 0;
+  if (computed)
+    for (const SummaryAttribute& a : run_results(file, scene, run)) {
+      if (const auto* v = std::get_if<std::vector<double>>(&a.value)) value[a.name] = *v;
+      if (const auto* d = std::get_if<double>(&a.value)) value[a.name] = {*d};
+    }
+  auto at = [&](const char* n, std::size_t k) {
+    const auto it = value.find(n);
+    return it == value.end() || k >= it->second.size() ? NAN : it->second[k];
+  };
+  const auto p_b = value.find("P_B_per_stroke");
+  if (p_b == value.end() || p_b->second.empty()) {
     out << "  no complete stroke of the bar in the run's window: no P_B per stroke\n";
     return;
   }
+  const std::size_t n = p_b->second.size();
   char line[256];
   std::snprintf(line, sizeof line,
                 "  P_B per stroke (%zu complete strokes; P_B over them %.4f +- %.4f cm/s, the error from the strokes "
-                "as blocks):\n",
-                p_b->size(), sem ? 100 * (*sem)[1] : NAN, sem ? 100 * (*sem)[0] : NAN);
+                "as blocks%s):\n",
+                n, 100 * at("P_B_strokes", 0), 100 * at("P_B_stroke_sem", 0),
+                computed ? "; computed from this file's rows" : "");
   out << line;
   std::snprintf(line, sizeof line, "  %6s %9s %9s %11s %12s %11s\n", "stroke", "t1 [s]", "t2 [s]", "P_B [cm/s]",
                 "bar stalled", "travel [m]");
   out << line;
-  for (std::size_t k = 0; k < p_b->size(); ++k) {
-    const double s = stalled && k < stalled->size() ? (*stalled)[k] : NAN;
-    const double d = travel && k < travel->size() ? (*travel)[k] : NAN;
-    std::snprintf(line, sizeof line, "  %6zu %9.4g %9.4g %11.4f %11.1f%% %11.4f\n", k, (*t1)[k], (*t2)[k],
-                  100 * (*p_b)[k], 100 * s, d);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::snprintf(line, sizeof line, "  %6zu %9.4g %9.4g %11.4f %11.1f%% %11.4f\n", k, at("stroke_t1", k),
+                  at("stroke_t2", k), 100 * p_b->second[k], 100 * at("bar_stalled_per_stroke", k),
+                  at("bar_travel_per_stroke", k));
     out << line;
   }
 }

@@ -3,6 +3,7 @@
 //! `granmix analyze FILE` (the per-snapshot analysis of analyze_file, stored and printed).
 #include <analysis/analyze_file.hpp>
 #include <analysis/stroke_ends.hpp>
+#include <io/summary.hpp>
 
 #include <array>
 #include <cstdint>
@@ -37,6 +38,8 @@ std::optional<analysis::TimeAverage> write_timeseries_summary(const std::string&
 //!   kept_time_without_stroke_ends [s], samples_without_stroke_ends, stroke_ends (count)
 constexpr const char* kWithoutStrokeEnds = "_without_stroke_ends";
 void write_stroke_end_summary(const std::string& path, const analysis::StrokeEndAverage& average);
+//! Those attributes, for a writer of several at once.
+SummaryAttributes stroke_end_attributes(const analysis::StrokeEndAverage& average);
 
 //! Both P_B of path's /timeseries rows over window (clipped to the rows), with and without the
 //! stroke ends of scene's bar schedule, half-width h (checked by the caller). Nothing when the

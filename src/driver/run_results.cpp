@@ -77,9 +77,10 @@ SummaryAttributes run_results(const std::string& path, const Scene& scene, const
     const analysis::StrokeSeries series{t, px, py, pz, pi, bar, stalled};
     blocks = analysis::stroke_blocks(series, p.t1, p.t2, analysis::bar_schedule(scene), read_run_attributes(path).dt);
   }
-  std::vector<double> t1, t2, p_b, pi_mean, stalled, travel;
+  std::vector<double> index, t1, t2, p_b, pi_mean, stalled, travel;
   double stalled_sum = 0, travel_min = kNaN;
   for (const analysis::Stroke& s : blocks.strokes) {
+    index.push_back(static_cast<double>(s.index));
     t1.push_back(s.t1);
     t2.push_back(s.t2);
     p_b.push_back(s.p_b.P_B);
@@ -96,6 +97,7 @@ SummaryAttributes run_results(const std::string& path, const Scene& scene, const
   out.push_back({"bar_stalled_fraction", n > 0 ? stalled_sum / static_cast<double>(n) : kNaN});
   out.push_back({"bar_travel_min", travel_min});
   if (n == 0) return out;  // no per-stroke arrays (an attribute of no values is not portable HDF5)
+  out.push_back({"stroke_index", index});
   out.push_back({"stroke_t1", t1});
   out.push_back({"stroke_t2", t2});
   out.push_back({"P_B_per_stroke", p_b});

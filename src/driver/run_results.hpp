@@ -18,7 +18,7 @@
 //!                                   P_B's window (NaN where a row in it holds NaN: an index turned
 //!                                   off, or rows of an older granmix before a restart)
 //! Arrays, one value per complete stroke k in [t1, t2]:
-//!   stroke_t1, stroke_t2 [s], P_B_per_stroke [m/s], Pi_mean_per_stroke [m/s],
+//!   stroke_index (k), stroke_t1, stroke_t2 [s], P_B_per_stroke [m/s], Pi_mean_per_stroke [m/s],
 //!   bar_stalled_per_stroke (fraction of its steps), bar_travel_per_stroke [m].
 //! The time means are analysis::time_mean, the same trapezoid integral as P_B's.
 #include <io/summary.hpp>

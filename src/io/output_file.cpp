@@ -167,9 +167,7 @@ OutputFile OutputFile::create(const std::string& path, const Attributes& attribu
   const hid_t root = impl->file.get();
   output_layout::write_root_attributes(root, attributes, path);
 
-  {
-    impl->timeseries = h5::Handle(output_layout::create_timeseries_group(root, path), H5Gclose);
-  }
+  { impl->timeseries = h5::Handle(output_layout::create_timeseries_group(root, path), H5Gclose); }
   impl->snapshots = h5::Handle(h5::check(H5Gcreate2(root, layout::kSnapshots, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                                          path, "cannot create /snapshots in"),
                                H5Gclose);

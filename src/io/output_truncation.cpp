@@ -76,6 +76,10 @@ void truncate_output_for_restart(const std::string& path, std::int64_t rows, std
     h5::check_status(H5Ldelete(snapshot_group.get(), name.c_str(), H5P_DEFAULT), path,
                      "cannot delete snapshot " + name + " in");
   h5::write_string_attribute(root, "scene", scene, path);
+  // The run's results are those of its end, which the restart writes anew: a /summary of an
+  // earlier end (a finished run continued to a longer duration) must not pass for them.
+  if (h5::link_exists(root, layout::kSummary))
+    h5::check_status(H5Ldelete(root, layout::kSummary, H5P_DEFAULT), path, "cannot delete /summary in");
   columns.clear();
   timeseries.reset();
   snapshot_group.reset();

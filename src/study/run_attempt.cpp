@@ -2,6 +2,7 @@
 #include "study/run_attempt.hpp"
 
 #include <driver/run_analysis.hpp>
+#include <driver/schedule.hpp>
 #include <io/checkpoint.hpp>
 #include <io/io_error.hpp>
 #include <io/results_copy.hpp>
@@ -84,19 +85,27 @@ Attempt prepare_attempt(const StudyPlan& plan, const StudyFolder& folder, std::s
     a.stem = started->stem;
     const std::string output = a.work_dir + "/" + a.stem + ".h5";
     const std::string checkpoint = checkpoint_path(output);
+    std::error_code ec;
+    if (!fs::exists(output, ec) && has_p_b(folder.output(run)) && folder.holds_run(run, folder.output(run))) {
+      // Stopped while its finished files moved into runs/: only the bookkeeping is left.
+      a.kind = Attempt::Kind::complete;
+      a.note = "complete " + r.name + " (it had finished; its files had moved into runs/)";
+      return a;
+    }
     try {
       const CheckpointHeader h = read_checkpoint_header(checkpoint);
       const Scene scene = parse_scene(h.scene, {}, checkpoint + ":/scene");
       const double t = static_cast<double>(h.step) * h.dt;
-      const bool at_end = std::llround(scene.time.duration / h.dt) <= h.step;
+      const bool at_end = make_schedule(scene, h.dt, false, false).total_steps <= h.step;
       const std::string recorded = canonical_scene_text(h.scene, checkpoint);
       const bool own = recorded == r.scene_toml;
       if (!own && !(r.continues && recorded == plan.runs[*r.continues].scene_toml))
         throw InputError("", "another scene");
       if (own && at_end) {
+        // Stopped after its end checkpoint: its /summary may be missing or half written.
         a.kind = Attempt::Kind::complete;
         a.note = "complete " + r.name + " (it had reached its end at t = " + seconds_text(t) + " s)";
-        if (!has_p_b(output)) write_timeseries_summary(output, scene);
+        write_timeseries_summary(output, scene);
         return a;
       }
       a.kind = Attempt::Kind::resume;
@@ -166,38 +175,38 @@ std::optional<Marker> end_attempt(const StudyPlan& plan, const StudyFolder& fold
   Marker& m = a.started;
   if (outcome) m.wall_seconds = (std::isnan(m.wall_seconds) ? 0 : m.wall_seconds) + outcome->wall_seconds;
   m.exit_status = outcome ? outcome->exit_status : 0;
-  const std::string output = a.work_dir + "/" + a.stem + ".h5";
+  std::error_code ec;
+  const std::string work_output = a.work_dir + "/" + a.stem + ".h5";
+  const bool in_work = fs::exists(work_output, ec);
+  const std::string output = in_work ? work_output : folder.output(run);
   // The same check as a later skip: exit 0 is not enough, the file must have P_B.
   const bool ok = m.exit_status == 0 && has_p_b(output);
   if (!ok) {
     if (m.exit_status == 0) m.exit_status = 1;  // exited 0 but no usable output
-    if (claim.state() == RunClaim::State::held) write_marker(a.work_dir + "/started", m);
+    if (claim.state() == RunClaim::State::held) write_marker(started_marker(a.work_dir), m);
     // Stopped runs too: under Slurm a SIGTERM is the time limit or scancel, worth naming.
     write_marker(folder.failed_marker(run), m);
     return std::nullopt;
   }
+  // In an order that a stop at any point leaves to be completed: the results copy (from the
+  // output where it is), the files into runs/, then the marker that makes the run finished.
   fs::create_directories(folder.dir() + "/runs");
   fs::create_directories(folder.dir() + "/results");
-  fs::rename(output, folder.output(run));
-  const std::string checkpoint = checkpoint_path(output);
-  std::error_code ec;
+  ResultsCopyOptions copy;
+  copy.snapshot_times = results_snapshot_times(plan, run);
+  write_results_copy(output, folder.results(run), copy);
+  // The output first: a next attempt that finds it in runs/ finishes what is left here.
+  if (in_work) fs::rename(work_output, folder.output(run));
+  const std::string checkpoint = checkpoint_path(work_output);
   if (fs::is_regular_file(checkpoint, ec)) fs::rename(checkpoint, folder.end_checkpoint(run));
   // The ParaView sidecar names the output it describes: kept where that name is the run's.
   const std::string xdmf = a.work_dir + "/" + a.stem + ".xdmf";
   if (a.stem == r.name && fs::is_regular_file(xdmf, ec)) fs::rename(xdmf, folder.dir() + "/runs/" + r.name + ".xdmf");
-  ResultsCopyOptions copy;
-  copy.snapshot_times = results_snapshot_times(plan, run);
-  write_results_copy(folder.output(run), folder.results(run), copy);
   Marker done;
   done.fingerprint = m.fingerprint;
-  if (r.continues) {
-    const auto base = folder.finished(*r.continues);
-    done.start = "continues " + (base ? base->fingerprint : std::string("?"));
-  } else {
-    const auto bed = read_marker(folder.bed_marker());
-    done.bed = bed ? bed->fingerprint : "";
-    done.start = "bed";
-  }
+  // What the run started from, as its attempts recorded it.
+  done.bed = m.bed;
+  done.start = m.start;
   done.wall_seconds = m.wall_seconds;
   done.exit_status = 0;
   done.resumed = m.resumed;

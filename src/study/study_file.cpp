@@ -2,6 +2,7 @@
 #include "study/study_file.hpp"
 
 #include <driver/timeseries_row.hpp>
+#include <driver/restart.hpp>
 #include <scene/input_error.hpp>
 #include <scene/scene.hpp>
 #include <scene/toml_text.hpp>
@@ -258,10 +259,6 @@ void for_each_table_in_array(const TableReader& root, const char* k, Fn fn) {
 
 }  // namespace
 
-bool continuation_override(const std::string& key) {
-  return key == "time.duration" || key == "output.checkpoint_interval" || key.rfind("guard.", 0) == 0;
-}
-
 Override parse_override_text(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -338,7 +335,7 @@ StudySpec parse_study(const std::string& text, const std::string& origin, const 
     run.continues = r.string("continues", "");
     if (!run.continues.empty()) {
       for (const Override& o : run.overrides)
-        if (!continuation_override(o.key))
+        if (!restart_may_change(o.key))
           r.fail(r.key("set") + "." + o.key,
                  "a run that continues another may change only time.duration, output.checkpoint_interval and the "
                  "guard.* limits (it is a restart of that run's end checkpoint)");

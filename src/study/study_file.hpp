@@ -59,9 +59,6 @@ StudySpec load_study_file(const std::string& path);
 //! The same from text; folder resolves a relative scene path.
 StudySpec parse_study(const std::string& text, const std::string& origin, const std::string& folder);
 
-//! Whether a continuation ([[run]] continues) may override key: what a restart may change.
-bool continuation_override(const std::string& key);
-
 //! "key=value" of the command line (--set) as an Override; InputError when there is no '='.
 Override parse_override_text(const std::string& text);
 

@@ -61,6 +61,11 @@ class StudyFolder {
   std::optional<Marker> failed(std::size_t run) const;
   //! results/ when it is there, else runs/: what the run's results are read from.
   std::string result_file(std::size_t run) const;
+  //! Whether file is an output (or results copy) of this plan's run: its recorded scene, read by
+  //! today's granmix, is the planned one.
+  bool holds_run(std::size_t run, const std::string& file) const {
+    return records_scene(file, plan_.runs[run].scene_toml);
+  }
 
   //! Before a fresh start: what the run left earlier is stale (other attempts' folders too,
   //! unless the claim could not be checked: then another attempt may be writing in its own).

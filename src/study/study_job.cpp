@@ -162,7 +162,12 @@ void run_runs(const StudyPlan& plan, const StudyOptions& options, const StudyFol
         },
         [&](std::size_t k, const Outcome& o) {
           const std::size_t i = command_run[k];
-          const auto done = end_attempt(plan, folder, i, claims[k], attempts[k], o);
+          std::optional<Marker> done;
+          try {
+            done = end_attempt(plan, folder, i, claims[k], attempts[k], o);
+          } catch (const std::exception& e) {  // one run's files, not the study: the others go on
+            out << plan.runs[i].name << ": its output could not be put in place: " << e.what() << "\n";
+          }
           status[i] = done ? RunStatus{RunState::ran, *done} : RunStatus{RunState::failed, attempts[k].started};
           out << "[" << ++finished << "/" << total << "] " << (done ? "done " : "FAILED ") << plan.runs[i].name
               << " in " << std::fixed << std::setprecision(1) << o.wall_seconds << std::defaultfloat

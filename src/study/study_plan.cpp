@@ -3,6 +3,7 @@
 
 #include "study/fingerprint.hpp"
 
+#include <driver/restart.hpp>
 #include <driver/run_job.hpp>
 #include <scene/input_error.hpp>
 #include <scene/scene.hpp>
@@ -18,8 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-//! How a run from the bed starts, part of its fingerprint: a run finished by a granmix that
-//! started from the bed's last snapshot without contact history is redone.
+//! How a run from the bed starts, part of its fingerprint (the identity a continuation's marker
+//! names its base by).
 constexpr const char* kRunStart =
     "--initial-checkpoint bed.checkpoint.h5 (with contact history; re-settled when the forces at rest differ)";
 
@@ -131,9 +132,10 @@ StudyPlan plan_study(const StudyOptions& options) {
     for (int m = suffixed ? 1 : 0; m <= (suffixed ? members : 0); ++m) {
       std::vector<std::string> member_overrides = overrides;
       if (suffixed) member_overrides.push_back("ensemble.member=" + std::to_string(m));
-      if (base)
-        for (const auto& o : run.overrides) member_overrides.push_back(o.text());
-      const Scene scene = resolve(spec, member_overrides, false);
+      // A continuation runs what a restart of its base's member makes of the base's scene.
+      const Scene scene = base ? continued_scene(resolve(spec, member_overrides, false), texts(run.overrides),
+                                                 "the continuation " + run.name)
+                               : resolve(spec, member_overrides, false);
       if (members > 1 && !(scene.ensemble.velocity_perturbation > 0))
         throw InputError("members", "study error: " + run.name + ": members = " + std::to_string(members) +
                                         " of an unperturbed scene would be " + std::to_string(members) +

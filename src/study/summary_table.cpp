@@ -144,8 +144,8 @@ std::optional<RunResults> read_run_results(const std::string& file) {
   if (!v) return std::nullopt;
   RunResults r;
   for (std::size_t i = 0; i < names.size(); ++i) r.value[names[i]] = (*v)[i + 1];
-  for (const char* a : {"stroke_t1", "stroke_t2", "P_B_per_stroke", "Pi_mean_per_stroke", "bar_stalled_per_stroke",
-                        "bar_travel_per_stroke"})
+  for (const char* a : {"stroke_index", "stroke_t1", "stroke_t2", "P_B_per_stroke", "Pi_mean_per_stroke",
+                        "bar_stalled_per_stroke", "bar_travel_per_stroke"})
     if (const auto values = read_summary_array(file, a)) r.per_stroke[a] = *values;
   return r;
 }
@@ -237,7 +237,12 @@ void write_strokes_csv(const StudyPlan& plan, const StudyFolder& folder, const s
       {"run", [](const StrokeRow& s) { return s.run->name; }},
       {"setting", [](const StrokeRow& s) { return s.run->setting; }},
       {"member", [](const StrokeRow& s) { return std::to_string(s.run->member); }},
-      {"stroke", [](const StrokeRow& s) { return std::to_string(s.k); }},
+      // k of [k T/2, (k+1) T/2] (even: forward); a file without the index: the position in the list.
+      {"stroke",
+       [&](const StrokeRow& s) {
+         const std::string k = at(s, "stroke_index");
+         return k.empty() ? std::to_string(s.k) : k;
+       }},
       {"t1", [&](const StrokeRow& s) { return at(s, "stroke_t1"); }},
       {"t2", [&](const StrokeRow& s) { return at(s, "stroke_t2"); }},
       {"P_B_cm_s", [&](const StrokeRow& s) { return at(s, "P_B_per_stroke", 100); }},

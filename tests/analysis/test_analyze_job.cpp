@@ -2,6 +2,7 @@
 // recomputes from the snapshots beside it; --exclude-stroke-ends adds P_B without the stroke
 // ends, and a bad value is refused naming the option and its range before anything is written.
 #include <driver/run_analysis.hpp>
+#include <driver/run_results.hpp>
 
 #include "analysis/stroke_ends.hpp"
 #include "scene/input_error.hpp"
@@ -41,7 +42,8 @@ Snapshot particles_moving_apart(double t) {
 }
 
 //! A new output file of the paper's scene with one override (its analysis window), dt = 1e-5 s.
-OutputFile new_paper_output(const std::string& path, const std::string& window, const std::vector<std::string>& columns) {
+OutputFile new_paper_output(const std::string& path, const std::string& window,
+                            const std::vector<std::string>& columns) {
   std::remove(path.c_str());
   RunAttributes attributes;
   attributes.scene = to_toml(default_scene({window}));
@@ -198,6 +200,18 @@ TEST(AnalyzeJob, TheRunWritesPBPerStrokeAndItsErrorFromTheStrokes) {
   std::snprintf(expected, sizeof expected, "%11.4f", 100 * blocks[2]);
   EXPECT_NE(out.str().find("P_B per stroke (3 complete strokes"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find(expected), std::string::npos) << out.str();
+}
+
+// The run writes every result of its list (run_result_fields: what summary.csv reads by name),
+// NaN where its rows cannot give one: a name written by hand differently fails here.
+TEST(AnalyzeJob, TheRunWritesEveryResultOfItsList) {
+  const std::string path = write_stroke_file("every_result.h5");
+  h5::QuietErrors quiet;
+  h5::Handle file = h5::open_file(path, H5F_ACC_RDONLY);
+  h5::Handle g = h5::open_group(file.get(), "summary", path);
+  for (const RunResultField& f : run_result_fields())
+    if (std::string(f.name) != "P_B_without_stroke_ends")  // only with analysis.exclude_stroke_ends > 0
+      EXPECT_TRUE(h5::attribute_exists(g.get(), f.name)) << f.name;
 }
 
 TEST(AnalyzeJob, BadExcludeStrokeEndsIsRefusedBeforeAnythingIsWritten) {

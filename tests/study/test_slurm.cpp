@@ -205,7 +205,8 @@ vary = { "material.friction" = [0.3, 0.9] }
   EXPECT_NE(read_text(script).find("#SBATCH --signal=B:TERM@3\n"), std::string::npos);
   int submissions = 0;
   auto finished = [&] {
-    return csv_state(out + "/summary.csv", "mu_0.3") == "skipped" && csv_state(out + "/summary.csv", "mu_0.9") == "skipped";
+    return csv_state(out + "/summary.csv", "mu_0.3") == "skipped" &&
+           csv_state(out + "/summary.csv", "mu_0.9") == "skipped";
   };
   for (; submissions < 30 && !finished(); ++submissions)
     ASSERT_EQ(with_stub_slurm(dir, "bash '" + script + "' > submit.log 2>&1"), 0) << read_text(dir + "/submit.log");

@@ -129,7 +129,7 @@ TEST(StudyEnsembles, MembersArePerturbedCopiesAndTheSettingRowsAreTheirStatistic
   const std::string mean = csv.at("mu_0.5").at("P_B_cm_s");
   EXPECT_NE(table.find(" ± "), std::string::npos) << table;
   const auto fit = split(split(read_text(dir + "/out/figures/fit_mu_fit.csv"), '\n').at(1), ',');
-  ASSERT_EQ(fit.size(), 8u);
+  ASSERT_EQ(fit.size(), 9u);
   EXPECT_EQ(fit[6], "1");  // weighted
   // The weighted least-squares line through the setting rows (x, mean, 1/sem^2), by hand.
   double sw = 0, swx = 0, swy = 0, swxx = 0, swxy = 0;
@@ -140,9 +140,17 @@ TEST(StudyEnsembles, MembersArePerturbedCopiesAndTheSettingRowsAreTheirStatistic
     sw += w, swx += w * x, swy += w * y, swxx += w * x * x, swxy += w * x * y;
   }
   const double det = sw * swxx - swx * swx;
-  const double slope = (sw * swxy - swx * swy) / det;
+  const double slope = (sw * swxy - swx * swy) / det, intercept = (swxx * swy - swx * swxy) / det;
+  double chi2 = 0;  // the scatter about the line in units of the error bars, 1 degree of freedom
+  for (const auto& [x, s] :
+       std::vector<std::pair<double, std::string>>{{0.2, "mu_0.2"}, {0.5, "mu_0.5"}, {1.0, "mu_1.0"}}) {
+    const double y = std::stod(csv.at(s).at("P_B_cm_s")), e = std::stod(csv.at(s).at("P_B_cm_s_sem"));
+    chi2 += (y - slope * x - intercept) * (y - slope * x - intercept) / (e * e);
+  }
+  const double slope_se = std::sqrt(sw / det * std::max(1.0, chi2));
   EXPECT_NEAR(std::stod(fit[1]), slope, 1e-5 * std::fabs(slope) + 1e-9);
-  EXPECT_NEAR(std::stod(fit[2]), std::sqrt(sw / det), 1e-5 * std::sqrt(sw / det));
+  EXPECT_NEAR(std::stod(fit[2]), slope_se, 1e-5 * slope_se);
+  EXPECT_NEAR(std::stod(fit[7]), chi2, 1e-5 * chi2 + 1e-12);
 }
 
 TEST(StudyEnsembles, StatisticsAndTheJammedRule) {
@@ -159,6 +167,32 @@ TEST(StudyEnsembles, StatisticsAndTheJammedRule) {
   EXPECT_EQ(study::jammed_members({0.5, 1.0, 1.1}), (std::vector<bool>{false, false, false}));  // 0.5 is not below
   // An even count: the median is the mean of the middle two (0.9 and 1.1: 1.0).
   EXPECT_EQ(study::jammed_members({0.45, 1.1, 0.9, NAN, 2.0}), (std::vector<bool>{true, false, false, false, false}));
+}
+
+// A continuation runs the scene its plan says, also where the restart moves the window with the
+// duration (a window of [0, duration]): it counts as finished afterwards.
+TEST(StudyResume, AContinuationIsFinishedWithTheWindowItsRestartFollows) {
+  const std::string dir = scratch_dir();
+  write_text(dir + "/cont.toml", R"(
+[study]
+set = { "particles.count" = 30, "time.duration" = 0.04, "analysis.window" = [0.0, 0.04] }
+[settle]
+set = { "time.settle" = 0.02 }
+[[run]]
+name = "base"
+[[run]]
+name = "long"
+continues = "base"
+set = { "time.duration" = 0.08 }
+)");
+  const std::vector<std::string> study{"study", dir + "/cont.toml", "-o", dir + "/out", "--no-figures"};
+  const auto first = run_granmix(study);
+  ASSERT_EQ(first.rc, 0) << first.out << first.err;
+  const auto again = run_granmix(study);
+  ASSERT_EQ(again.rc, 0) << again.out << again.err;
+  EXPECT_NE(again.out.find("skip long (finished earlier)"), std::string::npos) << again.out;
+  // Its P_B over the window that followed the duration.
+  EXPECT_EQ(apptest::summary_attribute(dir + "/out/runs/long.h5", "t2"), 0.08);
 }
 
 //! A study whose runs take a few seconds, with checkpoints every 0.1 s and one continuation
