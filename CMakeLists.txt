@@ -31,6 +31,13 @@ else()
   set(GRANMIX_HAVE_OPENMP OFF)
 endif()
 message(STATUS "granmix: OpenMP backend ${GRANMIX_HAVE_OPENMP} (${GRANMIX_KOKKOS_CONFIG_H})")
+file(STRINGS "${GRANMIX_KOKKOS_CONFIG_H}" _kk_cuda REGEX "^#define KOKKOS_ENABLE_CUDA$")
+if(_kk_cuda)
+  set(GRANMIX_HAVE_CUDA ON)
+else()
+  set(GRANMIX_HAVE_CUDA OFF)
+endif()
+message(STATUS "granmix: CUDA backend ${GRANMIX_HAVE_CUDA}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
@@ -55,6 +62,16 @@ endif()
 function(granmix_sanitized_at_O0)
   if(GRANMIX_SANITIZE)
     set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -O0)
+  endif()
+endfunction()
+
+# In the CUDA build every file goes through Kokkos's nvcc_wrapper (the build's one C++
+# compiler). Files without a kernel whose C++17 nvcc 11.8's front end does not parse (toml++,
+# the scene key table's generic lambdas) go to the host compiler alone (nvcc_wrapper
+# --host-only); each folder names its files.
+function(granmix_host_only)
+  if(GRANMIX_HAVE_CUDA)
+    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS --host-only)
   endif()
 endfunction()
 

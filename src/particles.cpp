@@ -39,13 +39,26 @@ ParticleStore<DstSpace> copy_store(const ParticleStore<SrcSpace>& src) {
   return dst;
 }
 
-// The CPU backends (Serial, OpenMP) keep their data in HostSpace. A backend with a memory
-// space of its own adds the store and both copy directions for it here.
+// The CPU backends (Serial, OpenMP) keep their data in HostSpace, CUDA in CudaSpace. A backend
+// with a memory space of its own adds the store and both copy directions for it here.
 template struct ParticleStore<Kokkos::HostSpace>;
 template ParticleStore<Kokkos::HostSpace> copy_store<Kokkos::HostSpace, Kokkos::HostSpace>(
     const ParticleStore<Kokkos::HostSpace>&);
-static_assert(std::is_same_v<Kokkos::DefaultExecutionSpace::memory_space, Kokkos::HostSpace>,
-              "the particle store is instantiated for HostSpace only (src/particles.cpp)");
+#ifdef KOKKOS_ENABLE_CUDA
+template struct ParticleStore<Kokkos::CudaSpace>;
+template ParticleStore<Kokkos::CudaSpace> copy_store<Kokkos::CudaSpace, Kokkos::HostSpace>(
+    const ParticleStore<Kokkos::HostSpace>&);
+template ParticleStore<Kokkos::HostSpace> copy_store<Kokkos::HostSpace, Kokkos::CudaSpace>(
+    const ParticleStore<Kokkos::CudaSpace>&);
+template ParticleStore<Kokkos::CudaSpace> copy_store<Kokkos::CudaSpace, Kokkos::CudaSpace>(
+    const ParticleStore<Kokkos::CudaSpace>&);
+#endif
+static_assert(std::is_same_v<Kokkos::DefaultExecutionSpace::memory_space, Kokkos::HostSpace>
+#ifdef KOKKOS_ENABLE_CUDA
+                  || std::is_same_v<Kokkos::DefaultExecutionSpace::memory_space, Kokkos::CudaSpace>
+#endif
+              ,
+              "the particle store is instantiated for HostSpace and CudaSpace only (src/particles.cpp)");
 
 void set_sphere_properties(HostParticles& s, real density) {
   const real pi = 3.14159265358979323846;

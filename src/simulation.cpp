@@ -19,6 +19,30 @@
 
 namespace granmix {
 
+namespace {
+
+//! A Gear state's acceleration and angular acceleration from its forces and torques.
+template <class Store, class Forces>
+struct DerivativesFromForces {
+  Store s;
+  Forces f, tq;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    for (int d = 0; d < 3; ++d) {
+      s.d2x(i, d) = f(i, d) / s.mass(i);
+      s.d1w(i, d) = tq(i, d) / s.inertia(i);
+    }
+  }
+};
+
+//! row(i) = i: storage order kept.
+template <class Rows>
+struct IdentityRows {
+  Rows row;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const { row(i) = i; }
+};
+
+}  // namespace
+
 template <class ExecSpace>
 Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostParticles& initial, StartMode mode)
     : config_(config) {
@@ -96,15 +120,8 @@ void Simulation<ExecSpace>::prime() {
     evaluate_forces<HookeNormal>(t, 0.0);
   else
     evaluate_forces<HertzNormal>(t, 0.0);
-  const auto s = state_;
-  const auto f = force_, tq = torque_;
-  Kokkos::parallel_for(
-      "granmix::Simulation::prime", Kokkos::RangePolicy<ExecSpace>(space_, 0, s.size()), KOKKOS_LAMBDA(const int i) {
-        for (int d = 0; d < 3; ++d) {
-          s.d2x(i, d) = f(i, d) / s.mass(i);
-          s.d1w(i, d) = tq(i, d) / s.inertia(i);
-        }
-      });
+  Kokkos::parallel_for("granmix::Simulation::prime", Kokkos::RangePolicy<ExecSpace>(space_, 0, state_.size()),
+                       DerivativesFromForces<decltype(state_), decltype(force_)>{state_, force_, torque_});
   space_.fence();
   if (bar_force_limited()) drive_.force_x = bar_force_x();
 }
@@ -121,10 +138,8 @@ void Simulation<ExecSpace>::rebuild(const BarState& bar) {
     permute_particles(space_, state_, old_row_, permute_scratch_);
     bin_particles(space_, cells_, grid, state_.x, n);
   } else {
-    const auto row = old_row_;
-    Kokkos::parallel_for(
-        "granmix::Simulation::identity", Kokkos::RangePolicy<ExecSpace>(space_, 0, n),
-        KOKKOS_LAMBDA(const int i) { row(i) = i; });
+    Kokkos::parallel_for("granmix::Simulation::identity", Kokkos::RangePolicy<ExecSpace>(space_, 0, n),
+                         IdentityRows<decltype(old_row_)>{old_row_});
   }
   build_neighbors(space_, list_, cells_, state_.x, state_.radius, state_.mass, state_.gid, n);
   remap_history(space_, carry_, list_, old_row_, n);
@@ -267,6 +282,9 @@ real Simulation<ExecSpace>::max_overlap_ratio() const {
 template class Simulation<Kokkos::Serial>;
 #ifdef KOKKOS_ENABLE_OPENMP
 template class Simulation<Kokkos::OpenMP>;
+#endif
+#ifdef KOKKOS_ENABLE_CUDA
+template class Simulation<Kokkos::Cuda>;
 #endif
 
 }  // namespace granmix

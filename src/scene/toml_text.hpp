@@ -1,6 +1,6 @@
 #pragma once
 //! Small text helpers shared by the scene parser and writer (internal to granmix_scene).
-#include <toml++/toml.h>
+#include "scene/toml.hpp"
 
 #include <string>
 

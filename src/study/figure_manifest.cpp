@@ -1,7 +1,7 @@
 // figures.toml (see figure_manifest.hpp).
 #include "study/figure_manifest.hpp"
 
-#include <toml++/toml.h>
+#include <scene/toml.hpp>
 
 #include <filesystem>
 #include <sstream>

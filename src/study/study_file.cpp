@@ -7,7 +7,7 @@
 #include <scene/scene.hpp>
 #include <scene/toml_text.hpp>
 
-#include <toml++/toml.h>
+#include <scene/toml.hpp>
 
 #include <algorithm>
 #include <filesystem>

@@ -9,7 +9,7 @@
 #include <io/summary.hpp>
 #include <scene/toml_text.hpp>
 
-#include <toml++/toml.h>
+#include <scene/toml.hpp>
 
 #include <cmath>
 #include <filesystem>
