@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -185,8 +186,6 @@ TEST(Slurm, SbatchRunsSettleArrayAndCollectAndResubmittingRunsOnlyTheFailedRun) 
 
 TEST(Slurm, ATimeLimitShorterThanTheRunsIsResumedByResubmittingToTheSameResults) {
   const std::string dir = scratch_dir();
-  // Two runs of about 5 s each (here, one thread; more under a sanitizer), a time limit of
-  // 6 s with the signal 3 s before it: each task stops after about 3 s with a checkpoint.
   write_text(dir + "/slow.toml", R"(
 [study]
 name = "slow"
@@ -197,9 +196,21 @@ set = { "time.settle" = 0.05 }
 name = "mu"
 vary = { "material.friction" = [0.3, 0.9] }
 )");
+  // First the study never stopped, to compare with and to size the time limit: a run takes
+  // about 5 s of one core here and several times that under a sanitizer, so a fixed limit
+  // either never stops a task or never lets one get past its start. Each task is given the
+  // signal after about half the slower run's time, and 3 s more before the limit.
+  ASSERT_EQ(run_granmix({"study", dir + "/slow.toml", "-o", dir + "/direct", "--jobs", "2", "--no-figures"}).rc, 0);
+  const auto direct_rows = studytest::read_csv(dir + "/direct/summary.csv");
+  double slowest = 0.0;
+  for (const char* run : {"mu_0.3", "mu_0.9"}) slowest = std::max(slowest, std::stod(direct_rows.at(run).at("wall_seconds")));
+  const int signal_seconds = 3, limit_seconds = signal_seconds + std::max(3, static_cast<int>(std::ceil(slowest / 2)));
+  const std::string limit = std::to_string(limit_seconds / 60) + ":" + (limit_seconds % 60 < 10 ? "0" : "") +
+                            std::to_string(limit_seconds % 60);
+
   const std::string script = dir + "/slow.sbatch", out = dir + "/out";
   ASSERT_EQ(run_granmix({"study", dir + "/slow.toml", "-o", out, "--emit-slurm", script, "--no-figures", "--slurm",
-                         "time=0:06", "--slurm", "signal=3"})
+                         "time=" + limit, "--slurm", "signal=" + std::to_string(signal_seconds)})
                 .rc,
             0);
   EXPECT_NE(read_text(script).find("#SBATCH --signal=B:TERM@3\n"), std::string::npos);
@@ -210,13 +221,14 @@ vary = { "material.friction" = [0.3, 0.9] }
   };
   for (; submissions < 30 && !finished(); ++submissions)
     ASSERT_EQ(with_stub_slurm(dir, "bash '" + script + "' > submit.log 2>&1"), 0) << read_text(dir + "/submit.log");
-  ASSERT_EQ(csv_state(out + "/summary.csv", "mu_0.3"), "skipped") << read_text(out + "/summary.csv");
+  ASSERT_EQ(csv_state(out + "/summary.csv", "mu_0.3"), "skipped")
+      << "time limit " << limit << ", a run never stopped took " << slowest << " s\n"
+      << read_text(out + "/summary.csv");
   EXPECT_GT(submissions, 1);  // the time limit stopped a task at least once
   EXPECT_NE(job_states(dir).find(" granmix-slow TIMEOUT"), std::string::npos) << job_states(dir);
   const std::string done = read_text(out + "/runs/mu_0.3.done");
   EXPECT_NE(done.find("resumed="), std::string::npos) << done;
-  // The same results as a direct study that was never stopped, bit for bit.
-  ASSERT_EQ(run_granmix({"study", dir + "/slow.toml", "-o", dir + "/direct", "--jobs", "2", "--no-figures"}).rc, 0);
+  // The same results as the study that was never stopped, bit for bit.
   for (const char* run : {"mu_0.3", "mu_0.9"})
     studytest::expect_same_output(out + "/runs/" + run + ".h5", dir + "/direct/runs/" + run + ".h5");
 }
