@@ -203,7 +203,8 @@ vary = { "material.friction" = [0.3, 0.9] }
   ASSERT_EQ(run_granmix({"study", dir + "/slow.toml", "-o", dir + "/direct", "--jobs", "2", "--no-figures"}).rc, 0);
   const auto direct_rows = studytest::read_csv(dir + "/direct/summary.csv");
   double slowest = 0.0;
-  for (const char* run : {"mu_0.3", "mu_0.9"}) slowest = std::max(slowest, std::stod(direct_rows.at(run).at("wall_seconds")));
+  for (const char* run : {"mu_0.3", "mu_0.9"})
+    slowest = std::max(slowest, std::stod(direct_rows.at(run).at("wall_seconds")));
   const int signal_seconds = 3, limit_seconds = signal_seconds + std::max(3, static_cast<int>(std::ceil(slowest / 2)));
   const std::string limit = std::to_string(limit_seconds / 60) + ":" + (limit_seconds % 60 < 10 ? "0" : "") +
                             std::to_string(limit_seconds % 60);
