@@ -3,6 +3,7 @@
 //! region, Verlet skin and the stability guard's limits (EngineConfig), with the law, time
 //! integrator and Gear variant choices it names.
 #include <granmix/contact_law.hpp>
+#include <granmix/normal_law.hpp>
 #include <granmix/types.hpp>
 #include <granmix/walls.hpp>
 
@@ -10,7 +11,6 @@
 
 namespace granmix {
 
-enum class NormalLaw { hooke, hertz };
 //! Which c0 the translational Gear corrector uses (see gear.hpp).
 enum class GearVariant { velocity_forces, position_forces };
 //! The time integrator: Gear's six-value predictor-corrector (the paper's), or velocity

@@ -19,7 +19,6 @@ add_library(granmix_driver STATIC
   timeseries_row.cpp
 )
 granmix_sanitized_at_O0(backend.cpp progress.cpp restart.cpp run_analysis.cpp run_job.cpp run_options.cpp schedule.cpp)
-granmix_host_only(run_analysis.cpp)
 target_include_directories(granmix_driver PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granmix_driver PUBLIC granmix_scene granmix_io granmix_analysis PRIVATE granmix_warnings)
 # The version `granmix info` prints and every output file records (granmix_version).

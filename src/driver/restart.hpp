@@ -11,6 +11,7 @@
 //! checkpoint by an interrupted run are cut off first (io/output_truncation.hpp) and written
 //! again, so none is duplicated. With -o naming another file, a new file starts at the
 //! checkpoint: its first row and snapshot 000000 are the checkpoint's state at t = step * dt.
+#include "driver/restart_keys.hpp"
 #include "driver/run_options.hpp"
 #include "driver/schedule.hpp"
 
@@ -28,10 +29,6 @@ namespace granmix {
 //! --settle-only given too, an output that is the checkpoint, or a time.duration that is not
 //! later than the checkpoint.
 Scene resolve_restart_scene(const RunOptions& options);
-
-//! Whether a restart may override the scene key key: time.duration, output.checkpoint_interval,
-//! guard.* (the rest of the scene is the checkpoint's).
-bool restart_may_change(const std::string& key);
 
 //! The scene a restart of a run of scene `stored` runs with these overrides (of the keys above):
 //! the overrides applied, and an analysis window that was [0, duration] following a new

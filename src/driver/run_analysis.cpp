@@ -10,7 +10,7 @@
 #include <io/summary.hpp>
 #include <scene/input_error.hpp>
 #include <scene/scene.hpp>
-#include <scene/toml_text.hpp>
+#include <scene/number_text.hpp>
 
 #include <cmath>
 #include <cstdio>

@@ -8,6 +8,7 @@
 //! still; 0 with the rigid drive), then the analysis of the state at that row (NaN when the
 //! scene's gravity points up its axis, for which the analysis has no floor).
 #include "driver/observables.hpp"
+#include "driver/timeseries_columns.hpp"
 
 #include <analysis/state.hpp>
 #include <io/snapshot.hpp>
@@ -48,9 +49,6 @@ struct RunColumn {
   double (*value)(const RunRowValues&);
 };
 const std::vector<RunColumn>& run_columns();
-
-//! The /timeseries columns, in order: run_columns(), then analysis::state_columns().
-const std::vector<std::string>& timeseries_column_names();
 
 template <class Sim>
 EngineRowState engine_row_state(const Sim& sim) {

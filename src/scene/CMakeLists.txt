@@ -21,7 +21,7 @@ add_library(granmix_scene STATIC
   ensemble_perturbation.cpp
 )
 granmix_sanitized_at_O0(scene_parse.cpp scene_keys.cpp scene_reader.cpp scene_write.cpp engine_config.cpp initial_state.cpp bed_csv.cpp)
-granmix_host_only(scene_parse.cpp scene_write.cpp scene_keys.cpp scene_reader.cpp bed.cpp bed_csv.cpp)
+granmix_host_only(scene_parse.cpp scene_write.cpp scene_keys.cpp scene_reader.cpp)
 # Users include "scene/scene.hpp", "scene/bed.hpp", "scene/engine_config.hpp", "scene/input_error.hpp",
 # "scene/initial_state.hpp".
 target_include_directories(granmix_scene PUBLIC ${PROJECT_SOURCE_DIR}/src

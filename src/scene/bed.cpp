@@ -1,7 +1,7 @@
 // Generated beds: seeded radii and random non-overlapping insertion, bottom up.
 #include "bed.hpp"
 #include "input_error.hpp"
-#include "toml_text.hpp"
+#include "number_text.hpp"
 
 #include <granmix/float_index.hpp>
 

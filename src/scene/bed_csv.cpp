@@ -2,7 +2,7 @@
 #include "bed.hpp"
 #include "bed_check.hpp"
 #include "input_error.hpp"
-#include "toml_text.hpp"
+#include "number_text.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -3,7 +3,7 @@
 //! Every key, unit, default and range is documented in apps/scenes/README.md; the struct
 //! mirrors the file's tables one to one. A parsed Scene is fully resolved: defaults are
 //! filled in, so to_toml() writes every key and parse_scene(to_toml(s)) == s.
-#include <granmix/engine_config.hpp>  // NormalLaw
+#include <granmix/normal_law.hpp>
 #include "input_error.hpp"
 
 #include <array>

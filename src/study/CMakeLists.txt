@@ -21,7 +21,7 @@ set(granmix_study_sources
 )
 add_library(granmix_study STATIC ${granmix_study_sources})
 granmix_sanitized_at_O0(${granmix_study_sources})
-granmix_host_only(${granmix_study_sources})
+granmix_host_only(figure_manifest.cpp study_file.cpp summary_table.cpp)
 target_include_directories(granmix_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granmix_study PUBLIC granmix_driver PRIVATE granmix_warnings)
 # Where the plot script is: the source tree (a build used in place) and the install prefix.

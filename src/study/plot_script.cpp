@@ -3,7 +3,7 @@
 
 #include "study/process_pool.hpp"
 
-#include <scene/toml_text.hpp>
+#include <scene/number_text.hpp>
 
 #include <sys/wait.h>
 #include <unistd.h>

@@ -1,8 +1,8 @@
 // The study file parser (see study_file.hpp and apps/studies/README.md).
 #include "study/study_file.hpp"
 
-#include <driver/timeseries_row.hpp>
-#include <driver/restart.hpp>
+#include <driver/restart_keys.hpp>
+#include <driver/timeseries_columns.hpp>
 #include <scene/input_error.hpp>
 #include <scene/scene.hpp>
 #include <scene/toml_text.hpp>

@@ -7,7 +7,7 @@
 #include <driver/run_job.hpp>
 #include <scene/input_error.hpp>
 #include <scene/scene.hpp>
-#include <scene/toml_text.hpp>
+#include <scene/number_text.hpp>
 
 #include <filesystem>
 #include <map>

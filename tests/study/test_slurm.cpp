@@ -198,14 +198,17 @@ vary = { "material.friction" = [0.3, 0.9] }
 )");
   // First the study never stopped, to compare with and to size the time limit: a run takes
   // about 5 s of one core here and several times that under a sanitizer, so a fixed limit
-  // either never stops a task or never lets one get past its start. Each task is given the
-  // signal after about half the slower run's time, and 3 s more before the limit.
-  ASSERT_EQ(run_granmix({"study", dir + "/slow.toml", "-o", dir + "/direct", "--jobs", "2", "--no-figures"}).rc, 0);
+  // either never stops a task or never lets one get past its start. The runs one at a time,
+  // as the array's tasks run; each task is given the signal after 1/2.5 of the slower run's
+  // time (so a task that runs even 2.5 times faster than this is still stopped), and 3 s more
+  // before the limit.
+  ASSERT_EQ(run_granmix({"study", dir + "/slow.toml", "-o", dir + "/direct", "--jobs", "1", "--no-figures"}).rc, 0);
   const auto direct_rows = studytest::read_csv(dir + "/direct/summary.csv");
   double slowest = 0.0;
   for (const char* run : {"mu_0.3", "mu_0.9"})
     slowest = std::max(slowest, std::stod(direct_rows.at(run).at("wall_seconds")));
-  const int signal_seconds = 3, limit_seconds = signal_seconds + std::max(3, static_cast<int>(std::ceil(slowest / 2)));
+  const int signal_seconds = 3;
+  const int limit_seconds = signal_seconds + std::max(2, static_cast<int>(std::lround(slowest / 2.5)));
   const std::string limit = std::to_string(limit_seconds / 60) + ":" + (limit_seconds % 60 < 10 ? "0" : "") +
                             std::to_string(limit_seconds % 60);
 
