@@ -54,8 +54,8 @@ CLI::App* add_run_command(CLI::App& app, granmix::RunOptions& o) {
       ->check([](const std::string& path) { return path.empty() ? std::string("must not be empty") : std::string(); });
   run->add_option("--threads", o.threads, "OpenMP threads (default: Kokkos's, i.e. OMP_NUM_THREADS or all cores)")
       ->check(CLI::Range(1, 4096));
-  run->add_option("--backend", o.backend, "Kokkos backend (default: openmp when built in)")
-      ->check(CLI::IsMember({"serial", "openmp"}));
+  run->add_option("--backend", o.backend, "Kokkos backend (default: cuda in a CUDA build, else openmp when built in)")
+      ->check(CLI::IsMember({"serial", "openmp", "cuda"}));
   // disable_flag_override: a flag takes no value (CLI11 would read --quiet=5 as "on").
   run->add_flag("--settle-only", o.settle_only,
                 "Only settle: write the t = 0 snapshot and row, then stop (the same as --set time.duration=0)")

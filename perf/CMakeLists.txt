@@ -17,6 +17,12 @@ target_compile_definitions(granmix_perf_common PRIVATE GRANMIX_PERF_CACHE_DIR="$
 add_executable(granmix_bench_scene bench_scene.cpp)
 target_link_libraries(granmix_bench_scene PRIVATE granmix_perf_common CLI11::CLI11 granmix_warnings)
 
+# A CUDA build times the whole scene only (perf/device_check.sh on a GPU machine): the
+# micro-benchmarks and the collision error are host measurements, made in a CPU build.
+if(GRANMIX_HAVE_CUDA)
+  return()
+endif()
+
 if(benchmark_FOUND)
   add_executable(granmix_bench_kernels bench_kernels.cpp)
   target_link_libraries(granmix_bench_kernels PRIVATE granmix_perf_common granmix_kernels benchmark::benchmark granmix_warnings)

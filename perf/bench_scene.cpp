@@ -1,6 +1,6 @@
 // granmix_bench_scene: whole-scene benchmark of the settled, stirred paper bed.
 //
-//   granmix_bench_scene [--law hooke|hertz] [--n-replicas K] [--backend serial|openmp]
+//   granmix_bench_scene [--law hooke|hertz] [--n-replicas K] [--backend serial|openmp|cuda]
 //                       [--threads T] [--steps S] [--warmup W] [--repeat R] [--bar moving|still]
 //                       [--format json|table] [--kernel-timers] [--cache-dir DIR]
 //                       [--write-bed FILE] [--settle-only]
@@ -24,6 +24,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 namespace {
@@ -130,6 +131,7 @@ int run(const Options& o) {
     const double c0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     sim.advance(o.steps);
+    Kokkos::fence();  // a device's kernels may still run when advance() returns
     const auto t1 = std::chrono::steady_clock::now();
     const double c1 = cpu_seconds();
     wall.push_back(std::chrono::duration<double>(t1 - t0).count());
@@ -223,7 +225,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"gear6", "verlet"}));
   app.add_option("--n-replicas", o.replicas, "copies of the paper bed side by side along z (N = 1600 K)")
       ->check(CLI::Range(1, 10000));
-  app.add_option("--backend", o.backend, "Kokkos backend")->check(CLI::IsMember({"serial", "openmp"}));
+  app.add_option("--backend", o.backend, "Kokkos backend")->check(CLI::IsMember({"serial", "openmp", "cuda"}));
   app.add_option("--threads", o.threads, "OpenMP threads")->check(CLI::Range(1, 1024));
   app.add_option("--steps", o.steps, "timed steps per segment")->check(CLI::Range(1, 100000000));
   app.add_option("--warmup", o.warmup, "untimed steps before timing")->check(CLI::Range(0, 100000000));
@@ -245,8 +247,15 @@ int main(int argc, char** argv) {
   start_kokkos(o.backend == "serial" ? 1 : o.threads, kargc, kargv);
   int rc = 0;
   try {
+#ifdef KOKKOS_ENABLE_CUDA
+    if (o.backend == "cuda") {
+      if (o.kernel_timers)
+        throw std::runtime_error("--kernel-timers times host backends only (kernels run asynchronously on a GPU)");
+      rc = run<Kokkos::Cuda>(o);
+    } else
+#endif
 #ifdef KOKKOS_ENABLE_OPENMP
-    if (o.backend == "openmp") {
+        if (o.backend == "openmp") {
       if (Kokkos::OpenMP().concurrency() != o.threads) {
         std::cerr << "asked for " << o.threads << " OpenMP threads, Kokkos runs " << Kokkos::OpenMP().concurrency()
                   << "\n";

@@ -9,6 +9,11 @@ target_link_libraries(granmix_core PUBLIC granmix::kokkos PRIVATE granmix_kernel
 # Bitwise reproducibility across backends relies on no fused multiply-add contraction.
 # (Vectorized and scalar code then round identically, whatever -march gives.)
 target_compile_options(granmix_core PUBLIC -ffp-contract=off)
+# The same on the GPU of a CUDA build: nvcc fuses by default; --fmad=false keeps a * b + c two
+# roundings, and nvcc's defaults (IEEE division and square root, denormals kept) stay.
+if(GRANMIX_HAVE_CUDA)
+  target_compile_options(granmix_core PUBLIC --fmad=false)
+endif()
 # sqrt without the errno branch: the same results, no library fallback in the hot loop.
 target_compile_options(granmix_core PUBLIC -fno-math-errno)
 if(GRANMIX_NATIVE)

@@ -24,7 +24,14 @@ endfunction()
 # Every suite folder must have its CMakeLists.txt: a missing one is a configure error, not a
 # suite dropped silently.
 set(granmix_test_suites kernels scene io app analysis fuzz hard study)
-foreach(part ${granmix_test_suites})
+# A CUDA build's programs need a GPU to start (Kokkos initializes every backend it was built
+# with): it builds the kernel suite only, to be run on a GPU machine (perf/device_check.sh),
+# and registers no test that could not run where it is built.
+set(granmix_built_suites ${granmix_test_suites})
+if(GRANMIX_HAVE_CUDA)
+  set(granmix_built_suites kernels)
+endif()
+foreach(part ${granmix_built_suites})
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     message(FATAL_ERROR "granmix tests: tests/${part}/CMakeLists.txt is missing (the ${part} suite would not be built)")
   endif()

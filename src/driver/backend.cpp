@@ -13,18 +13,66 @@
 
 namespace granmix {
 
-const char* to_string(Backend b) { return b == Backend::openmp ? "openmp" : "serial"; }
+const char* to_string(Backend b) {
+  switch (b) {
+    case Backend::openmp:
+      return "openmp";
+    case Backend::cuda:
+      return "cuda";
+    default:
+      return "serial";
+  }
+}
 
 bool backend_available(Backend b) {
+  switch (b) {
+    case Backend::openmp:
 #ifdef KOKKOS_ENABLE_OPENMP
-  (void)b;
-  return true;
+      return true;
 #else
-  return b == Backend::serial;
+      return false;
+#endif
+    case Backend::cuda:
+#ifdef KOKKOS_ENABLE_CUDA
+      return true;
+#else
+      return false;
+#endif
+    default:
+      return true;
+  }
+}
+
+Backend default_backend() {
+  if (backend_available(Backend::cuda)) return Backend::cuda;
+  return backend_available(Backend::openmp) ? Backend::openmp : Backend::serial;
+}
+
+namespace {
+
+//! The backends this Kokkos was built with, as --backend spells them.
+std::string available_backends() {
+  std::string names = "serial";
+  for (const Backend b : {Backend::openmp, Backend::cuda})
+    if (backend_available(b)) names += std::string(", ") + to_string(b);
+  return names;
+}
+
+//! Kokkos 3.4 initializes every backend it was built with, so a CUDA build without a GPU
+//! stops inside Kokkos::initialize whatever --backend says: say so first, in one line.
+void require_gpu_of_a_cuda_build() {
+#ifdef KOKKOS_ENABLE_CUDA
+  int devices = 0;
+  const cudaError_t status = cudaGetDeviceCount(&devices);
+  if (status != cudaSuccess || devices == 0)
+    throw InputError("--backend", std::string("this granmix is a CUDA build and this machine has no usable GPU (") +
+                                      (status != cudaSuccess ? cudaGetErrorName(status) : "no device") +
+                                      "); a CUDA build starts the GPU whatever --backend says: run a CPU build here "
+                                      "(bash .ci/build)");
 #endif
 }
 
-Backend default_backend() { return backend_available(Backend::openmp) ? Backend::openmp : Backend::serial; }
+}  // namespace
 
 Backend parse_backend(const std::string& name) {
   Backend b;
@@ -32,11 +80,13 @@ Backend parse_backend(const std::string& name) {
     b = Backend::serial;
   else if (name == "openmp")
     b = Backend::openmp;
+  else if (name == "cuda")
+    b = Backend::cuda;
   else
-    throw InputError("--backend", "--backend " + name + ": unknown backend (serial or openmp)");
+    throw InputError("--backend", "--backend " + name + ": unknown backend (serial, openmp or cuda)");
   if (!backend_available(b))
     throw InputError("--backend", "--backend " + name + ": this granmix was built with a Kokkos without " + name +
-                                      " (available: serial; see `granmix info`)");
+                                      " (available: " + available_backends() + "; see `granmix info`)");
   return b;
 }
 
@@ -52,6 +102,7 @@ KokkosSession::KokkosSession(Backend backend, int threads) : backend_(backend) {
   if (threads > 1 && backend == Backend::serial)
     throw InputError("--threads", "--threads " + std::to_string(threads) + ": the serial backend runs one thread");
   if (Kokkos::is_initialized()) return;
+  require_gpu_of_a_cuda_build();
   enable_flush_to_zero();
   setenv("OMP_PROC_BIND", "false", 0);  // 0: a user's own setting wins
   std::vector<std::string> args{"granmix"};
@@ -89,8 +140,17 @@ void print_info(std::ostream& out) {
   out << "granmix " << granmix_version() << "\n";
   out << "Kokkos " << kokkos_version() << "\n";
   out << "backends: serial";
-  if (backend_available(Backend::openmp)) out << " openmp";
+  for (const Backend b : {Backend::openmp, Backend::cuda})
+    if (backend_available(b)) out << " " << to_string(b);
   out << "\ndefault backend: " << to_string(default_backend()) << "\n";
+#ifdef KOKKOS_ENABLE_CUDA
+  cudaDeviceProp device;
+  const int id = Kokkos::Cuda().cuda_device();
+  if (cudaGetDeviceProperties(&device, id) == cudaSuccess)
+    out << "cuda device " << id << ": " << device.name << ", compute capability " << device.major << "." << device.minor
+        << ", " << device.multiProcessorCount << " multiprocessors, "
+        << device.totalGlobalMem / (1024.0 * 1024.0 * 1024.0) << " GiB\n";
+#endif
 #ifdef KOKKOS_ENABLE_OPENMP
   out << "openmp threads: " << Kokkos::OpenMP().concurrency() << " (set with --threads N or OMP_NUM_THREADS)\n";
 #else

@@ -5,14 +5,16 @@
 
 namespace granmix {
 
-enum class Backend { serial, openmp };
+//! cuda: the CUDA build's device (Kokkos::Cuda), its host spaces beside it.
+enum class Backend { serial, openmp, cuda };
 
 const char* to_string(Backend b);
-//! "serial" or "openmp"; throws InputError (key "--backend") for any other name or for a
-//! backend this Kokkos was built without.
+//! "serial", "openmp" or "cuda"; throws InputError (key "--backend") for any other name or for
+//! a backend this Kokkos was built without.
 Backend parse_backend(const std::string& name);
 bool backend_available(Backend b);
-//! OpenMP when Kokkos has it, else Serial.
+//! CUDA when Kokkos has it (a GPU build runs on its GPU unless told otherwise), else OpenMP
+//! when Kokkos has it, else Serial.
 Backend default_backend();
 
 //! The granmix version (the CMake project version).
@@ -23,9 +25,11 @@ std::string kokkos_version();
 //! Kokkos::initialize ... Kokkos::finalize as a scope: every View must die before it does.
 //! Applies the process-wide settings first (flush-to-zero; OMP_PROC_BIND=false unless the
 //! user set it, which silences Kokkos's binding warning and lets the OS place threads on a
-//! shared machine). threads > 0 is passed as --kokkos-threads=N (the only spelling Kokkos 3.4
-//! knows) and checked against the concurrency Kokkos actually runs. If Kokkos is already
-//! initialized (tests), the session uses it and finalizes nothing.
+//! shared machine). A CUDA build needs a GPU whatever the backend (Kokkos 3.4 initializes
+//! every backend it was built with): without one it throws InputError, one line that says
+//! so. threads > 0 is passed as --kokkos-threads=N (the only spelling Kokkos 3.4 knows) and
+//! checked against the concurrency Kokkos actually runs. If Kokkos is already initialized
+//! (tests), the session uses it and finalizes nothing.
 class KokkosSession {
  public:
   KokkosSession(Backend backend, int threads);
@@ -42,7 +46,8 @@ class KokkosSession {
   bool owns_ = false;
 };
 
-//! Versions, backends, default backend and thread count (needs an initialized Kokkos).
+//! Versions, backends, default backend, thread count and the GPU of a CUDA build (needs an
+//! initialized Kokkos).
 void print_info(std::ostream& out);
 
 }  // namespace granmix

@@ -534,6 +534,9 @@ template class RunJob<Kokkos::Serial>;
 #ifdef KOKKOS_ENABLE_OPENMP
 template class RunJob<Kokkos::OpenMP>;
 #endif
+#ifdef KOKKOS_ENABLE_CUDA
+template class RunJob<Kokkos::Cuda>;
+#endif
 
 int run_job(const RunOptions& options) {
   const Scene scene = resolve_scene(options);  // everything about the input is checked first

@@ -43,7 +43,13 @@ if(GRANMIX_SANITIZE)
   target_compile_options(granmix_kernel_tests PRIVATE -fno-sanitize-address-use-after-scope)
 endif()
 
-# One executable, three entries: the same bodies on each backend and thread count.
+# One executable, three entries: the same bodies on each backend and thread count. A CUDA
+# build registers none: its executable needs a GPU to start at all (Kokkos initializes every
+# backend it was built with), so it is only compiled here and run by perf/device_check.sh on
+# a GPU machine, there on cuda, serial and openmp.
+if(GRANMIX_HAVE_CUDA)
+  return()
+endif()
 add_test(NAME kernels.serial COMMAND granmix_kernel_tests --backend=serial)
 set_tests_properties(kernels.serial PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 if(GRANMIX_HAVE_OPENMP)

@@ -1,4 +1,4 @@
-// The kernel suite's hooks of the shared test main: --backend=serial|openmp picks the
+// The kernel suite's hooks of the shared test main: --backend=serial|openmp|cuda picks the
 // backend; the thread count Kokkos actually runs is printed and checked against
 // --kokkos-threads=N, since Kokkos 3.4 silently ignores thread flags it does not know.
 #include "backend.hpp"
@@ -33,8 +33,8 @@ bool check_backend() {
     std::cerr << e.what() << "\n";
     return false;
   }
-  if (test::backend == Backend::serial) {
-    std::cout << "granmix tests: backend serial\n";
+  if (test::backend != Backend::openmp) {
+    std::cout << "granmix tests: backend " << to_string(test::backend) << "\n";
     return true;
   }
   const int threads = dispatch_backend(test::backend, [](auto space) { return space.concurrency(); });

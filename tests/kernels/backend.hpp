@@ -1,5 +1,5 @@
 #pragma once
-// Runs a test body on the backend chosen on the command line (--backend=serial|openmp; the
+// Runs a test body on the backend chosen on the command line (--backend=serial|openmp|cuda; the
 // kernel suite's hook of the shared main reads it, backend.cpp), through the project's one
 // dispatch from a Backend to its execution space (src/driver/dispatch_backend.hpp).
 #include "driver/dispatch_backend.hpp"
