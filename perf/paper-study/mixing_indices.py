@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The field's mixing indices (Lacey, nearest-neighbour, Doucet) for the paper's runs at
-mu = 0.2 and 1.0 and Hooke against Hertz (mu = 0.5), beside their P_B, from the runs' snapshots
+mu = 0.2 and 1.0 and Hooke against Hertz (mu = 0.8, and 0.5 when its runs exist), beside their P_B, from the runs' snapshots
 (one a second: `granmix analyze` computes the indices per snapshot into /analysis), and Lacey's
 dependence on its sample cell for the settled bed and after 100 s.
 
@@ -28,21 +28,22 @@ study = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "perf/paper-study/stu
 granmix = sys.argv[2] if len(sys.argv) > 2 else "build/apps/granmix"
 out = pathlib.Path("perf/paper-study/mixing")
 out.mkdir(parents=True, exist_ok=True)
-SETTINGS = [("mu_0.2", "Hooke, mu = 0.2"), ("mu_1.0", "Hooke, mu = 1.0"), ("mu_0.5", "Hooke, mu = 0.5"),
-            ("law_hertz_0.5", "Hertz, mu = 0.5")]
+SETTINGS = [("mu_0.2", "Hooke, mu = 0.2"), ("mu_0.5", "Hooke, mu = 0.5"), ("mu_0.8", "Hooke, mu = 0.8"),
+            ("mu_1.0", "Hooke, mu = 1.0"), ("law_hertz_0.8", "Hertz, mu = 0.8"), ("law_hertz_0.5", "Hertz, mu = 0.5")]
 INDICES = [("Lacey", "Lacey M"), ("NNM", "nearest-neighbour index"), ("Doucet_radius", "Doucet (radius)")]
 rows = {r["run"]: r for r in csv.DictReader(open(study / "summary.csv"))}
 
 
 def analysed(path):
-    """/analysis of a run's output, computed by granmix analyze when the file has no indices yet."""
-    with h5py.File(path, "r") as f:
-        done = "analysis" in f and "Lacey" in f["analysis"]
-    if not done:
-        subprocess.run([granmix, "analyze", str(path)], check=True, stdout=subprocess.DEVNULL)
-    with h5py.File(path, "r") as f:
-        a = f["analysis"]
-        return {k: a[k][()] for k in ["t"] + [i for i, _ in INDICES]}
+    """/analysis of a run's output: granmix analyze of a copy (analyze writes /analysis and
+    /summary into the file it reads; the study's outputs stay as the runs wrote them)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        copy = pathlib.Path(tmp) / "run.h5"
+        shutil.copy(path, copy)
+        subprocess.run([granmix, "analyze", str(copy)], check=True, stdout=subprocess.DEVNULL)
+        with h5py.File(copy, "r") as f:
+            a = f["analysis"]
+            return {k: a[k][()] for k in ["t"] + [i for i, _ in INDICES]}
 
 
 def members(setting):

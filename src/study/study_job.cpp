@@ -169,13 +169,16 @@ void run_runs(const StudyPlan& plan, const StudyOptions& options, const StudyFol
             out << plan.runs[i].name << ": its output could not be put in place: " << e.what() << "\n";
           }
           status[i] = done ? RunStatus{RunState::ran, *done} : RunStatus{RunState::failed, attempts[k].started};
-          out << "[" << ++finished << "/" << total << "] " << (done ? "done " : "FAILED ") << plan.runs[i].name
-              << " in " << std::fixed << std::setprecision(1) << o.wall_seconds << std::defaultfloat
-              << " s, exit status " << o.exit_status;
+          const bool stopped = !done && (o.exit_status == 128 + SIGTERM || o.exit_status == 128 + SIGINT);
+          out << "[" << ++finished << "/" << total << "] "
+              << (done      ? "done "
+                  : stopped ? "stopped "
+                            : "FAILED ")
+              << plan.runs[i].name << " in " << std::fixed << std::setprecision(1) << o.wall_seconds
+              << std::defaultfloat << " s, exit status " << o.exit_status;
           if (!done) {
             out << " (log " << commands[k].log_file;
-            if (o.exit_status == 128 + SIGTERM || o.exit_status == 128 + SIGINT)
-              out << "; it resumes from its checkpoint next time";
+            if (stopped) out << "; it resumes from its checkpoint next time";
             out << ")";
           }
           out << std::endl;

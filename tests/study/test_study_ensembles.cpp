@@ -231,7 +231,7 @@ TEST(StudyResume, RunsStoppedAtRandomPointsEndBitwiseEqualToRunsNeverStopped) {
   std::mt19937 random(20261223);
   std::uniform_real_distribution<double> when(0.1 * seconds, 0.5 * seconds);
   const std::vector<std::string> cut{"study", dir + "/resume.toml", "--jobs", "2", "-o", dir + "/cut", "--no-figures"};
-  int resumed = 0;
+  int resumed = 0, stopped = 0;
   for (int attempt = 0; attempt < 40; ++attempt) {
     const int pid = apptest::spawn_granmix(cut, dir, dir + "/cut.out", dir + "/cut.err");
     const auto wait = std::chrono::duration<double>(when(random));
@@ -271,10 +271,16 @@ TEST(StudyResume, RunsStoppedAtRandomPointsEndBitwiseEqualToRunsNeverStopped) {
     }
     const std::string out = read_text(dir + "/cut.out");
     for (std::size_t at = out.find("resume "); at != std::string::npos; at = out.find("resume ", at + 1)) ++resumed;
+    if (!ended && !kill9) {  // the runs a SIGTERM stopped are reported as stopped, not failed
+      EXPECT_EQ(out.find("FAILED "), std::string::npos) << out;
+      for (std::size_t at = out.find("] stopped "); at != std::string::npos; at = out.find("] stopped ", at + 1))
+        ++stopped;
+    }
     if (ended && WIFEXITED(status) && WEXITSTATUS(status) == 0) break;
   }
   ASSERT_EQ(run_granmix(cut).rc, 0);
   EXPECT_GT(resumed, 0) << "no run was ever resumed: stop later";
+  EXPECT_GT(stopped, 0) << "no SIGTERM stopped a run";
   // A resumed run continued its own checkpoint (its child says so in its log), and its marker
   // names the times it resumed from.
   int continued = 0;
