@@ -41,8 +41,9 @@ struct GearCorrect {
   //! offset j0 (value j is component j % 3 of particle j / 3); the chunk's arrays (forces,
   //! masses, guard bounds, squares) are flat in the same order. Returns whether one of the
   //! values tripped the position or finite check.
-  template <bool PredictNext, class R>
-  KOKKOS_FORCEINLINE_FUNCTION bool lanes(const GearFactors& gl, const int j, const int at, ChunkValues& c) const {
+  template <bool PredictNext, class R, int Chunk>
+  KOKKOS_FORCEINLINE_FUNCTION bool lanes(const GearFactors& gl, const int j, const int at,
+                                         ChunkValues<Chunk>& c) const {
     using Ops = simd::Ops<R>;
     GearColumnT<R> t = load_column<R>(s, false, j), r = load_column<R>(s, true, j);
     gear_correct_column(t, gl.gx, Ops::load(c.force + at) / Ops::load(c.mass + at) - t.q[2]);
@@ -65,33 +66,7 @@ struct GearCorrect {
 
   template <bool PredictNext>
   KOKKOS_INLINE_FUNCTION real step(const int chunk) const {
-    using Pack = simd::PackFor<ExecSpace>;
-    constexpr int W = simd::width<Pack>;
-    const GearFactors gl = g;  // local: stores to double arrays could alias a member
-    const int begin = chunk * kStepChunk, end = begin + kStepChunk < n ? begin + kStepChunk : n;
-    const int m = end - begin, j0 = 3 * begin, j1 = 3 * end;
-    // The chunk's forces, torques, masses and guard bounds, flat like the state (mass and
-    // inertia repeated per component), read by the packs below.
-    ChunkValues c;
-    c.fill(s, forces, guard.limits, begin, end);
-    bool tripped = false;
-    // Packs over the chunk's values, then the values of a partial last pack one by one.
-    int j = j0;
-    for (; j + W <= j1; j += W) tripped |= lanes<PredictNext, Pack>(gl, j, j - j0, c);
-    for (; j < j1; ++j) tripped |= lanes<PredictNext, real>(gl, j, j - j0, c);
-    // The corrected |v|^2 (the speed guard) and, after the prediction, |x - x_at_build|^2.
-    real speed2[kStepChunk], disp2[kStepChunk];
-    sum_components(c.speed_sq, m, speed2);
-    const real max_speed_sq = guard.limits.speed_sq;
-    for (int l = 0; l < m; ++l) tripped |= speed2[l] > max_speed_sq;
-    if (tripped) report_tripped(s, guard, c, begin, end, speed2);
-    real worst = 0;
-    if (PredictNext) {
-      sum_components(c.disp_sq, m, disp2);
-      for (int l = 0; l < m; ++l)
-        if (disp2[l] > worst) worst = disp2[l];
-    }
-    return worst;
+    return finish_chunk<ExecSpace, PredictNext>(*this, g, chunk);
   }
 
   //! Correct only.
@@ -109,7 +84,7 @@ void gear_correct(const ExecSpace& space, const ParticleStore<typename ExecSpace
                   const ForceSource& forces, const DeviceGuard<typename ExecSpace::memory_space>& guard,
                   const GearFactors& g) {
   Kokkos::parallel_for(
-      "granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
+      "granmix::GearCorrect", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks<ExecSpace>(s.size())),
       GearCorrect<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, g, s.size()});
 }
 
@@ -121,7 +96,7 @@ real gear_correct_predict(const ExecSpace& space, const ParticleStore<typename E
                           const DeviceGuard<typename ExecSpace::memory_space>& guard, const GearFactors& g) {
   real max_disp2 = 0;
   Kokkos::parallel_reduce(
-      "granmix::GearCorrectPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
+      "granmix::GearCorrectPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks<ExecSpace>(s.size())),
       GearCorrect<ExecSpace, ForceSource>{s, forces, x_at_build, guard, g, s.size()}, Kokkos::Max<real>(max_disp2));
   return max_disp2;
 }

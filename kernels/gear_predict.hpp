@@ -79,20 +79,8 @@ struct GearPredict {
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int chunk, real& max_disp2) const {
-    using Pack = simd::PackFor<ExecSpace>;
-    constexpr int W = simd::width<Pack>;
-    const GearFactors gl = g;  // local: stores to double arrays could alias a member
-    const int begin = chunk * kStepChunk, end = begin + kStepChunk < n ? begin + kStepChunk : n;
-    const int j0 = 3 * begin, j1 = 3 * end;
-    real u2[3 * kStepChunk];  // the squared displacement of each value of the chunk
-    const real* x_built = x_at_build.data();
-    int j = j0;
-    for (; j + W <= j1; j += W) values<Pack>(gl, j, x_built, u2 + (j - j0));
-    for (; j < j1; ++j) values<real>(gl, j, x_built, u2 + (j - j0));
-    real disp2[kStepChunk];
-    sum_components(u2, end - begin, disp2);
-    for (int l = 0; l < end - begin; ++l)
-      if (disp2[l] > max_disp2) max_disp2 = disp2[l];
+    const real disp2 = start_chunk<ExecSpace>(*this, g, x_at_build.data(), chunk);
+    if (disp2 > max_disp2) max_disp2 = disp2;
   }
 };
 
@@ -101,7 +89,8 @@ template <class ExecSpace>
 real gear_predict(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                   const VecView<typename ExecSpace::memory_space>& x_at_build, const GearFactors& g) {
   real max_disp2 = 0;
-  Kokkos::parallel_reduce("granmix::GearPredict", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
+  Kokkos::parallel_reduce("granmix::GearPredict",
+                          Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks<ExecSpace>(s.size())),
                           GearPredict<ExecSpace>{s, x_at_build, g, s.size()}, Kokkos::Max<real>(max_disp2));
   return max_disp2;
 }

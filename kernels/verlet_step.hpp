@@ -46,21 +46,14 @@ struct VerletStart {
   VerletFactors f;
   int n;
 
+  template <class R>
+  KOKKOS_FORCEINLINE_FUNCTION void values(const VerletFactors& fl, const int j, const real* x_built, real* u2) const {
+    verlet_kick_drift<R>(s, fl, x_built, j, u2);
+  }
+
   KOKKOS_INLINE_FUNCTION void operator()(const int chunk, real& max_disp2) const {
-    using Pack = simd::PackFor<ExecSpace>;
-    constexpr int W = simd::width<Pack>;
-    const VerletFactors fl = f;
-    const int begin = chunk * kStepChunk, end = begin + kStepChunk < n ? begin + kStepChunk : n;
-    const int j0 = 3 * begin, j1 = 3 * end;
-    real u2[3 * kStepChunk];
-    const real* x_built = x_at_build.data();
-    int j = j0;
-    for (; j + W <= j1; j += W) verlet_kick_drift<Pack>(s, fl, x_built, j, u2 + (j - j0));
-    for (; j < j1; ++j) verlet_kick_drift<real>(s, fl, x_built, j, u2 + (j - j0));
-    real disp2[kStepChunk];
-    sum_components(u2, end - begin, disp2);
-    for (int l = 0; l < end - begin; ++l)
-      if (disp2[l] > max_disp2) max_disp2 = disp2[l];
+    const real disp2 = start_chunk<ExecSpace>(*this, f, x_at_build.data(), chunk);
+    if (disp2 > max_disp2) max_disp2 = disp2;
   }
 };
 
@@ -76,8 +69,9 @@ struct VerletFinish {
   VerletFactors f;
   int n;
 
-  template <bool StartNext, class R>
-  KOKKOS_FORCEINLINE_FUNCTION bool lanes(const VerletFactors& fl, const int j, const int at, ChunkValues& c) const {
+  template <bool StartNext, class R, int Chunk>
+  KOKKOS_FORCEINLINE_FUNCTION bool lanes(const VerletFactors& fl, const int j, const int at,
+                                         ChunkValues<Chunk>& c) const {
     using Ops = simd::Ops<R>;
     const R a = Ops::load(c.force + at) / Ops::load(c.mass + at);
     const R alpha = Ops::load(c.torque + at) / Ops::load(c.inertia + at);
@@ -104,29 +98,7 @@ struct VerletFinish {
 
   template <bool StartNext>
   KOKKOS_INLINE_FUNCTION real step(const int chunk) const {
-    using Pack = simd::PackFor<ExecSpace>;
-    constexpr int W = simd::width<Pack>;
-    const VerletFactors fl = f;  // local: stores to double arrays could alias a member
-    const int begin = chunk * kStepChunk, end = begin + kStepChunk < n ? begin + kStepChunk : n;
-    const int m = end - begin, j0 = 3 * begin, j1 = 3 * end;
-    ChunkValues c;
-    c.fill(s, forces, guard.limits, begin, end);
-    bool tripped = false;
-    int j = j0;
-    for (; j + W <= j1; j += W) tripped |= lanes<StartNext, Pack>(fl, j, j - j0, c);
-    for (; j < j1; ++j) tripped |= lanes<StartNext, real>(fl, j, j - j0, c);
-    real speed2[kStepChunk], disp2[kStepChunk];
-    sum_components(c.speed_sq, m, speed2);
-    const real max_speed_sq = guard.limits.speed_sq;
-    for (int l = 0; l < m; ++l) tripped |= speed2[l] > max_speed_sq;
-    if (tripped) report_tripped(s, guard, c, begin, end, speed2);
-    real worst = 0;
-    if (StartNext) {
-      sum_components(c.disp_sq, m, disp2);
-      for (int l = 0; l < m; ++l)
-        if (disp2[l] > worst) worst = disp2[l];
-    }
-    return worst;
+    return finish_chunk<ExecSpace, StartNext>(*this, f, chunk);
   }
 
   //! Finish the step only.
@@ -143,7 +115,8 @@ template <class ExecSpace>
 real verlet_start(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                   const VecView<typename ExecSpace::memory_space>& x_at_build, const VerletFactors& f) {
   real max_disp2 = 0;
-  Kokkos::parallel_reduce("granmix::VerletStart", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
+  Kokkos::parallel_reduce("granmix::VerletStart",
+                          Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks<ExecSpace>(s.size())),
                           VerletStart<ExecSpace>{s, x_at_build, f, s.size()}, Kokkos::Max<real>(max_disp2));
   return max_disp2;
 }
@@ -154,7 +127,7 @@ void verlet_finish(const ExecSpace& space, const ParticleStore<typename ExecSpac
                    const ForceSource& forces, const DeviceGuard<typename ExecSpace::memory_space>& guard,
                    const VerletFactors& f) {
   Kokkos::parallel_for(
-      "granmix::VerletFinish", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
+      "granmix::VerletFinish", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks<ExecSpace>(s.size())),
       VerletFinish<ExecSpace, ForceSource>{s, forces, VecView<typename ExecSpace::memory_space>(), guard, f, s.size()});
 }
 
@@ -165,9 +138,9 @@ real verlet_finish_start(const ExecSpace& space, const ParticleStore<typename Ex
                          const ForceSource& forces, const VecView<typename ExecSpace::memory_space>& x_at_build,
                          const DeviceGuard<typename ExecSpace::memory_space>& guard, const VerletFactors& f) {
   real max_disp2 = 0;
-  Kokkos::parallel_reduce("granmix::VerletFinishStart", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks(s.size())),
-                          VerletFinish<ExecSpace, ForceSource>{s, forces, x_at_build, guard, f, s.size()},
-                          Kokkos::Max<real>(max_disp2));
+  Kokkos::parallel_reduce(
+      "granmix::VerletFinishStart", Kokkos::RangePolicy<ExecSpace>(space, 0, step_chunks<ExecSpace>(s.size())),
+      VerletFinish<ExecSpace, ForceSource>{s, forces, x_at_build, guard, f, s.size()}, Kokkos::Max<real>(max_disp2));
   return max_disp2;
 }
 
