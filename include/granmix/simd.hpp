@@ -15,6 +15,14 @@
 //! a rerun: both give the same AVX2 arithmetic, so the package buys nothing here. Highway's
 //! model (a target chosen per function at run time) does not fit functors compiled once per
 //! backend.
+//!
+//! A CUDA build computes with width 1 on every backend, its OpenMP and Serial ones too (granmix
+//! info says so): nvcc 11.8's front end does not parse libstdc++'s <experimental/simd> (its GCC
+//! vector conversions: "invalid type conversion", tried with g++-11's), and a Kokkos built with
+//! CUDA refuses a translation unit that nvcc does not compile, so its host kernels cannot be
+//! compiled apart by the host compiler either. The results are the same (a pack does the scalar
+//! path's operations); only the CPU speed of a CUDA build is lower, and a CPU build is what CPU
+//! runs use.
 #include <Kokkos_Core.hpp>
 
 #if !defined(KOKKOS_ENABLE_CUDA) && !defined(KOKKOS_ENABLE_HIP) && !defined(KOKKOS_ENABLE_SYCL) && \

@@ -2,6 +2,7 @@
 #include "driver/backend.hpp"
 
 #include <granmix/runtime.hpp>
+#include <granmix/simd.hpp>
 #include <scene/input_error.hpp>
 
 #include <Kokkos_Core.hpp>
@@ -143,6 +144,8 @@ void print_info(std::ostream& out) {
   for (const Backend b : {Backend::openmp, Backend::cuda})
     if (backend_available(b)) out << " " << to_string(b);
   out << "\ndefault backend: " << to_string(default_backend()) << "\n";
+  // The CPU backends' SIMD width (a CUDA build has width 1 on them too: include/granmix/simd.hpp).
+  out << "simd width (serial, openmp): " << simd::width<simd::PackFor<Kokkos::Serial>> << " doubles\n";
 #ifdef KOKKOS_ENABLE_CUDA
   cudaDeviceProp device;
   const int id = Kokkos::Cuda().cuda_device();
