@@ -59,8 +59,8 @@ std::string available_backends() {
   return names;
 }
 
-//! Kokkos 3.4 initializes every backend it was built with, so a CUDA build without a GPU
-//! stops inside Kokkos::initialize whatever --backend says: say so first, in one line.
+}  // namespace
+
 void require_gpu_of_a_cuda_build() {
 #ifdef KOKKOS_ENABLE_CUDA
   int devices = 0;
@@ -72,8 +72,6 @@ void require_gpu_of_a_cuda_build() {
                                       "(bash .ci/build)");
 #endif
 }
-
-}  // namespace
 
 Backend parse_backend(const std::string& name) {
   Backend b;

@@ -17,6 +17,12 @@ bool backend_available(Backend b);
 //! when Kokkos has it, else Serial.
 Backend default_backend();
 
+//! In a CUDA build, throws InputError (one line) when the machine has no usable GPU: Kokkos 3.4
+//! initializes every backend it was built with, so nothing of such a build runs without one.
+//! Nothing in a CPU build. KokkosSession calls it first; a program that starts Kokkos itself
+//! (the kernel tests) calls it before.
+void require_gpu_of_a_cuda_build();
+
 //! The granmix version (the CMake project version).
 const char* granmix_version();
 //! KOKKOS_VERSION as "major.minor.patch".

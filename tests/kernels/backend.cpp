@@ -22,6 +22,12 @@ int read_options(int argc, char** argv) {
     if (std::strncmp(argv[a], "--backend=", 10) == 0) backend_option = argv[a] + 10;
     if (std::strncmp(argv[a], "--kokkos-threads=", 17) == 0) expected_threads = std::atoi(argv[a] + 17);
   }
+  try {
+    granmix::require_gpu_of_a_cuda_build();  // a CUDA build's suite needs a GPU whatever the backend
+  } catch (const std::exception& e) {
+    std::cerr << "granmix tests: " << e.what() << "\n";
+    return 2;
+  }
   return -1;
 }
 
