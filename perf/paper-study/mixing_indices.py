@@ -50,11 +50,22 @@ def members(setting):
     return sorted(study.glob(f"runs/{setting}_m[0-9].h5"))
 
 
-series = {}
+def stopped_members(setting):
+    """The outputs of a setting's runs that the guard stopped (up to their last row), when the
+    setting has no finished run: drawn to where they stopped, left out of the table."""
+    if members(setting):
+        return []
+    return sorted(study.glob(f".partial/{setting}_m[0-9]/run/{setting}_m[0-9].h5"))
+
+
+series, stopped = {}, {}
 for setting, _ in SETTINGS:
     data = [analysed(p) for p in members(setting)]
     if data:
         series[setting] = data
+    cut = [analysed(p) for p in stopped_members(setting)]
+    if cut:
+        stopped[setting] = cut
 
 lines = ["# Mixing indices of the paper's runs", "",
          "Made by `perf/paper-study/mixing_indices.py` from the runs' snapshots (one a second; "
@@ -111,6 +122,11 @@ for k, (setting, label) in enumerate(SETTINGS):
         ax.set_title(title)
         ax.set_xlabel("t [s]")
         ax.grid(alpha=0.3)
+for k, (setting, label) in enumerate(SETTINGS):
+    for m, d in enumerate(stopped.get(setting, [])):
+        for ax, (index, _) in zip(axes, INDICES):
+            ax.plot(d["t"], d[index], color=f"C{k}", lw=0.8, ls="--",
+                    label=f"{label}, stopped by the guard ({len(stopped[setting])})" if m == 0 else None)
 axes[0].legend(fontsize="small")
 fig.tight_layout()
 fig.savefig(out / "mixing_indices.png", dpi=120)
@@ -131,5 +147,9 @@ if base:
                 t, m = f["analysis"]["t"][()], f["analysis"]["Lacey"][()]
             lines.append(f"| {cell} | {m[np.argmin(abs(t))]:.3f} | {m[np.argmin(abs(t - 100))]:.3f} |")
 
+if stopped:
+    ends = {name: ", ".join("%.0f" % d["t"][-1] for d in runs) for name, runs in stopped.items()}
+    lines += ["", "Drawn dashed, left out of the table: the runs the stability guard stopped before 100 s, up to their "
+              "last snapshot: " + ", ".join(f"{name} (ending at {t} s)" for name, t in ends.items()) + "."]
 (out / "mixing_indices.md").write_text("\n".join(lines) + "\n")
 print("\n".join(lines))
