@@ -54,6 +54,8 @@ def compare(a, b, what="difference"):
         return "not yet run"
     d = b[0] - a[0]
     e = math.hypot(a[1], b[1])
+    if not math.isfinite(e):
+        return f"{what} {d:+.3g} (a setting of one member: no error bar, no verdict)"
     ratio = abs(d) / e if e > 0 else float("inf")
     verdict = "**beyond 2 SE**" if ratio > 2 else "within 2 SE"
     return f"{what} {d:+.3g} ± {e:.2g} ({ratio:.1f} SE: {verdict})"
@@ -65,7 +67,7 @@ def relative(a, b):
         return "–"
     r = b[0] / a[0] - 1
     e = (b[0] / a[0]) * math.hypot(a[1] / a[0], b[1] / b[0])
-    return f"{100 * r:+.1f} ± {100 * e:.1f} %"
+    return f"{100 * r:+.1f} ± {100 * e:.1f} %" if math.isfinite(e) else f"{100 * r:+.1f} % (one member: no error bar)"
 
 
 def start_of(name, column):

@@ -227,19 +227,40 @@ TEST(StudyResume, RunsStoppedAtRandomPointsEndBitwiseEqualToRunsNeverStopped) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // Stopped again and again, at random times (SIGTERM to the study, or SIGKILL to it and its
-  // children: the loss of the machine), until it finishes.
+  // children: the loss of the machine), until it finishes. The first stop comes a little
+  // after the first checkpoint of a run exists, so that whatever the machine's load (the
+  // reference's time above may be measured slower than the attempts run) one run resumes.
   std::mt19937 random(20261223);
-  std::uniform_real_distribution<double> when(0.1 * seconds, 0.5 * seconds);
+  std::uniform_real_distribution<double> when(0.1 * seconds, 0.5 * seconds), after_checkpoint(0.0, 0.1 * seconds);
   const std::vector<std::string> cut{"study", dir + "/resume.toml", "--jobs", "2", "-o", dir + "/cut", "--no-figures"};
+  auto a_checkpoint_exists = [&] {
+    std::error_code ec;
+    for (fs::recursive_directory_iterator it(dir + "/cut/.partial", ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      const fs::path folder = it->path().parent_path();  // a run's: .partial/NAME/run/
+      if (folder.filename() == "run" && folder.parent_path().filename() != "bed" && name.size() > 14 &&
+          name.compare(name.size() - 14, 14, ".checkpoint.h5") == 0)
+        return true;
+    }
+    return false;
+  };
   int resumed = 0, stopped = 0;
   for (int attempt = 0; attempt < 40; ++attempt) {
     const int pid = apptest::spawn_granmix(cut, dir, dir + "/cut.out", dir + "/cut.err");
-    const auto wait = std::chrono::duration<double>(when(random));
     const bool kill9 = attempt % 2 == 1;
     int status = 0;
-    const auto until = std::chrono::steady_clock::now() + wait;
     bool ended = false;
-    while (std::chrono::steady_clock::now() < until)
+    if (attempt == 0)
+      while (!a_checkpoint_exists())
+        if (::waitpid(pid, &status, WNOHANG) == pid) {
+          ended = true;
+          break;
+        } else {
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+    const auto wait = std::chrono::duration<double>(attempt == 0 ? after_checkpoint(random) : when(random));
+    const auto until = std::chrono::steady_clock::now() + wait;
+    while (!ended && std::chrono::steady_clock::now() < until)
       if (::waitpid(pid, &status, WNOHANG) == pid) {
         ended = true;
         break;
