@@ -167,7 +167,10 @@ print("\n## P_B stroke by stroke\n")
 by = {}
 for s in strokes:
     by.setdefault(s["setting"], {}).setdefault(int(s["stroke"]), []).append(float(s["P_B_cm_s"]))
-for name in ("mu_0.2", "mu_0.5", "mu_1.0", "law_hertz_0.8", "mu_0.5_400s"):
+per_member = {}
+for s in strokes:
+    per_member.setdefault(s["setting"], {}).setdefault(s["member"], {})[int(s["stroke"])] = float(s["P_B_cm_s"])
+for name in ("mu_0.2", "mu_0.35", "mu_0.5", "mu_0.65", "mu_0.8", "mu_1.0", "law_hertz_0.8", "mu_0.5_400s"):
     if name not in by:
         continue
     cells = []
@@ -176,6 +179,13 @@ for name in ("mu_0.2", "mu_0.5", "mu_1.0", "law_hertz_0.8", "mu_0.5_400s"):
         sem = v.std(ddof=1) / math.sqrt(len(v)) if len(v) > 1 else float("nan")
         cells.append(f"{v.mean():.2f}" + (f"±{sem:.2f}" if math.isfinite(sem) else ""))
     print(f"- {name} (cm/s, strokes 0, 1, ...): " + ", ".join(cells))
+    # How much it falls: the last two strokes' mean over the first two's, per member.
+    ratios = [np.mean([m[8], m[9]]) / np.mean([m[0], m[1]]) for m in per_member[name].values() if all(k in m for k in (0, 1, 8, 9))]
+    if ratios:
+        v = np.array(ratios)
+        sem = v.std(ddof=1) / math.sqrt(len(v)) if len(v) > 1 else float("nan")
+        print(f"  strokes 8-9 over strokes 0-1: {v.mean():.3f}" + (f" ± {sem:.3f}" if math.isfinite(sem) else "") +
+              f" ({len(v)} of 3)")
 
 print("\n## P_B by the paper's equation and the plain time mean of Pi(t) over [1, 100] s\n")
 print("| setting | P_B (root of the time-mean of Pi², [0, 100] s) | mean of Pi(t) over [1, 100] s | ratio |")

@@ -143,7 +143,7 @@ void print_info(std::ostream& out) {
     if (backend_available(b)) out << " " << to_string(b);
   out << "\ndefault backend: " << to_string(default_backend()) << "\n";
   // The CPU backends' SIMD width (a CUDA build has width 1 on them too: include/granmix/simd.hpp).
-  out << "simd width (serial, openmp): " << simd::width<simd::PackFor<Kokkos::Serial>> << " doubles\n";
+  out << "simd width of the CPU backends: " << simd::width<simd::PackFor<Kokkos::Serial>> << " doubles\n";
 #ifdef KOKKOS_ENABLE_CUDA
   cudaDeviceProp device;
   const int id = Kokkos::Cuda().cuda_device();

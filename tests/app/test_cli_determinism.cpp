@@ -28,7 +28,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool have_openmp() { return run_granmix({"info"}).out.find("openmp") != std::string::npos; }
+//! Whether granmix info's line "backends: serial openmp ..." names openmp.
+bool have_openmp() {
+  const std::string out = run_granmix({"info"}).out;
+  const std::size_t line = out.find("backends:");
+  return line != std::string::npos &&
+         out.substr(line, out.find('\n', line) - line).find(" openmp") != std::string::npos;
+}
 
 bool have_h5py() { return std::system("/usr/bin/python3 -c 'import h5py, numpy' >/dev/null 2>&1") == 0; }
 

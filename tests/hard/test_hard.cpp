@@ -36,8 +36,11 @@ bool reduced() {
 
 //! "2" where the binary has OpenMP, "1" in a Serial-only build (which refuses --threads 2).
 std::string two_threads_if_openmp() {
-  const Result info = run_granmix({"info"});
-  return info.out.find("openmp") != std::string::npos ? "2" : "1";
+  const std::string out = run_granmix({"info"}).out;  // its line "backends: serial openmp ..."
+  const std::size_t line = out.find("backends:");
+  return line != std::string::npos && out.substr(line, out.find('\n', line) - line).find(" openmp") != std::string::npos
+             ? "2"
+             : "1";
 }
 
 std::string num(double x) {
