@@ -10,6 +10,7 @@
 #include <granmix/guard.hpp>
 
 #include <driver/backend.hpp>
+#include <driver/exit_status.hpp>
 #include <driver/run_analysis.hpp>
 #include <driver/run_job.hpp>
 #include <io/io_error.hpp>
@@ -232,6 +233,11 @@ CLI::App* add_study_command(CLI::App& app, granmix::study::StudyOptions& o) {
                  "Run nothing: summary.csv and the figures of the finished runs, and which runs are unfinished")
       ->disable_flag_override();
   study
+      ->add_flag("--retry-failed", o.retry_failed,
+                 "Run again the runs whose simulation failed (exit status 3, the guard): without it they stay "
+                 "failed, since the same run fails the same way again")
+      ->disable_flag_override();
+  study
       ->add_flag("--print-unfinished", o.print_unfinished,
                  "Print 'settle' or 'settled', the array indices of the runs and of the continuations neither "
                  "finished nor running, 'runs HASH' of the run names (the Slurm script's submit step)")
@@ -297,13 +303,13 @@ int main(int argc, char** argv) {
     return main_or_throw(argc, argv);
   } catch (const granmix::InputError& e) {
     std::cerr << "granmix: " << e.what() << "\n";
-    return 2;
+    return granmix::kExitBadInput;
   } catch (const granmix::IoError& e) {
     std::cerr << "granmix: output error: " << e.what() << "\n";
-    return 1;
+    return granmix::kExitError;
   } catch (const granmix::EngineError& e) {
     std::cerr << "granmix: the simulation failed: " << e.what() << "\n";
-    return 3;
+    return granmix::kExitSimulationFailed;
   } catch (const std::exception& e) {
     std::cerr << "granmix: error: " << e.what() << "\n";
     return 1;

@@ -12,6 +12,7 @@
 #include "study/summary_table.hpp"
 #include "study/unfinished_report.hpp"
 
+#include <driver/exit_status.hpp>
 #include <driver/stop_signal.hpp>
 #include <io/io_error.hpp>
 #include <io/results_copy.hpp>
@@ -95,6 +96,12 @@ std::vector<RunStatus> states_on_disk(const StudyPlan& plan, const StudyFolder& 
     }
   }
   return s;
+}
+
+//! Whether the run's last attempt ended with its simulation failing: the same scene and binary
+//! fail the same way again (the engine is deterministic), so it is not retried unasked.
+bool fails_again(const RunStatus& s) {
+  return s.state == RunState::failed && s.marker.exit_status == kExitSimulationFailed;
 }
 
 //! Runs the selected runs that are neither finished nor claimed elsewhere, up to --jobs at a
@@ -228,6 +235,7 @@ void report_unfinished(const StudyPlan& plan, const StudyFolder& folder, const s
       out << ", exit status " << code;
       if (code == 128 + SIGTERM) out << " (SIGTERM: under Slurm, the time limit or scancel; it resumes)";
       if (code == 128 + SIGINT) out << " (SIGINT; it resumes)";
+      if (code == kExitSimulationFailed) out << " (the simulation failed; kept unless --retry-failed)";
       out << ", log " << folder.log(plan.runs[i].name);
     }
     if (status[i].state == RunState::waiting) out << " (for " << plan.runs[*plan.runs[i].continues].name << ")";
@@ -257,12 +265,15 @@ int emit_slurm(const StudyPlan& plan, const StudyOptions& options, std::ostream&
   return 0;
 }
 
-int print_unfinished(const StudyPlan& plan, const StudyFolder& folder, std::ostream& out) {
+int print_unfinished(const StudyPlan& plan, const StudyOptions& options, const StudyFolder& folder, std::ostream& out) {
   UnfinishedReport report;
   report.settled = folder.bed_fingerprint().has_value();
-  // A run another process is working on now (a task of an array still running) is its.
+  // A run another process is working on now (a task of an array still running) is its; a run
+  // whose simulation failed is not resubmitted unasked.
+  const std::vector<RunStatus> on_disk = states_on_disk(plan, folder);
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     if (folder.finished(i) || claimed_elsewhere(plan.out_dir, plan.runs[i].name)) continue;
+    if (!options.retry_failed && fails_again(on_disk[i])) continue;
     std::string& list = plan.runs[i].continues ? report.continuations : report.runs;
     list += (list.empty() ? "" : ",") + std::to_string(i);
   }
@@ -278,7 +289,7 @@ int run_study(const StudyOptions& options, std::ostream& out) {
   const StudyFolder folder(plan);
   const std::size_t n = plan.runs.size();
   if (!options.emit_slurm.empty()) return emit_slurm(plan, options, out);
-  if (options.print_unfinished) return print_unfinished(plan, folder, out);
+  if (options.print_unfinished) return print_unfinished(plan, options, folder, out);
   const bool only = !options.only.empty();  // some runs: Slurm array tasks
   const std::vector<std::size_t> selected = [&] {
     if (only) return select_runs(plan, options.only);
@@ -309,9 +320,18 @@ int run_study(const StudyOptions& options, std::ostream& out) {
     if (const int bed_status = ensure_bed(plan, options, folder, out)) return bed_status;
     if (options.settle_only) return 0;
     status = states_on_disk(plan, folder);
-    for (const std::size_t i : selected)
+    std::vector<std::size_t> to_run;
+    for (const std::size_t i : selected) {
+      if (!options.retry_failed && fails_again(status[i])) {
+        out << "keep " << plan.runs[i].name << " failed: its simulation failed (exit status " << kExitSimulationFailed
+            << ", log " << folder.log(plan.runs[i].name)
+            << ") and the same run fails the same way again; --retry-failed runs it\n";
+        continue;
+      }
       if (status[i].state == RunState::failed || status[i].state == RunState::waiting) status[i] = {};
-    run_runs(plan, options, folder, *folder.bed_fingerprint(), selected, status, out);
+      to_run.push_back(i);
+    }
+    run_runs(plan, options, folder, *folder.bed_fingerprint(), to_run, status, out);
     if (const int sig = stop_signal()) {
       if (!only) {
         write_summary_csv(plan, folder, status, folder.summary_csv());

@@ -20,6 +20,9 @@ struct StudyOptions {
   std::vector<std::string> only;
   bool collect_only = false;      //!< run nothing: summary.csv, figures, unfinished runs
   bool print_unfinished = false;  //!< the Slurm submit step's question (unfinished_report.hpp)
+  //! Run again the runs whose simulation failed (exit status 3: the guard stopped them); without
+  //! it they are kept as failed, since the same scene fails the same way again.
+  bool retry_failed = false;
 };
 
 }  // namespace granmix::study

@@ -161,6 +161,48 @@ set = { "domain.min" = [0.0, 0.02, 0.0], "stirrer.start" = [0.03, 0.02] }
   EXPECT_TRUE(line_with(again.out, "skip", "mu_0.5")) << again.out;
 }
 
+TEST(StudyRun, RunWhoseSimulationFailedIsKeptUnlessRetried) {
+  const std::string dir = scratch_dir();
+  // The guard stops this run at its first contact overlap beyond 1 % of the reduced radius:
+  // the simulation fails (exit status 3), and would the same way every time.
+  write_text(dir + "/tiny.toml", std::string(studytest::kTinyStudy) + R"(
+[[run]]
+name = "squeezed"
+set = { "guard.max_overlap" = 0.01 }
+)");
+  const auto first = run_granmix(study_args(dir));
+  EXPECT_EQ(first.rc, 1) << first.out << first.err;
+  EXPECT_TRUE(line_with(first.out, "FAILED", "squeezed")) << first.out;
+  EXPECT_NE(first.out.find("exit status 3"), std::string::npos) << first.out;
+  EXPECT_EQ(read_csv(dir + "/out/summary.csv").at("squeezed").at("exit_status"), "3");
+
+  const auto again = run_granmix(study_args(dir));
+  EXPECT_EQ(again.rc, 1) << again.out << again.err;
+  EXPECT_TRUE(line_with(again.out, "keep", "squeezed")) << again.out;
+  EXPECT_FALSE(line_with(again.out, "start", "squeezed")) << again.out;
+  EXPECT_NE(again.out.find("--retry-failed"), std::string::npos) << again.out;
+  const auto csv = read_csv(dir + "/out/summary.csv");
+  EXPECT_EQ(csv.at("squeezed").at("state"), "failed");
+  EXPECT_EQ(csv.at("squeezed").at("exit_status"), "3");
+  // Nor does the Slurm submit step list it: its index is not among the runs to submit.
+  const auto unfinished = run_granmix({"study", dir + "/tiny.toml", "-o", dir + "/out", "--print-unfinished"});
+  ASSERT_EQ(unfinished.rc, 0) << unfinished.err;
+  EXPECT_EQ(lines_of(unfinished.out).at(1), "") << unfinished.out;
+  const auto asked =
+      run_granmix({"study", dir + "/tiny.toml", "-o", dir + "/out", "--print-unfinished", "--retry-failed"});
+  EXPECT_NE(lines_of(asked.out).at(1), "") << asked.out;
+
+  std::vector<std::string> retry = study_args(dir);
+  retry.push_back("--retry-failed");
+  const auto retried = run_granmix(retry);
+  EXPECT_EQ(retried.rc, 1) << retried.out << retried.err;
+  // Run again (from its last checkpoint, here the one at t = 0), and failed again.
+  EXPECT_FALSE(line_with(retried.out, "keep", "squeezed")) << retried.out;
+  EXPECT_TRUE(line_with(retried.out, "[1/1] resume", "squeezed") || line_with(retried.out, "[1/1] start", "squeezed"))
+      << retried.out;
+  EXPECT_TRUE(line_with(retried.out, "FAILED", "squeezed")) << retried.out;
+}
+
 TEST(Plot, PlotsFilesAndFailsClearlyWithoutPython) {
   const std::string dir = scratch_dir();
   std::vector<std::string> args{"run", "-q", "-o", dir + "/a.h5"};
