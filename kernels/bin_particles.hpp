@@ -1,5 +1,8 @@
 #pragma once
 //! Cell binning: count, exclusive scan, fill, then order each cell's slice by particle index.
+//! The cells are numbered by flat index, or by their rank along a storage order's curve
+//! (space_filling_curve.hpp) when a rank table is given: the sort bins by rank, the neighbor
+//! search by flat index.
 #include <granmix/cell_list.hpp>
 
 namespace granmix {
@@ -14,11 +17,13 @@ struct BinParticles {
   CellGrid grid;
   VecView<mem> x;
   Kokkos::View<int*, mem> cell_of, cell_count, cell_start, cursor, particles;
+  Kokkos::View<const int*, mem> rank;  //!< position of each flat cell along the order; empty: flat
 
   KOKKOS_INLINE_FUNCTION void operator()(TagAssign, const int i) const {
     int cx, cy, cz;
     grid.cell_of(load(x, i), cx, cy, cz);
-    const int c = grid.flat(cx, cy, cz);
+    const int flat = grid.flat(cx, cy, cz);
+    const int c = rank.extent(0) > 0 ? rank(flat) : flat;
     cell_of(i) = c;
     Kokkos::atomic_fetch_add(&cell_count(c), 1);  // integer: exact in any order
   }
@@ -42,10 +47,12 @@ struct BinParticles {
   }
 };
 
-//! Bins the first n particles of x into `cells` on the given grid.
+//! Bins the first n particles of x into `cells` on the given grid, the cells numbered by `rank`
+//! (a permutation of the flat indices) when it is not empty.
 template <class ExecSpace>
 void bin_particles(const ExecSpace& space, CellList<typename ExecSpace::memory_space>& cells, const CellGrid& grid,
-                   const VecView<typename ExecSpace::memory_space>& x, int n) {
+                   const VecView<typename ExecSpace::memory_space>& x, int n,
+                   const Kokkos::View<const int*, typename ExecSpace::memory_space>& rank = {}) {
   using mem = typename ExecSpace::memory_space;
   using K = BinParticles<ExecSpace>;
   cells.grid = grid;
@@ -60,7 +67,7 @@ void bin_particles(const ExecSpace& space, CellList<typename ExecSpace::memory_s
   }
   Kokkos::deep_copy(space, cells.cell_count, 0);
 
-  K k{grid, x, cells.cell_of, cells.cell_count, cells.cell_start, cells.cell_count, cells.particles};
+  K k{grid, x, cells.cell_of, cells.cell_count, cells.cell_start, cells.cell_count, cells.particles, rank};
   Kokkos::parallel_for("granmix::BinParticles::assign",
                        Kokkos::RangePolicy<ExecSpace, typename K::TagAssign>(space, 0, n), k);
 

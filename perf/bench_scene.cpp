@@ -3,13 +3,14 @@
 //   granmix_bench_scene [--law hooke|hertz] [--n-replicas K] [--backend serial|openmp|cuda]
 //                       [--threads T] [--steps S] [--warmup W] [--repeat R] [--bar moving|still]
 //                       [--format json|table] [--kernel-timers] [--cache-dir DIR]
-//                       [--write-bed FILE] [--settle-only]
+//                       [--write-bed FILE] [--settle-only] [--order kept|cells|morton|hilbert]
+//                       [--resort-disorder F]
 //
 // Starts from the settled paper bed (settled once and cached, see bench_common.hpp), replicated
 // K times along z in a box K times as deep (the bar spans the full depth, so every copy is
 // stirred), resets the clock to t = 0 and starts the bar, runs W warm-up steps, then times R
 // segments of S steps (wall clock and process CPU time). Memory: live Kokkos View bytes of the
-// engine after one forced extra rebuild (so that both neighbor lists exist) and the warm-up
+// engine after one forced extra rebuild (so that the old rows' carry exists too) and the warm-up
 // (Kokkos Tools allocation hooks; removed before timing), and the RSS.
 // --kernel-timers adds per-kernel times (Kokkos Tools kernel hooks; a small per-launch cost).
 #include "common/bench_common.hpp"
@@ -18,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -47,6 +49,8 @@ struct Options {
   std::string cache_dir = default_cache_dir();
   std::string write_bed;
   bool settle_only = false;
+  std::string order = "cells";
+  double resort_disorder = 0;
 };
 
 std::string load_average() {
@@ -85,6 +89,39 @@ std::string label_group(const std::string& label) {
   return "engine_other";
 }
 
+StorageOrder storage_order_named(const std::string& name) {
+  if (name == "kept") return StorageOrder::kept;
+  if (name == "morton") return StorageOrder::morton;
+  if (name == "hilbert") return StorageOrder::hilbert;
+  return StorageOrder::cells;
+}
+
+//! How far apart in storage the two particles of a contact are (the contact kernel and the force
+//! gather read the partner by storage index): the mean of |owner - partner| and the fractions
+//! of contacts within 16 and within 1024 rows. Counts, not times: a locality figure that the
+//! machine's load does not move.
+struct PartnerDistance {
+  double mean_rows = 0, within_16 = 0, within_1024 = 0;
+};
+
+template <class Mem>
+PartnerDistance partner_distance(const NeighborList<Mem>& list) {
+  PartnerDistance d;
+  if (list.contacts == 0) return d;
+  const auto owner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.owner);
+  const auto partner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.partner);
+  for (int c = 0; c < list.contacts; ++c) {
+    const double rows = std::abs(static_cast<double>(owner(c)) - static_cast<double>(partner(c)));
+    d.mean_rows += rows;
+    d.within_16 += rows <= 16 ? 1 : 0;
+    d.within_1024 += rows <= 1024 ? 1 : 0;
+  }
+  d.mean_rows /= list.contacts;
+  d.within_16 /= list.contacts;
+  d.within_1024 /= list.contacts;
+  return d;
+}
+
 template <class Exec>
 int run(const Options& o) {
   const NormalLaw law = o.law == "hertz" ? NormalLaw::hertz : NormalLaw::hooke;
@@ -104,6 +141,8 @@ int run(const Options& o) {
   const std::int64_t rss_before = rss_bytes();
   EngineConfig config = w.config;
   config.scheme = o.scheme == "verlet" ? TimeScheme::verlet : TimeScheme::gear6;
+  config.storage_order = storage_order_named(o.order);
+  config.resort_disorder = o.resort_disorder;
   Simulation<Exec> sim(config, w.bed);
   // A second rebuild allocates the old rows' carry too (a rebuild keeps the old list's ids
   // and histories), so the memory below is the steady state even if the warm-up has no rebuild.
@@ -125,9 +164,9 @@ int run(const Options& o) {
     kernel_timers(true);
     reset_kernel_timers();
   }
-  std::vector<double> wall, cpu, per, rebuilds;
+  std::vector<double> wall, cpu, per, rebuilds, sorts;
   for (int r = 0; r < o.repeat; ++r) {
-    const std::int64_t rb0 = sim.rebuild_count();
+    const std::int64_t rb0 = sim.rebuild_count(), so0 = sim.sort_count();
     const double c0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     sim.advance(o.steps);
@@ -138,7 +177,9 @@ int run(const Options& o) {
     cpu.push_back(c1 - c0);
     per.push_back(1e6 * wall.back() / (static_cast<double>(n) * static_cast<double>(o.steps)));
     rebuilds.push_back(static_cast<double>(sim.rebuild_count() - rb0));
+    sorts.push_back(static_cast<double>(sim.sort_count() - so0));
   }
+  const PartnerDistance distance = partner_distance(sim.neighbor_list());
   if (o.kernel_timers) kernel_timers(false);
   const auto kernels = kernel_times();
   const double timed_steps = static_cast<double>(o.steps) * o.repeat;
@@ -155,6 +196,9 @@ int run(const Options& o) {
               << ", \"bar\": \"" << o.bar << "\", \"wall_s\": " << json_list(wall) << ", \"cpu_s\": " << json_list(cpu)
               << ", \"us_per_particle_step\": " << json_list(per)
               << ", \"median_us_per_particle_step\": " << median(per) << ", \"rebuilds\": " << json_list(rebuilds)
+              << ", \"order\": \"" << o.order << "\", \"resort_disorder\": " << o.resort_disorder
+              << ", \"sorts\": " << json_list(sorts) << ", \"partner_distance\": {\"mean_rows\": " << distance.mean_rows
+              << ", \"within_16\": " << distance.within_16 << ", \"within_1024\": " << distance.within_1024 << "}"
               << ", \"neighbor_capacity\": " << sim.neighbor_capacity() << ", \"engine_view_bytes\": " << engine_bytes
               << ", \"engine_view_bytes_per_particle\": " << static_cast<double>(engine_bytes) / n
               << ", \"view_bytes_per_particle_by_group\": {";
@@ -189,7 +233,10 @@ int run(const Options& o) {
               << "  load average at start: " << load_start << ", at end: " << load_average() << "\n";
     for (int r = 0; r < o.repeat; ++r)
       std::cout << "  segment " << r << ": " << o.steps << " steps in " << wall[r] << " s (cpu " << cpu[r] << " s), "
-                << per[r] << " us/particle-step, " << rebuilds[r] << " rebuilds\n";
+                << per[r] << " us/particle-step, " << rebuilds[r] << " rebuilds, " << sorts[r] << " sorts\n";
+    std::cout << "  storage order " << o.order << " (re-sorted above " << o.resort_disorder
+              << " out of order): owner-partner distance " << distance.mean_rows << " rows on average, "
+              << 100 * distance.within_16 << " % within 16, " << 100 * distance.within_1024 << " % within 1024\n";
     std::cout << "  median " << median(per) << " us/particle-step\n"
               << "  memory: engine Views " << static_cast<double>(engine_bytes) / n << " B/particle (";
     for (const auto& [g, b] : groups) std::cout << g << " " << static_cast<double>(b) / n << " ";
@@ -236,6 +283,11 @@ int main(int argc, char** argv) {
   app.add_option("--cache-dir", o.cache_dir, "folder of the settled-bed cache");
   app.add_option("--write-bed", o.write_bed, "write the (replicated) settled bed as CSV and exit");
   app.add_flag("--settle-only", o.settle_only, "make sure the settled bed is cached, then exit");
+  app.add_option("--order", o.order, "storage order of the particles (include/granmix/storage_order.hpp)")
+      ->check(CLI::IsMember({"kept", "cells", "morton", "hilbert"}));
+  app.add_option("--resort-disorder", o.resort_disorder,
+                 "re-sort at a list build when more than this fraction of the particles is out of order")
+      ->check(CLI::Range(0.0, 1.0));
   CLI11_PARSE(app, argc, argv);
   if (o.backend == "serial" && o.threads != 1) {
     std::cerr << "--backend serial runs one thread\n";

@@ -1,5 +1,7 @@
 #!/bin/sh
-# Every measurement of perf/RESULTS.md in one go (builds nothing; about 10 minutes on 2 cores).
+# The first session's set of measurements in one go (perf/results/2026-12-13/HISTORY.md, "2026-12-13:
+# how these figures were produced"; builds nothing; about 10 minutes on 2 cores). The current
+# figures and their commands: perf/RESULTS.md, "Current figures".
 #   perf/run_all.sh [BUILD] [OUT]      defaults: build-perf, BUILD/perf-results/<UTC date-time>
 # Writes: meta.txt (date, machine, git state, load), race_r1.*, race_r10.*, scaling.*,
 # kernel_timers.txt, kernels_t1.*, kernels_t2.*, kernels.md, profile_{hooke,hertz}.txt.

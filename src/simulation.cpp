@@ -1,5 +1,6 @@
 // The engine driver and its explicit instantiations for every enabled backend.
 #include <granmix/simulation.hpp>
+#include <granmix/space_filling_curve.hpp>
 
 #include <kernels/bar_force.hpp>
 #include <kernels/bin_particles.hpp>
@@ -11,6 +12,7 @@
 #include <kernels/max_overlap.hpp>
 #include <kernels/permute_particles.hpp>
 #include <kernels/remap_history.hpp>
+#include <kernels/storage_disorder.hpp>
 #include <kernels/verlet_step.hpp>
 
 #include <algorithm>
@@ -129,18 +131,40 @@ void Simulation<ExecSpace>::prime() {
 template <class ExecSpace>
 void Simulation<ExecSpace>::rebuild(const BarState& bar) {
   const int n = state_.size();
-  const CellGrid grid = CellGrid::covering(config_.grid_lo, config_.grid_hi, 2 * rmax_ + config_.skin);
+  // Up to 4 cells per particle (the cell arrays' 8 bytes per cell stay a few per cent of a
+  // particle's memory); the paper's box has 0.3 per particle.
+  const std::int64_t max_cells = std::max<std::int64_t>(std::int64_t{1} << 16, 4 * static_cast<std::int64_t>(n));
+  const CellGrid grid = CellGrid::covering(config_.grid_lo, config_.grid_hi, 2 * rmax_ + config_.skin, max_cells);
   keep_history(space_, list_, carry_, n);
-  bin_particles(space_, cells_, grid, state_.x, n);
-  if (config_.sort_on_rebuild) {
-    // Storage in cell order; cells_.particles is the permutation (new <- old).
+  const StorageOrder order = config_.storage_order;
+  const bool curve = order == StorageOrder::morton || order == StorageOrder::hilbert;
+  if (curve && (cell_rank_.extent(0) == 0 || grid.nx != cell_rank_grid_.nx || grid.ny != cell_rank_grid_.ny ||
+                grid.nz != cell_rank_grid_.nz)) {
+    const std::vector<int> ranks = cell_ranks(grid, order);
+    cell_rank_ = Kokkos::View<int*, mem>("granmix::cell_rank", ranks.size());
+    Kokkos::deep_copy(space_, cell_rank_,
+                      Kokkos::View<const int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>(
+                          ranks.data(), ranks.size()));
+    space_.fence();
+    cell_rank_grid_ = grid;
+  }
+  // Binned in the storage order's numbering of the cells (the sort's key), then, if the storage
+  // is reordered or the key was a curve's, again by flat index for the neighbor search.
+  bin_particles(space_, cells_, grid, state_.x, n,
+                curve ? Kokkos::View<const int*, mem>(cell_rank_) : Kokkos::View<const int*, mem>());
+  const bool sort =
+      order != StorageOrder::kept &&
+      (rebuilds_ == 0 || storage_disorder(space_, cells_.cell_of, n) > config_.resort_disorder * static_cast<real>(n));
+  if (sort) {
+    // cells_.particles is the permutation (new <- old).
     Kokkos::deep_copy(space_, old_row_, Kokkos::subview(cells_.particles, std::make_pair(0, n)));
     permute_particles(space_, state_, old_row_, permute_scratch_);
-    bin_particles(space_, cells_, grid, state_.x, n);
+    ++sorts_;
   } else {
     Kokkos::parallel_for("granmix::Simulation::identity", Kokkos::RangePolicy<ExecSpace>(space_, 0, n),
                          IdentityRows<decltype(old_row_)>{old_row_});
   }
+  if (sort || curve) bin_particles(space_, cells_, grid, state_.x, n);
   build_neighbors(space_, list_, cells_, state_.x, state_.radius, state_.mass, state_.gid, n);
   remap_history(space_, carry_, list_, old_row_, n);
   build_wall_list(space_, walls_, state_.x, state_.radius, config_.planes, bar, config_.has_bar, config_.skin, n);

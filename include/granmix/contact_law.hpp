@@ -84,7 +84,8 @@ KOKKOS_FORCEINLINE_FUNCTION ContactForceT<R> evaluate_contact(const ContactParam
   // with s = delta.n and f = sqrt(|delta|^2 / (|delta|^2 - s^2)) = 1 / sqrt(1 - x), x = s^2 / |delta|^2.
   // The normal turns little per step, so x is tiny in a lasting contact; there the series
   // 1 + x/2 + 3x^2/8 (error 5x^3/16 < 1e-16 for x < 1e-5) replaces the square root, the
-  // longest dependency chain of the contact loop where it runs (profile in perf/RESULTS.md).
+  // longest dependency chain of the contact loop where it runs (perf/results/2026-12-13/HISTORY.md,
+  // "2026-12-13: sampling profile of ComputeForces").
   const R delta_len2 = norm2(delta);
   const R s = dot(delta, n);
   Vec3T<R> d = delta - s * n;

@@ -4,6 +4,7 @@
 //! integrator and Gear variant choices it names.
 #include <granmix/contact_law.hpp>
 #include <granmix/normal_law.hpp>
+#include <granmix/storage_order.hpp>
 #include <granmix/types.hpp>
 #include <granmix/walls.hpp>
 
@@ -34,7 +35,11 @@ struct EngineConfig {
   Vec3 grid_lo{0, 0, 0}, grid_hi{1, 1, 1};  //!< binning region; particles outside share border cells
   real skin = 1e-3;                         //!< Verlet skin [m]; the list is rebuilt at skin/2 displacement
   bool rebuild_every_step = false;          //!< for tests: ignore the skin criterion
-  bool sort_on_rebuild = true;              //!< reorder storage by cell at each rebuild
+  //! The order the particles are stored in (storage_order.hpp), renewed at a list build when
+  //! more than resort_disorder of the particles stand out of it (storage_disorder.hpp): 0 sorts
+  //! at every build that finds any particle out of order, 1 never after the first.
+  StorageOrder storage_order = StorageOrder::cells;
+  real resort_disorder = 0;
   //! Stability guard (guard.hpp, which turns these into the kernels' GuardLimits; a limit that
   //! is not positive is off), checked on the device at every step: an overlap above this
   //! fraction of the reduced radius, or a particle farther than guard_margin outside the

@@ -9,7 +9,9 @@
 //! The pack is GCC's std::experimental::simd (Parallelism TS 2, shipped with libstdc++ 12):
 //! its native ABI follows -march (2 lanes with SSE2, 4 with AVX2, 8 with AVX-512), its
 //! operators are plain vector arithmetic that -ffp-contract=off keeps unfused, and it needs no
-//! extra package. Measured (perf/RESULTS.md, "Speed, step 2" and its second part): the batched
+//! extra package. Measured (perf/results/2026-12-16b/HISTORY.md, "2026-12-16 evening: whole scene
+//! per kernel", and perf/results/2026-12-16c/HISTORY.md, "2026-12-16 night: std::experimental::simd
+//! against xsimd 8.1"): the batched
 //! contact kernel with it runs 1.3-1.9x the width-1 kernel, and the same kernel on xsimd 8.1
 //! (Debian's libxsimd-dev, perf/common/xsimd_pack.hpp) runs within 3-5 % of it, the noise of
 //! a rerun: both give the same AVX2 arithmetic, so the package buys nothing here. Highway's
@@ -28,7 +30,14 @@
 #if !defined(KOKKOS_ENABLE_CUDA) && !defined(KOKKOS_ENABLE_HIP) && !defined(KOKKOS_ENABLE_SYCL) && \
     !defined(GRANMIX_SIMD_WIDTH_ONE)
 #define GRANMIX_HAVE_SIMD_PACK 1
+// GCC 12's _mm512_sqrt_pd passes _mm512_undefined_pd() as the pass-through operand of a
+// full-mask sqrt (no lane of it is ever used), and GCC's own -Wmaybe-uninitialized reports it at
+// every inlined simd sqrt: a false positive inside the library's headers, silenced for them
+// only (GCC consults the diagnostic state at the warning's location, which is inside them).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <experimental/simd>
+#pragma GCC diagnostic pop
 #include <utility>
 #endif
 

@@ -78,6 +78,8 @@ class Simulation {
   real max_overlap_ratio() const;
 
   std::int64_t rebuild_count() const { return rebuilds_; }
+  //! List builds that reordered the storage.
+  std::int64_t sort_count() const { return sorts_; }
   //! The current neighbor list (tests and benchmarks run kernels on it).
   const NeighborList<mem>& neighbor_list() const { return list_; }
   //! The current wall and bar candidates.
@@ -112,6 +114,8 @@ class Simulation {
   VecView<mem> force_, torque_, x_at_build_;
   Kokkos::View<int*, mem> old_row_;
   Kokkos::View<real*, mem> permute_scratch_;  //!< the sort's buffer, kept between rebuilds
+  Kokkos::View<int*, mem> cell_rank_;         //!< each cell's rank along the storage curve (curves only)
+  CellGrid cell_rank_grid_{};                 //!< the grid cell_rank_ was made for
   WallList<mem> walls_;
   mutable BarOrder<mem> bar_order_;         //!< the bar's candidates by gid, made on demand
   mutable std::int64_t bar_order_of_ = -1;  //!< the list build (rebuild count) bar_order_ was made for
@@ -122,6 +126,7 @@ class Simulation {
   real rmax_ = 0;
   std::int64_t step_ = 0;
   std::int64_t rebuilds_ = 0;
+  std::int64_t sorts_ = 0;
   bool bar_moving_ = false;
   std::int64_t last_advance_ = 0;
 };

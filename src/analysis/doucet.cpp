@@ -3,7 +3,13 @@
 
 #include "analysis/particle_order.hpp"
 
+// Eigen's AVX-512 packets go through GCC 12 intrinsics that start from _mm512_undefined_pd(),
+// which GCC's own -Wmaybe-uninitialized reports wherever they are inlined: a false positive
+// inside the libraries' headers, silenced for them only (as in include/granmix/simd.hpp).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <Eigen/Eigenvalues>
+#pragma GCC diagnostic pop
 
 #include <algorithm>
 #include <array>

@@ -209,9 +209,11 @@ TEST(AnalyzeJob, TheRunWritesEveryResultOfItsList) {
   h5::QuietErrors quiet;
   h5::Handle file = h5::open_file(path, H5F_ACC_RDONLY);
   h5::Handle g = h5::open_group(file.get(), "summary", path);
-  for (const RunResultField& f : run_result_fields())
-    if (std::string(f.name) != "P_B_without_stroke_ends")  // only with analysis.exclude_stroke_ends > 0
+  for (const RunResultField& f : run_result_fields()) {
+    if (std::string(f.name) != "P_B_without_stroke_ends") {  // only with analysis.exclude_stroke_ends > 0
       EXPECT_TRUE(h5::attribute_exists(g.get(), f.name)) << f.name;
+    }
+  }
 }
 
 TEST(AnalyzeJob, BadExcludeStrokeEndsIsRefusedBeforeAnythingIsWritten) {

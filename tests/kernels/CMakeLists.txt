@@ -17,6 +17,7 @@ add_executable(granmix_kernel_tests
   test_float_index.cpp
   test_contact_batches.cpp
   test_wall_list.cpp
+  test_storage_order.cpp
 )
 # granmix_kernels: <kernels/...> (first, so that its root comes before tests/, the shared main's
 # include root, which holds this folder); granmix_driver: the backend's name and its dispatch
@@ -32,6 +33,7 @@ target_link_libraries(granmix_kernel_tests PRIVATE granmix_kernels granmix_test_
 set_target_properties(granmix_kernel_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(test_contact_law.cpp test_bar_geometry.cpp test_impacts.cpp test_gear.cpp test_verlet.cpp
                             test_determinism.cpp test_restart.cpp test_bar_drive.cpp test_guard.cpp test_wall_list.cpp
+                            test_storage_order.cpp
                             PROPERTIES UNITY_GROUP engine_driving)
 set_source_files_properties(test_neighbors.cpp test_float_index.cpp test_contact_batches.cpp
                             PROPERTIES UNITY_GROUP kernel_instantiating)

@@ -103,13 +103,16 @@ TEST(FloatIndex, CellGridPutsFarAwayAndNonFiniteCoordinatesInBorderCells) {
       EXPECT_EQ(k, c > 0 ? n - 1 : 0) << c << " on axis " << axis;  // NaN: the lower border
     }
   }
-  // A grid over a non-finite or absurd span still has between 1 and the cap of cells per axis.
+  // A grid over a non-finite or absurd span still has at least 1 cell per axis and at most the
+  // cap in all.
   for (const double c : {kInf, kNaN, 1e300}) {
-    const CellGrid h = CellGrid::covering({0, 0, 0}, {c, 0.4, -c}, 0.031);
-    EXPECT_GE(h.nx, 1);
-    EXPECT_LE(h.nx, 512);
-    EXPECT_GE(h.nz, 1);
-    EXPECT_LE(h.nz, 512);
+    for (const double d : {0.4, c}) {
+      const CellGrid h = CellGrid::covering({0, 0, 0}, {c, d, -c}, 0.031, 100000);
+      EXPECT_GE(h.nx, 1);
+      EXPECT_GE(h.ny, 1);
+      EXPECT_GE(h.nz, 1);
+      EXPECT_LE(static_cast<std::int64_t>(h.nx) * h.ny * h.nz, 100000) << c << " " << d;
+    }
   }
 }
 

@@ -202,7 +202,7 @@ TEST(Neighbors, TrajectoryIndependentOfStorageOrder) {
       permuted.inertia(i) = shuffled.inertia(o);
       permuted.gid(i) = shuffled.gid(o);
     }
-    c.sort_on_rebuild = false;
+    c.storage_order = StorageOrder::kept;
     Simulation<Space> b(c, permuted);
     a.advance(2000);
     b.advance(2000);

@@ -250,14 +250,15 @@ TEST(StudyResume, RunsStoppedAtRandomPointsEndBitwiseEqualToRunsNeverStopped) {
     const bool kill9 = attempt % 2 == 1;
     int status = 0;
     bool ended = false;
-    if (attempt == 0)
-      while (!a_checkpoint_exists())
+    if (attempt == 0) {
+      while (!a_checkpoint_exists()) {
         if (::waitpid(pid, &status, WNOHANG) == pid) {
           ended = true;
           break;
-        } else {
-          std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+    }
     const auto wait = std::chrono::duration<double>(attempt == 0 ? after_checkpoint(random) : when(random));
     const auto until = std::chrono::steady_clock::now() + wait;
     while (!ended && std::chrono::steady_clock::now() < until)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Speed step 2, second part: the measurements of perf/RESULTS.md ("Speed, step 2, second
-# part"), on a quiet machine, in one go. OLD: benchmark binaries of the commit before
+# Speed step 2, second part: the measurements of perf/results/2026-12-16c/HISTORY.md
+# ("2026-12-16 night: batched walls, two launches per step, xsimd measured"), on a quiet machine, in one go. OLD: benchmark binaries of the commit before
 # (9673de0) in $OLD; OLDRUN: the granmix binary of the analysis branch (17e8d77: the kernels
 # of 9673de0, the analysis columns of this tree, so whole output files compare); STATIC:
 # this step's kernels with the static schedule (c3dd35c) in $STATIC; NEW: build/.

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Speed step 2, third part (perf/RESULTS.md, "Speed, step 2, third part"): particle vectors
+# Speed step 2, third part (perf/results/2026-12-17/HISTORY.md, "2026-12-17: components side
+# by side, a sort without allocations, velocity Verlet"): particle vectors
 # with their components side by side, the sort through one scratch buffer, and velocity Verlet
 # beside Gear-6; all in one go. OLD: the benchmark binary of the commit before (1a5a616) as
 # $OLD/granmix_bench_scene; NEW: build/. Each line of the summary is wall and CPU time per
