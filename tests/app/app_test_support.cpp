@@ -156,4 +156,11 @@ std::string summary_string(const std::string& path, const std::string& name) {
   return value;
 }
 
+bool granmix_has_openmp() {
+  const std::string out = run_granmix({"info"}).out;
+  const std::size_t line = out.find("backends:");
+  return line != std::string::npos &&
+         out.substr(line, out.find('\n', line) - line).find(" openmp") != std::string::npos;
+}
+
 }  // namespace granmix::apptest

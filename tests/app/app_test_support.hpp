@@ -29,6 +29,10 @@ int spawn_granmix(const std::vector<std::string>& args, const std::string& cwd, 
 //! -signal when a signal ended it (-9 after a timeout: *timed_out is set).
 int wait_child(int pid, double timeout_s, bool* timed_out = nullptr);
 
+//! Whether this build of granmix has the OpenMP backend: its `granmix info` line
+//! "backends: serial openmp ..." names it (a Serial-only build refuses --threads 2).
+bool granmix_has_openmp();
+
 //! A numeric attribute of the group /summary of a granmix file (NaN when missing).
 double summary_attribute(const std::string& path, const std::string& name);
 //! A string attribute of /summary ("" when missing).

@@ -28,14 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-//! Whether granmix info's line "backends: serial openmp ..." names openmp.
-bool have_openmp() {
-  const std::string out = run_granmix({"info"}).out;
-  const std::size_t line = out.find("backends:");
-  return line != std::string::npos &&
-         out.substr(line, out.find('\n', line) - line).find(" openmp") != std::string::npos;
-}
-
 bool have_h5py() { return std::system("/usr/bin/python3 -c 'import h5py, numpy' >/dev/null 2>&1") == 0; }
 
 //! Skips without h5py, but fails under CI=true.
@@ -98,7 +90,8 @@ void expect_same_run(const std::string& dir, const std::string& a, const std::st
 const std::vector<std::string> kConfigAttributes{"/@threads", "/@backend"};
 
 TEST(CliDeterminism, OneAndTwoThreadsWriteTheSameFiles) {
-  if (!have_openmp()) GTEST_SKIP() << "a Serial-only build: see CliDeterminism.RebuildScheduleWritesTheSameFiles";
+  if (!granmix_has_openmp())
+    GTEST_SKIP() << "a Serial-only build: see CliDeterminism.RebuildScheduleWritesTheSameFiles";
   REQUIRE_H5PY();
   const std::string dir = scratch_dir();
   run_into(dir, "openmp1", {"--backend", "openmp", "--threads", "1"});
@@ -107,7 +100,8 @@ TEST(CliDeterminism, OneAndTwoThreadsWriteTheSameFiles) {
 }
 
 TEST(CliDeterminism, SerialAndOpenMPBackendsWriteTheSameFiles) {
-  if (!have_openmp()) GTEST_SKIP() << "a Serial-only build: see CliDeterminism.RebuildScheduleWritesTheSameFiles";
+  if (!granmix_has_openmp())
+    GTEST_SKIP() << "a Serial-only build: see CliDeterminism.RebuildScheduleWritesTheSameFiles";
   REQUIRE_H5PY();
   const std::string dir = scratch_dir();
   run_into(dir, "serial", {"--backend", "serial"});

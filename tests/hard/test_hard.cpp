@@ -35,13 +35,7 @@ bool reduced() {
 }
 
 //! "2" where the binary has OpenMP, "1" in a Serial-only build (which refuses --threads 2).
-std::string two_threads_if_openmp() {
-  const std::string out = run_granmix({"info"}).out;  // its line "backends: serial openmp ..."
-  const std::size_t line = out.find("backends:");
-  return line != std::string::npos && out.substr(line, out.find('\n', line) - line).find(" openmp") != std::string::npos
-             ? "2"
-             : "1";
-}
+std::string two_threads_if_openmp() { return granmix_has_openmp() ? "2" : "1"; }
 
 std::string num(double x) {
   std::ostringstream s;
