@@ -1,11 +1,11 @@
 #!/usr/bin/python3
-"""granmix whole-scene scaling: time per particle-step against N (1.6k, 16k, 160k: the settled
-paper bed replicated 1, 10, 100 times along z) and threads (Serial; OpenMP 1 and 2), Hooke and
+"""granmix whole-scene scaling: time per particle-step against N (1.6k, 16k, 160k, 1.6M: the
+settled paper bed replicated 1, 10, 100, 1000 times along z) and threads (Serial; OpenMP 1 and 2), Hooke and
 Hertz, every configuration run --runs times, interleaved (round robin, reversed on odd runs).
 Builds nothing.
 
   perf/scaling.py [--build build-perf] [--runs 3] [--laws hooke,hertz] [--replicas 1,10,100]
-                  [--configs serial:1,openmp:1,openmp:2] [--json out.json]
+                  [--configs serial:1,openmp:1,openmp:2] [--order cells] [--json out.json]
 
 Steps per run (timed/warm-up) shrink with N so that each run takes seconds: see STEPS.
 """
@@ -19,7 +19,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-STEPS = {1: (2000, 300), 10: (500, 100), 100: (100, 30)}  # replicas -> (timed, warm-up)
+STEPS = {1: (2000, 300), 10: (500, 100), 100: (100, 30), 1000: (20, 10)}  # replicas -> (timed, warm-up)
 
 
 def loadavg():
@@ -34,6 +34,7 @@ def main():
     ap.add_argument("--laws", default="hooke,hertz")
     ap.add_argument("--replicas", default="1,10,100")
     ap.add_argument("--configs", default="serial:1,openmp:1,openmp:2")
+    ap.add_argument("--order", default="cells", help="storage order (granmix_bench_scene --order)")
     ap.add_argument("--json")
     a = ap.parse_args()
     exe = os.path.join(a.build, "perf", "granmix_bench_scene")
@@ -49,7 +50,7 @@ def main():
         for law, r, b, t in (jobs if run % 2 == 0 else list(reversed(jobs))):
             steps, warmup = STEPS.get(r, (100, 30))
             cmd = [exe, "--law", law, "--n-replicas", str(r), "--backend", b, "--threads", str(t), "--steps", str(steps),
-                   "--warmup", str(warmup), "--format", "json"]
+                   "--warmup", str(warmup), "--order", a.order, "--format", "json"]
             load = loadavg()
             out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
             j = json.loads(out.strip().splitlines()[-1])
