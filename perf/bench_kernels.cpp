@@ -113,7 +113,8 @@ struct Fixture {
     state = copy_store<mem>(h.state);
     gear_state = copy_store<mem>(h.state);
     params = h.params;
-    grid = CellGrid::covering(h.config.grid_lo, h.config.grid_hi, 2 * h.rmax + h.config.skin);
+    grid = CellGrid::covering(h.config.grid_lo, h.config.grid_hi, 2 * h.rmax + h.config.skin,
+                              CellGrid::engine_max_cells(h.state.size()));
     bin_particles(space, cells, grid, state.x, n);
     perm = Kokkos::View<int*, mem>("perm", n);
     Kokkos::deep_copy(perm, Kokkos::subview(cells.particles, std::make_pair(0, n)));

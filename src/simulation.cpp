@@ -131,10 +131,8 @@ void Simulation<ExecSpace>::prime() {
 template <class ExecSpace>
 void Simulation<ExecSpace>::rebuild(const BarState& bar) {
   const int n = state_.size();
-  // Up to 4 cells per particle (the cell arrays' 8 bytes per cell stay a few per cent of a
-  // particle's memory); the paper's box has 0.3 per particle.
-  const std::int64_t max_cells = std::max<std::int64_t>(std::int64_t{1} << 16, 4 * static_cast<std::int64_t>(n));
-  const CellGrid grid = CellGrid::covering(config_.grid_lo, config_.grid_hi, 2 * rmax_ + config_.skin, max_cells);
+  const CellGrid grid =
+      CellGrid::covering(config_.grid_lo, config_.grid_hi, 2 * rmax_ + config_.skin, CellGrid::engine_max_cells(n));
   keep_history(space_, list_, carry_, n);
   const StorageOrder order = config_.storage_order;
   const bool curve = order == StorageOrder::morton || order == StorageOrder::hilbert;

@@ -13,6 +13,8 @@
 
 namespace granmix {
 
+static_assert(CellGrid::kMaxCellsPerAxis <= (1 << 21), "the curve keys hold 21 bits per axis (63 in all)");
+
 //! Bits per axis that hold every coordinate below n (at least 1).
 KOKKOS_INLINE_FUNCTION int curve_bits(int n) {
   int bits = 1;

@@ -34,6 +34,7 @@ std::string slurm_script(const StudyPlan& plan, const StudyOptions& options) {
   std::vector<std::string> study_args{
       "study", std::filesystem::absolute(options.study_file).lexically_normal().string(), "-o", plan.out_dir};
   for (const auto& o : options.overrides) study_args.insert(study_args.end(), {"--set", o});
+  if (options.retry_failed) study_args.push_back("--retry-failed");  // the submit step and the tasks alike
   std::ostringstream s;
   s << "#!/bin/bash\n"
     << "# Slurm jobs of the granmix study '" << name << "' (" << plan.spec.file << "), written by\n"

@@ -98,10 +98,22 @@ std::vector<RunStatus> states_on_disk(const StudyPlan& plan, const StudyFolder& 
   return s;
 }
 
-//! Whether the run's last attempt ended with its simulation failing: the same scene and binary
-//! fail the same way again (the engine is deterministic), so it is not retried unasked.
-bool fails_again(const RunStatus& s) {
-  return s.state == RunState::failed && s.marker.exit_status == kExitSimulationFailed;
+//! Whether run i's last attempt ended with its simulation failing, for the run as planned now
+//! (its fingerprint: scene, bed and, for a continuation, its base's): the same run fails the
+//! same way again (the engine is deterministic), so it is not retried unasked. A run whose scene,
+//! bed or base changed since is another run: it is tried.
+bool fails_again(const StudyPlan& plan, const StudyFolder& folder, std::size_t i, const RunStatus& s) {
+  if (s.state != RunState::failed || s.marker.exit_status != kExitSimulationFailed) return false;
+  const auto bed = folder.bed_fingerprint();
+  return bed && s.marker.fingerprint == run_fingerprint(plan, plan.runs[i], *bed);
+}
+
+//! Whether run i waits, directly or through its base's base, for a run that fails_again.
+bool waits_for_a_failed_run(const StudyPlan& plan, const StudyFolder& folder, std::size_t i,
+                            const std::vector<RunStatus>& status) {
+  for (auto base = plan.runs[i].continues; base; base = plan.runs[*base].continues)
+    if (fails_again(plan, folder, *base, status[*base])) return true;
+  return false;
 }
 
 //! Runs the selected runs that are neither finished nor claimed elsewhere, up to --jobs at a
@@ -223,29 +235,33 @@ int draw_figures(const StudyPlan& plan, const StudyFolder& folder, const std::ve
 
 //! The unfinished runs, each with why, and their array indices (what a resubmission runs).
 void report_unfinished(const StudyPlan& plan, const StudyFolder& folder, const std::vector<RunStatus>& status,
-                       std::ostream& out) {
-  std::string indices;
+                       bool retry_failed, std::ostream& out) {
+  std::string indices, kept;
   std::size_t count = 0;
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     if (is_finished(status[i].state)) continue;
     ++count;
+    const bool keep =
+        !retry_failed && (fails_again(plan, folder, i, status[i]) || waits_for_a_failed_run(plan, folder, i, status));
     out << "unfinished " << plan.runs[i].name << ": " << state_text(status[i].state);
     if (status[i].state == RunState::failed) {
       const int code = status[i].marker.exit_status;
       out << ", exit status " << code;
       if (code == 128 + SIGTERM) out << " (SIGTERM: under Slurm, the time limit or scancel; it resumes)";
       if (code == 128 + SIGINT) out << " (SIGINT; it resumes)";
-      if (code == kExitSimulationFailed) out << " (the simulation failed; kept unless --retry-failed)";
+      if (keep) out << " (the simulation failed; kept unless --retry-failed)";
       out << ", log " << folder.log(plan.runs[i].name);
     }
     if (status[i].state == RunState::waiting) out << " (for " << plan.runs[*plan.runs[i].continues].name << ")";
     out << "\n";
-    if (status[i].state != RunState::running) indices += (indices.empty() ? "" : ",") + std::to_string(i);
+    std::string& list = keep ? kept : indices;
+    if (status[i].state != RunState::running) list += (list.empty() ? "" : ",") + std::to_string(i);
   }
   if (count == 0) return;
   out << count << " of " << plan.runs.size() << " runs unfinished";
   if (!indices.empty())
     out << "; to run them: granmix study again, or the Slurm script again (array tasks " << indices << ")";
+  if (!kept.empty()) out << "; kept failed (their simulation failed; --retry-failed runs them): " << kept;
   out << "\n";
 }
 
@@ -269,11 +285,13 @@ int print_unfinished(const StudyPlan& plan, const StudyOptions& options, const S
   UnfinishedReport report;
   report.settled = folder.bed_fingerprint().has_value();
   // A run another process is working on now (a task of an array still running) is its; a run
-  // whose simulation failed is not resubmitted unasked.
+  // whose simulation failed is not resubmitted unasked, nor what continues it.
   const std::vector<RunStatus> on_disk = states_on_disk(plan, folder);
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
-    if (folder.finished(i) || claimed_elsewhere(plan.out_dir, plan.runs[i].name)) continue;
-    if (!options.retry_failed && fails_again(on_disk[i])) continue;
+    if (is_finished(on_disk[i].state) || on_disk[i].state == RunState::running) continue;
+    if (!options.retry_failed &&
+        (fails_again(plan, folder, i, on_disk[i]) || waits_for_a_failed_run(plan, folder, i, on_disk)))
+      continue;
     std::string& list = plan.runs[i].continues ? report.continuations : report.runs;
     list += (list.empty() ? "" : ",") + std::to_string(i);
   }
@@ -322,7 +340,7 @@ int run_study(const StudyOptions& options, std::ostream& out) {
     status = states_on_disk(plan, folder);
     std::vector<std::size_t> to_run;
     for (const std::size_t i : selected) {
-      if (!options.retry_failed && fails_again(status[i])) {
+      if (!options.retry_failed && fails_again(plan, folder, i, status[i])) {
         out << "keep " << plan.runs[i].name << " failed: its simulation failed (exit status " << kExitSimulationFailed
             << ", log " << folder.log(plan.runs[i].name)
             << ") and the same run fails the same way again; --retry-failed runs it\n";
@@ -352,7 +370,7 @@ int run_study(const StudyOptions& options, std::ostream& out) {
   write_summary_csv(plan, folder, status, folder.summary_csv());
   write_strokes_csv(plan, folder, status, folder.strokes_csv());
   out << "wrote " << folder.summary_csv() << ", " << folder.strokes_csv() << "\n";
-  report_unfinished(plan, folder, status, out);
+  report_unfinished(plan, folder, status, options.retry_failed, out);
   bool all_ok = true;
   for (const auto& s : status) all_ok = all_ok && is_finished(s.state);
   if (options.no_figures) return all_ok ? 0 : 1;

@@ -87,8 +87,8 @@ TEST(FloatIndex, ClampedRoundRoundsLikeLlroundInsideItsRange) {
 
 TEST(FloatIndex, CellGridPutsFarAwayAndNonFiniteCoordinatesInBorderCells) {
   const CellGrid g = CellGrid::covering({0, 0, 0}, {0.2, 0.4, 0.2}, 0.031);
-  ASSERT_EQ(g.nx, 6);
-  ASSERT_EQ(g.ny, 12);
+  ASSERT_EQ(g.nx, 7);  // ceil(0.2 / 0.031): cells of the cutoff, the last one past the wall
+  ASSERT_EQ(g.ny, 13);
   for (const double c : kEdges) {
     for (int axis = 0; axis < 3; ++axis) {
       Vec3 p{0.1, 0.2, 0.1};

@@ -10,8 +10,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <random>
+#include <set>
 
 using namespace granmix;
 using namespace granmix::test;
@@ -60,20 +62,21 @@ TEST(StorageOrder, HilbertKeysVisitEveryCellOfACubeStepByFaceNeighbour) {
 TEST(StorageOrder, MortonKeysOrderPointsAsTheMostSignificantBitComparison) {
   std::mt19937 rng(5);
   std::uniform_int_distribution<std::uint32_t> u(0, 1023);
-  std::vector<Cell> points(3000);
-  for (auto& p : points) p = {u(rng), u(rng), u(rng)};
+  std::set<Cell> distinct;
+  while (distinct.size() < 3000) distinct.insert({u(rng), u(rng), u(rng)});
+  std::vector<Cell> points(distinct.begin(), distinct.end());
+  std::shuffle(points.begin(), points.end(), rng);
   std::vector<Cell> by_key = points, by_comparison = points;
   std::sort(by_key.begin(), by_key.end(), [](const Cell& p, const Cell& q) {
     return morton_key(p[0], p[1], p[2], 10) < morton_key(q[0], q[1], q[2], 10);
   });
-  std::stable_sort(by_comparison.begin(), by_comparison.end(), morton_before);
-  for (std::size_t k = 1; k < by_key.size(); ++k)
-    if (by_key[k] == by_key[k - 1]) by_key[k - 1] = by_key[k];  // equal points: either order
+  std::sort(by_comparison.begin(), by_comparison.end(), morton_before);
   EXPECT_EQ(by_key, by_comparison);
 }
 
 TEST(StorageOrder, CellRanksArePermutationsThatFollowTheKeys) {
-  const CellGrid grid = CellGrid::covering({0, 0, 0}, {0.2, 0.4, 0.2}, 0.031);  // 6 x 12 x 6: no power of two
+  const CellGrid grid = CellGrid::covering({0, 0, 0}, {0.2, 0.4, 0.2}, 0.031);
+  ASSERT_EQ(grid.num_cells(), 7 * 13 * 7);  // no power of two
   for (const StorageOrder order : {StorageOrder::morton, StorageOrder::hilbert}) {
     const std::vector<int> rank = cell_ranks(grid, order);
     ASSERT_EQ(static_cast<int>(rank.size()), grid.num_cells());
@@ -84,7 +87,7 @@ TEST(StorageOrder, CellRanksArePermutationsThatFollowTheKeys) {
       ASSERT_EQ(cell_at[rank[c]], -1) << "rank given twice";
       cell_at[rank[c]] = c;
     }
-    const int bits = curve_bits(12);
+    const int bits = curve_bits(13);
     auto key = [&](int c) {
       const std::uint32_t x = c % grid.nx, y = (c / grid.nx) % grid.ny, z = c / (grid.nx * grid.ny);
       return order == StorageOrder::morton ? morton_key(x, y, z, bits) : hilbert_key(x, y, z, bits);
@@ -96,17 +99,19 @@ TEST(StorageOrder, CellRanksArePermutationsThatFollowTheKeys) {
 }
 
 TEST(StorageOrder, LongDomainKeepsCellsOfTheCutoffSize) {
-  // 100 paper boxes side by side along z (the benchmark's 160k bed): 645 cells along z.
-  const CellGrid g = CellGrid::covering({0, 0, 0}, {0.2, 0.4, 20.0}, 0.031, std::int64_t{1} << 20);
-  EXPECT_EQ(g.nx, 6);
-  EXPECT_EQ(g.ny, 12);
-  EXPECT_EQ(g.nz, 645);
-  EXPECT_NEAR(1 / g.inv_edge, 0.2 / 6, 1e-12);  // the widest span / count: x and y here
-  // A cap on the total widens every axis's cells alike, and no more than it needs.
+  // 100 paper boxes side by side along z (the benchmark's 160k bed): cells of the cutoff, 646
+  // of them along z; a span just over a whole number of cutoffs (x, y) does not widen them.
+  const CellGrid g = CellGrid::covering({0, 0, 0}, {0.2, 0.4, 20.0}, 0.031, CellGrid::engine_max_cells(160000));
+  EXPECT_EQ(g.nx, 7);
+  EXPECT_EQ(g.ny, 13);
+  EXPECT_EQ(g.nz, 646);
+  EXPECT_DOUBLE_EQ(1 / g.inv_edge, 0.031);
+  // A cap on the total widens every axis's cells alike, and no more than the rounding up of
+  // the counts needs: within 20 % of the edge of max_cells cubes that fill the box exactly.
   const CellGrid capped = CellGrid::covering({0, 0, 0}, {0.2, 0.4, 20.0}, 0.031, 10000);
   const std::int64_t total = static_cast<std::int64_t>(capped.nx) * capped.ny * capped.nz;
   EXPECT_LE(total, 10000);
-  EXPECT_GT(total, 10000 / 2);
+  EXPECT_LE(1 / capped.inv_edge, 1.2 * std::cbrt(0.2 * 0.4 * 20.0 / 10000));
   // Cells at least the cutoff wide, and the grid covers the span along every axis.
   EXPECT_GE(1 / capped.inv_edge, 0.031);
   EXPECT_LE(0.2 * capped.inv_edge, capped.nx * (1 + 1e-12));
@@ -158,8 +163,9 @@ TEST(StorageOrder, AfterABuildTheStorageFollowsTheCurve) {
       const HostParticles h = sim.host_state();
       real rmax = 0;
       for (int i = 0; i < h.size(); ++i) rmax = std::max(rmax, h.radius(i));
-      // The engine's grid: cells of the cutoff, at most max(2^16, 4n) of them (not reached here).
-      const CellGrid grid = CellGrid::covering(c.grid_lo, c.grid_hi, 2 * rmax + c.skin, std::int64_t{1} << 16);
+      // The engine's grid (its cap is not reached here).
+      const CellGrid grid =
+          CellGrid::covering(c.grid_lo, c.grid_hi, 2 * rmax + c.skin, CellGrid::engine_max_cells(h.size()));
       const std::vector<int> rank = cell_ranks(grid, order);
       auto position = [&](int i) {
         int cx, cy, cz;

@@ -196,11 +196,23 @@ set = { "guard.max_overlap" = 0.01 }
   retry.push_back("--retry-failed");
   const auto retried = run_granmix(retry);
   EXPECT_EQ(retried.rc, 1) << retried.out << retried.err;
-  // Run again (from its last checkpoint, here the one at t = 0), and failed again.
+  // --retry-failed: run again (from its last checkpoint, here the one at t = 0), and failed
+  // again. Then a changed run is another run: with a looser guard the same name starts afresh
+  // (its fingerprint differs) and finishes.
   EXPECT_FALSE(line_with(retried.out, "keep", "squeezed")) << retried.out;
   EXPECT_TRUE(line_with(retried.out, "[1/1] resume", "squeezed") || line_with(retried.out, "[1/1] start", "squeezed"))
       << retried.out;
   EXPECT_TRUE(line_with(retried.out, "FAILED", "squeezed")) << retried.out;
+
+  write_text(dir + "/tiny.toml", std::string(studytest::kTinyStudy) + R"(
+[[run]]
+name = "squeezed"
+set = { "guard.max_overlap" = 2.0 }
+)");
+  const auto changed = run_granmix(study_args(dir));
+  EXPECT_EQ(changed.rc, 0) << changed.out << changed.err;
+  EXPECT_FALSE(line_with(changed.out, "keep", "squeezed")) << changed.out;
+  EXPECT_TRUE(line_with(changed.out, "done", "squeezed")) << changed.out;
 }
 
 TEST(Plot, PlotsFilesAndFailsClearlyWithoutPython) {
