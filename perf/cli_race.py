@@ -79,29 +79,26 @@ def main():
 
     started = time.strftime("%Y-%m-%d %H:%M:%S %Z")
     records = []
-    for r in range(a.runs):
-        for law in laws:
-            order = ["granmix", "lammps"] if r % 2 == 0 else ["lammps", "granmix"]
-            for code in order:
-                walls = {}
-                for steps in (a.short, a.long):
-                    if code == "granmix":
-                        out = os.path.join(scratch, "run_%s_%d.h5" % (law, steps))
-                        cmd = granmix_command(exe, os.path.join(folders[law], "bed.csv"), law, a.replicas, a.threads,
-                                              steps, out)
-                        walls[steps] = run_timed(cmd, env=granmix_env)
-                    else:
-                        cmd = [a.lmp, "-in", "in." + law, "-var", "warmup", "0", "-var", "steps", str(steps), "-log",
-                               "none", "-nocite", "-screen", "none"]
-                        walls[steps] = run_timed(cmd, cwd=folders[law], env=lmp_env)
-                n = particles[law]
-                per = 1e9 * (walls[a.long][0] - walls[a.short][0]) / ((a.long - a.short) * n)
-                rec = {"run": r, "code": code, "law": law, "particles": n, "short_steps": a.short,
-                       "long_steps": a.long, "short_wall_s": walls[a.short][0], "long_wall_s": walls[a.long][0],
-                       "ns_per_particle_step": per, "load_before": walls[a.short][1], "cmd_long": " ".join(cmd)}
-                records.append(rec)
-                print("run %d %-7s %-5s N=%d  short %.2f s, long %.2f s: %.1f ns/particle-step  (load %s)" %
-                      (r, code, law, n, rec["short_wall_s"], rec["long_wall_s"], per, rec["load_before"]), flush=True)
+    for r, law, code in race.interleaved(a.runs, laws):
+        walls = {}
+        for steps in (a.short, a.long):
+            if code == "granmix":
+                out = os.path.join(scratch, "run_%s_%d.h5" % (law, steps))
+                cmd = granmix_command(exe, os.path.join(folders[law], "bed.csv"), law, a.replicas, a.threads,
+                                      steps, out)
+                walls[steps] = run_timed(cmd, env=granmix_env)
+            else:
+                cmd = [a.lmp, "-in", "in." + law, "-var", "warmup", "0", "-var", "steps", str(steps), "-log",
+                       "none", "-nocite", "-screen", "none"]
+                walls[steps] = run_timed(cmd, cwd=folders[law], env=lmp_env)
+        n = particles[law]
+        per = 1e9 * (walls[a.long][0] - walls[a.short][0]) / ((a.long - a.short) * n)
+        rec = {"run": r, "code": code, "law": law, "particles": n, "short_steps": a.short,
+               "long_steps": a.long, "short_wall_s": walls[a.short][0], "long_wall_s": walls[a.long][0],
+               "ns_per_particle_step": per, "load_before": walls[a.short][1], "cmd_long": " ".join(cmd)}
+        records.append(rec)
+        print("run %d %-7s %-5s N=%d  short %.2f s, long %.2f s: %.1f ns/particle-step  (load %s)" %
+              (r, code, law, n, rec["short_wall_s"], rec["long_wall_s"], per, rec["load_before"]), flush=True)
 
     print("\ncli_race: %s, %d runs, %d and %d steps, %d replica(s), granmix %d thread(s), LAMMPS 1 core, whole processes"
           % (started, a.runs, a.short, a.long, a.replicas, a.threads))

@@ -77,6 +77,15 @@ def run_lammps(lmp, folder, law, steps, warmup):
             "memory_mbytes_per_rank": float(mem[-1]) if mem else None}
 
 
+def interleaved(runs, laws):
+    """(run, law, code) in the order of an interleaved series: each run goes through the laws,
+    the two codes alternating which goes first."""
+    for r in range(runs):
+        for law in laws:
+            for code in (["granmix", "lammps"] if r % 2 == 0 else ["lammps", "granmix"]):
+                yield r, law, code
+
+
 def prepare(build, law, replicas):
     folder = os.path.join(build, "perf-lammps", "r%d" % replicas, law)
     bed = os.path.join(folder, "bed.csv")
@@ -112,18 +121,15 @@ def main():
 
     started = time.strftime("%Y-%m-%d %H:%M:%S %Z")
     records = []
-    for r in range(a.runs):
-        for law in laws:
-            order = ["granmix", "lammps"] if r % 2 == 0 else ["lammps", "granmix"]
-            for code in order:
-                if code == "granmix":
-                    rec = run_granmix(exe, law, a.replicas, a.backend, a.threads, a.steps, a.warmup)
-                else:
-                    rec = run_lammps(a.lmp, folders[law][0], law, a.steps, a.warmup)
-                rec["run"] = r
-                records.append(rec)
-                print("run %d %-7s %-5s N=%d  %.4f us/particle-step wall, %.4f cpu  (load %s)" %
-                      (r, code, law, rec["particles"], rec["us_wall"], rec["us_cpu"], rec["load_before"]), flush=True)
+    for r, law, code in interleaved(a.runs, laws):
+        if code == "granmix":
+            rec = run_granmix(exe, law, a.replicas, a.backend, a.threads, a.steps, a.warmup)
+        else:
+            rec = run_lammps(a.lmp, folders[law][0], law, a.steps, a.warmup)
+        rec["run"] = r
+        records.append(rec)
+        print("run %d %-7s %-5s N=%d  %.4f us/particle-step wall, %.4f cpu  (load %s)" %
+              (r, code, law, rec["particles"], rec["us_wall"], rec["us_cpu"], rec["load_before"]), flush=True)
 
     print("\nrace: %s, %d runs, %d warm-up + %d timed steps, %d replica(s), granmix %s x %d thread(s), LAMMPS 1 core"
           % (started, a.runs, a.warmup, a.steps, a.replicas, a.backend, a.threads))
