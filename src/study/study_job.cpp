@@ -102,17 +102,17 @@ std::vector<RunStatus> states_on_disk(const StudyPlan& plan, const StudyFolder& 
 //! (its fingerprint: scene, bed and, for a continuation, its base's): the same run fails the
 //! same way again (the engine is deterministic), so it is not retried unasked. A run whose scene,
 //! bed or base changed since is another run: it is tried.
-bool fails_again(const StudyPlan& plan, const StudyFolder& folder, std::size_t i, const RunStatus& s) {
+//! bed: the settled bed's fingerprint (none: not settled, and nothing is kept).
+bool fails_again(const StudyPlan& plan, const std::optional<std::string>& bed, std::size_t i, const RunStatus& s) {
   if (s.state != RunState::failed || s.marker.exit_status != kExitSimulationFailed) return false;
-  const auto bed = folder.bed_fingerprint();
   return bed && s.marker.fingerprint == run_fingerprint(plan, plan.runs[i], *bed);
 }
 
 //! Whether run i waits, directly or through its base's base, for a run that fails_again.
-bool waits_for_a_failed_run(const StudyPlan& plan, const StudyFolder& folder, std::size_t i,
+bool waits_for_a_failed_run(const StudyPlan& plan, const std::optional<std::string>& bed, std::size_t i,
                             const std::vector<RunStatus>& status) {
   for (auto base = plan.runs[i].continues; base; base = plan.runs[*base].continues)
-    if (fails_again(plan, folder, *base, status[*base])) return true;
+    if (fails_again(plan, bed, *base, status[*base])) return true;
   return false;
 }
 
@@ -238,11 +238,12 @@ void report_unfinished(const StudyPlan& plan, const StudyFolder& folder, const s
                        bool retry_failed, std::ostream& out) {
   std::string indices, kept;
   std::size_t count = 0;
+  const auto bed = folder.bed_fingerprint();
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     if (is_finished(status[i].state)) continue;
     ++count;
     const bool keep =
-        !retry_failed && (fails_again(plan, folder, i, status[i]) || waits_for_a_failed_run(plan, folder, i, status));
+        !retry_failed && (fails_again(plan, bed, i, status[i]) || waits_for_a_failed_run(plan, bed, i, status));
     out << "unfinished " << plan.runs[i].name << ": " << state_text(status[i].state);
     if (status[i].state == RunState::failed) {
       const int code = status[i].marker.exit_status;
@@ -287,10 +288,11 @@ int print_unfinished(const StudyPlan& plan, const StudyOptions& options, const S
   // A run another process is working on now (a task of an array still running) is its; a run
   // whose simulation failed is not resubmitted unasked, nor what continues it.
   const std::vector<RunStatus> on_disk = states_on_disk(plan, folder);
+  const auto bed = folder.bed_fingerprint();
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     if (is_finished(on_disk[i].state) || on_disk[i].state == RunState::running) continue;
     if (!options.retry_failed &&
-        (fails_again(plan, folder, i, on_disk[i]) || waits_for_a_failed_run(plan, folder, i, on_disk)))
+        (fails_again(plan, bed, i, on_disk[i]) || waits_for_a_failed_run(plan, bed, i, on_disk)))
       continue;
     std::string& list = plan.runs[i].continues ? report.continuations : report.runs;
     list += (list.empty() ? "" : ",") + std::to_string(i);
@@ -339,8 +341,9 @@ int run_study(const StudyOptions& options, std::ostream& out) {
     if (options.settle_only) return 0;
     status = states_on_disk(plan, folder);
     std::vector<std::size_t> to_run;
+    const auto bed = folder.bed_fingerprint();
     for (const std::size_t i : selected) {
-      if (!options.retry_failed && fails_again(plan, folder, i, status[i])) {
+      if (!options.retry_failed && fails_again(plan, bed, i, status[i])) {
         out << "keep " << plan.runs[i].name << " failed: its simulation failed (exit status " << kExitSimulationFailed
             << ", log " << folder.log(plan.runs[i].name)
             << ") and the same run fails the same way again; --retry-failed runs it\n";

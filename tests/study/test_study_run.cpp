@@ -163,13 +163,15 @@ set = { "domain.min" = [0.0, 0.02, 0.0], "stirrer.start" = [0.03, 0.02] }
 
 TEST(StudyRun, RunWhoseSimulationFailedIsKeptUnlessRetried) {
   const std::string dir = scratch_dir();
+  // The tiny study with a run "squeezed" whose guard trips at this overlap [reduced radii].
+  const auto write_study = [&dir](const char* max_overlap) {
+    write_text(dir + "/tiny.toml",
+               std::string(studytest::kTinyStudy) +
+                   "\n[[run]]\nname = \"squeezed\"\nset = { \"guard.max_overlap\" = " + max_overlap + " }\n");
+  };
   // The guard stops this run at its first contact overlap beyond 1 % of the reduced radius:
   // the simulation fails (exit status 3), and would the same way every time.
-  write_text(dir + "/tiny.toml", std::string(studytest::kTinyStudy) + R"(
-[[run]]
-name = "squeezed"
-set = { "guard.max_overlap" = 0.01 }
-)");
+  write_study("0.01");
   const auto first = run_granmix(study_args(dir));
   EXPECT_EQ(first.rc, 1) << first.out << first.err;
   EXPECT_TRUE(line_with(first.out, "FAILED", "squeezed")) << first.out;
@@ -204,11 +206,7 @@ set = { "guard.max_overlap" = 0.01 }
       << retried.out;
   EXPECT_TRUE(line_with(retried.out, "FAILED", "squeezed")) << retried.out;
 
-  write_text(dir + "/tiny.toml", std::string(studytest::kTinyStudy) + R"(
-[[run]]
-name = "squeezed"
-set = { "guard.max_overlap" = 2.0 }
-)");
+  write_study("2.0");
   const auto changed = run_granmix(study_args(dir));
   EXPECT_EQ(changed.rc, 0) << changed.out << changed.err;
   EXPECT_FALSE(line_with(changed.out, "keep", "squeezed")) << changed.out;
