@@ -22,16 +22,19 @@
 #include <CLI/CLI.hpp>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 namespace {
 
 int info(int threads) {
   granmix::KokkosSession session(granmix::default_backend(), threads);
   granmix::print_info(std::cout);
-  return 0;
+  return granmix::kExitOk;
 }
 
 //! `granmix run`: its options fill o.
@@ -89,23 +92,21 @@ CLI::App* add_run_command(CLI::App& app, granmix::RunOptions& o) {
 struct AnalyzeCommand {
   granmix::AnalyzeOptions options;
   std::vector<double> window;
-  double rv = 0, exclude_stroke_ends = 0, lacey_cell = 0;
-  std::string mixing_classes, lacey_fraction;
-  std::int64_t lacey_min_count = 0, neighbours = 0;
+  double rv = 0, exclude_stroke_ends = 0;
   CLI::Option *window_opt = nullptr, *rv_opt = nullptr, *exclude_opt = nullptr;
-  CLI::Option *classes_opt = nullptr, *cell_opt = nullptr, *fraction_opt = nullptr, *min_count_opt = nullptr,
-              *neighbours_opt = nullptr;
+  //! Per granmix::mixing_index_options(), in its order: the value typed and its option.
+  std::vector<std::string> mixing_index_values = std::vector<std::string>(granmix::mixing_index_options().size());
+  std::vector<CLI::Option*> mixing_index_opts = std::vector<CLI::Option*>(granmix::mixing_index_options().size());
 
   granmix::AnalyzeOptions given() const {
     granmix::AnalyzeOptions o = options;
     if (*window_opt) o.window = std::array<double, 2>{window[0], window[1]};
     if (*rv_opt) o.rv = rv;
     if (*exclude_opt) o.exclude_stroke_ends = exclude_stroke_ends;
-    if (*classes_opt) o.mixing_classes = mixing_classes;
-    if (*cell_opt) o.lacey_cell = lacey_cell;
-    if (*fraction_opt) o.lacey_fraction = lacey_fraction;
-    if (*min_count_opt) o.lacey_min_count = lacey_min_count;
-    if (*neighbours_opt) o.neighbours = neighbours;
+    for (std::size_t k = 0; k < mixing_index_opts.size(); ++k)
+      if (*mixing_index_opts[k])
+        o.mixing_index_values.emplace_back(granmix::option_name(granmix::mixing_index_options()[k]),
+                                           mixing_index_values[k]);
     return o;
   }
 };
@@ -130,36 +131,19 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
                        "(default: the scene's analysis.exclude_stroke_ends; 0 there: not computed)")
           ->type_name("H");
   // The mixing indices' keys: their ranges are the scene keys' (apps/scenes/README.md, [analysis]).
-  c.classes_opt = analyze
-                      ->add_option("--mixing-classes", c.mixing_classes,
-                                   "The two size classes of Lacey and NNM: median or y_classes (default: the scene's "
-                                   "analysis.mixing_classes)")
-                      ->type_name("SPLIT");
-  c.cell_opt = analyze
-                   ->add_option("--lacey-cell", c.lacey_cell,
-                                "Lacey's sample cell edge in largest particle diameters (default: the scene's "
-                                "analysis.lacey_cell)")
-                   ->type_name("C");
-  c.fraction_opt =
-      analyze
-          ->add_option("--lacey-fraction", c.lacey_fraction,
-                       "Lacey's cell fraction by volume or count (default: the scene's analysis.lacey_fraction)")
-          ->type_name("BASIS");
-  c.min_count_opt = analyze
-                        ->add_option("--lacey-min-count", c.lacey_min_count,
-                                     "Lacey's least particles per sample cell (default: the scene's "
-                                     "analysis.lacey_min_count)")
-                        ->type_name("N");
-  c.neighbours_opt =
-      analyze
-          ->add_option("--neighbours", c.neighbours,
-                       "Nearest neighbours per particle of NNM (default: the scene's analysis.neighbours)")
-          ->type_name("K");
+  std::string index_options;
+  for (std::size_t k = 0; k < c.mixing_index_opts.size(); ++k) {
+    const granmix::MixingIndexOption& m = granmix::mixing_index_options()[k];
+    const std::string name = granmix::option_name(m);
+    c.mixing_index_opts[k] = analyze->add_option(name, c.mixing_index_values[k], m.help)->type_name(m.type_name);
+    if (m.index_switch) index_options += (index_options.empty() ? "" : ", ") + name;
+  }
   analyze->footer(
       "The run's own P_B (from its /timeseries rows, written at the end of the run) stays in /summary; the P_B\n"
       "recomputed from the snapshots goes beside it as P_B_snapshots, ..., and P_B without the stroke ends as\n"
-      "P_B_without_stroke_ends, ... (README.md, \"Layout of the output file\"). A mixing-index option (--lacey-cell,\n"
-      "--lacey-fraction, --lacey-min-count, --neighbours) also computes its index where the run had it off.\n"
+      "P_B_without_stroke_ends, ... (README.md, \"Layout of the output file\").\nA mixing-index option (" +
+      index_options +
+      ") also computes its index where the run had it off.\n"
       "Exit codes: 0 success, 2 unreadable file or bad option, 1 the results cannot be written.");
   return analyze;
 }
@@ -272,14 +256,14 @@ int main_or_throw(int argc, char** argv) {
       !analyze->check_name(argv[1]) && !plot->check_name(argv[1]) && !study->check_name(argv[1])) {
     std::cerr << "granmix: unknown command '" << argv[1]
               << "' (commands: run, analyze, plot, study, info; see granmix --help)\n";
-    return 2;
+    return granmix::kExitBadInput;
   }
   if (argc > 1 && argv[1][0] == '-') {
     const std::string first = argv[1];
     if (first != "-h" && first != "--help" && first != "--version") {
       std::cerr << "granmix: unknown option '" << first
                 << "' before the command (commands: run, analyze, plot, study, info; see granmix --help)\n";
-      return 2;
+      return granmix::kExitBadInput;
     }
   }
   try {
@@ -287,7 +271,7 @@ int main_or_throw(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     app.exit(e);                                     // prints the message and the --help hint
-    return 2;
+    return granmix::kExitBadInput;
   }
   if (*info_cmd) return info(info_threads);
   if (*plot) return granmix::study::plot_files(plot_command.files, plot_command.dir, plot_command.times);
@@ -312,9 +296,9 @@ int main(int argc, char** argv) {
     return granmix::kExitSimulationFailed;
   } catch (const std::exception& e) {
     std::cerr << "granmix: error: " << e.what() << "\n";
-    return 1;
+    return granmix::kExitError;
   } catch (...) {
     std::cerr << "granmix: unknown error\n";
-    return 1;
+    return granmix::kExitError;
   }
 }

@@ -50,6 +50,8 @@ Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostParticle
     : config_(config) {
   if (!(config.dt > 0)) throw std::invalid_argument("granmix::Simulation: dt must be positive");
   if (!(config.skin >= 0)) throw std::invalid_argument("granmix::Simulation: skin must be non-negative");
+  if (!(config.resort_disorder >= 0 && config.resort_disorder <= 1))
+    throw std::invalid_argument("granmix::Simulation: resort_disorder must be in [0, 1]");
   const int n = initial.size();
   for (int i = 0; i < n; ++i) {
     if (!(initial.radius(i) > 0) || !(initial.mass(i) > 0) || !(initial.inertia(i) > 0))

@@ -12,6 +12,7 @@
 #include <scene/scene.hpp>
 #include <scene/number_text.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -159,25 +160,37 @@ void print_strokes(const std::string& file, const Scene& scene, const analysis::
 
 }  // namespace
 
+const std::vector<MixingIndexOption>& mixing_index_options() {
+  static const std::vector<MixingIndexOption> options{
+      {"analysis.mixing_classes", nullptr, true, "SPLIT",
+       "The two size classes of Lacey and NNM: median or y_classes (default: the scene's analysis.mixing_classes)"},
+      {"analysis.lacey_cell", "analysis.lacey", false, "C",
+       "Lacey's sample cell edge in largest particle diameters (default: the scene's analysis.lacey_cell)"},
+      {"analysis.lacey_fraction", "analysis.lacey", true, "BASIS",
+       "Lacey's cell fraction by volume or count (default: the scene's analysis.lacey_fraction)"},
+      {"analysis.lacey_min_count", "analysis.lacey", false, "N",
+       "Lacey's least particles per sample cell (default: the scene's analysis.lacey_min_count)"},
+      {"analysis.neighbours", "analysis.nearest_neighbour", false, "K",
+       "Nearest neighbours per particle of NNM (default: the scene's analysis.neighbours)"}};
+  return options;
+}
+
+std::string option_name(const MixingIndexOption& option) {
+  const std::string key = option.key;
+  std::string name = "--" + key.substr(key.find('.') + 1);
+  std::replace(name.begin(), name.end(), '_', '-');
+  return name;
+}
+
 std::vector<std::pair<std::string, std::string>> analysis_overrides(const AnalyzeOptions& o) {
   std::vector<std::pair<std::string, std::string>> set;
-  if (o.mixing_classes)
-    set.emplace_back("--mixing-classes", "analysis.mixing_classes=" + scene_detail::quote(*o.mixing_classes));
-  if (o.lacey_cell) {
-    set.emplace_back("--lacey-cell", "analysis.lacey_cell=" + scene_detail::format_double(*o.lacey_cell));
-    set.emplace_back("--lacey-cell", "analysis.lacey=true");
-  }
-  if (o.lacey_fraction) {
-    set.emplace_back("--lacey-fraction", "analysis.lacey_fraction=" + scene_detail::quote(*o.lacey_fraction));
-    set.emplace_back("--lacey-fraction", "analysis.lacey=true");
-  }
-  if (o.lacey_min_count) {
-    set.emplace_back("--lacey-min-count", "analysis.lacey_min_count=" + std::to_string(*o.lacey_min_count));
-    set.emplace_back("--lacey-min-count", "analysis.lacey=true");
-  }
-  if (o.neighbours) {
-    set.emplace_back("--neighbours", "analysis.neighbours=" + std::to_string(*o.neighbours));
-    set.emplace_back("--neighbours", "analysis.nearest_neighbour=true");
+  for (const auto& [given, value] : o.mixing_index_values) {
+    const auto& options = mixing_index_options();
+    const auto option = std::find_if(options.begin(), options.end(),
+                                     [&given = given](const MixingIndexOption& m) { return option_name(m) == given; });
+    if (option == options.end()) throw InputError(given, "analyze: " + given + ": not a mixing-index option");
+    set.emplace_back(given, std::string(option->key) + "=" + (option->text ? scene_detail::quote(value) : value));
+    if (option->index_switch) set.emplace_back(given, std::string(option->index_switch) + "=true");
   }
   return set;
 }

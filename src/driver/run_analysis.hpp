@@ -57,17 +57,31 @@ struct AnalyzeOptions {
   std::optional<std::array<double, 2>> window;  //!< --window T1 T2 [s]
   std::optional<double> rv;                     //!< --rv R [m]
   std::optional<double> exclude_stroke_ends;    //!< --exclude-stroke-ends H [s]
-  // The mixing indices' keys (the stored scene's analysis.* otherwise); each given also turns
-  // its index on where the run had it off.
-  std::optional<std::string> mixing_classes;    //!< --mixing-classes median|y_classes
-  std::optional<double> lacey_cell;             //!< --lacey-cell C [largest diameters]
-  std::optional<std::string> lacey_fraction;    //!< --lacey-fraction volume|count
-  std::optional<std::int64_t> lacey_min_count;  //!< --lacey-min-count N
-  std::optional<std::int64_t> neighbours;       //!< --neighbours K
+  //! The mixing-index options given, (option, value as typed), in mixing_index_options()'s
+  //! order; each sets its key of the stored scene (its range is the key's) and turns its index
+  //! on where the run had it off.
+  std::vector<std::pair<std::string, std::string>> mixing_index_values;
 };
 
+//! One option of `granmix analyze` that sets a mixing-index key of the stored scene: the key
+//! ("analysis.lacey_cell"; the option is its last part with '-' for '_': "--lacey-cell"), the
+//! switch of the index it turns on (nullptr: a key of both Lacey and NNM), whether its value is
+//! text (quoted in the scene override) or a number, and its help.
+struct MixingIndexOption {
+  const char* key;
+  const char* index_switch;
+  bool text;
+  const char* type_name;
+  const char* help;
+};
+//! Every mixing-index option of `granmix analyze`: the one list the command line, the
+//! overrides and the help are made from.
+const std::vector<MixingIndexOption>& mixing_index_options();
+//! "--lacey-cell" of "analysis.lacey_cell".
+std::string option_name(const MixingIndexOption& option);
+
 //! The scene overrides of the options' mixing-index keys, with the option each comes from:
-//! (option, "analysis.key=value").
+//! (option, "analysis.key=value"), and (option, "analysis.index_switch=true").
 std::vector<std::pair<std::string, std::string>> analysis_overrides(const AnalyzeOptions& options);
 
 //! `granmix analyze`: analyze_file + write_analysis (the snapshot-based P_B goes to the
@@ -80,7 +94,8 @@ std::vector<std::pair<std::string, std::string>> analysis_overrides(const Analyz
 //! Throws InputError before writing anything (key "analyze") when the file cannot be read or
 //! analysed (missing, not HDF5, truncated, not a granmix file, bad stored scene, a window with
 //! fewer than 2 snapshots, bad --window or --rv), (key: the option) for a mixing-index option
-//! outside its key's range (the scene's rule, apps/scenes/README.md [analysis]),
+//! outside its key's range or not one of mixing_index_options() (the scene's rule,
+//! apps/scenes/README.md [analysis]),
 //! or (key "--exclude-stroke-ends" or "analysis.exclude_stroke_ends") for a half-width
 //! outside [0, stirrer.period / 4), a scene without a moving stirrer, or (option given) rows
 //! that cannot give it; IoError when the results cannot be written.

@@ -32,23 +32,23 @@ namespace {
 int ensure_bed(const StudyPlan& plan, const StudyOptions& options, const StudyFolder& folder, std::ostream& out) {
   if (folder.bed_fingerprint()) {
     out << "bed: reusing " << folder.bed() << "\n";
-    return 0;
+    return kExitOk;
   }
   if (!options.only.empty()) {
     out << "bed: no settled bed " << folder.bed()
         << " (settle it first: the Slurm script's settle job, or granmix study " << plan.spec.file << " -o "
         << plan.out_dir << " --settle-only)\n";
-    return 1;
+    return kExitError;
   }
   const RunClaim claim(plan.out_dir, kBedClaim);
   if (!claim.granted()) {
     out << "bed: another process is settling it now (" << folder.log("bed")
         << "); run this again when it has finished\n";
-    return 1;
+    return kExitError;
   }
   if (folder.bed_fingerprint()) {  // settled by that other process while this one planned
     out << "bed: reusing " << folder.bed() << "\n";
-    return 0;
+    return kExitOk;
   }
   folder.clear_work(kBedClaim, claim);
   const std::string work = folder.work_dir(kBedClaim, claim);
@@ -61,7 +61,7 @@ int ensure_bed(const StudyPlan& plan, const StudyOptions& options, const StudyFo
   if (o.exit_status != 0) {
     out << "bed: FAILED, exit status " << o.exit_status << "; see " << c.log_file << "\n";
     if (const int sig = stop_signal()) return 128 + sig;
-    return o.exit_status == 2 ? 2 : 1;
+    return o.exit_status == kExitBadInput ? kExitBadInput : kExitError;
   }
   Marker m;
   m.fingerprint = settled_state_fingerprint(work + "/bed.h5");
@@ -78,7 +78,7 @@ int ensure_bed(const StudyPlan& plan, const StudyOptions& options, const StudyFo
   folder.remove_work(kBedClaim, claim);
   out << "bed: settled in " << std::fixed << std::setprecision(1) << o.wall_seconds << " s" << std::defaultfloat
       << std::endl;
-  return 0;
+  return kExitOk;
 }
 
 //! Each run's state from what is on disk, nothing run (--collect-only, and before running).
@@ -279,7 +279,7 @@ int emit_slurm(const StudyPlan& plan, const StudyOptions& options, std::ostream&
   out << "wrote " << options.emit_slurm << ": a settle job, an array of " << n << " tasks (0-" << n - 1
       << ") and a collect job; submit with: bash " << options.emit_slurm << " (or sbatch " << options.emit_slurm
       << ")\n";
-  return 0;
+  return kExitOk;
 }
 
 int print_unfinished(const StudyPlan& plan, const StudyOptions& options, const StudyFolder& folder, std::ostream& out) {
@@ -299,7 +299,7 @@ int print_unfinished(const StudyPlan& plan, const StudyOptions& options, const S
   }
   report.plan_hash = plan_runs_fingerprint(plan);
   print_unfinished_report(out, report);
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace
@@ -338,7 +338,7 @@ int run_study(const StudyOptions& options, std::ostream& out) {
     } remove_handlers;
 
     if (const int bed_status = ensure_bed(plan, options, folder, out)) return bed_status;
-    if (options.settle_only) return 0;
+    if (options.settle_only) return kExitOk;
     status = states_on_disk(plan, folder);
     std::vector<std::size_t> to_run;
     const auto bed = folder.bed_fingerprint();
@@ -365,7 +365,7 @@ int run_study(const StudyOptions& options, std::ostream& out) {
     if (only) {
       bool all = true;
       for (const std::size_t i : selected) all = all && is_finished(status[i].state);
-      return all ? 0 : 1;
+      return all ? kExitOk : kExitError;
     }
   }
 
@@ -376,9 +376,9 @@ int run_study(const StudyOptions& options, std::ostream& out) {
   report_unfinished(plan, folder, status, options.retry_failed, out);
   bool all_ok = true;
   for (const auto& s : status) all_ok = all_ok && is_finished(s.state);
-  if (options.no_figures) return all_ok ? 0 : 1;
+  if (options.no_figures) return all_ok ? kExitOk : kExitError;
   const int plot_status = draw_figures(plan, folder, status, out);
-  return all_ok && plot_status == 0 ? 0 : 1;
+  return all_ok && plot_status == 0 ? kExitOk : kExitError;
 }
 
 }  // namespace granmix::study

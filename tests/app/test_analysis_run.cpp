@@ -170,12 +170,14 @@ TEST(AnalysisRun, AnalyzeTakesTheMixingIndicesKeys) {
   for (const double v : read_analysis(file, "Lacey")) EXPECT_FALSE(std::isnan(v));
   EXPECT_FALSE(same_bits(read_analysis(file, "NNM")[1], nnm[1]));
 
-  for (const auto& [option, value, range] :
-       std::vector<std::array<std::string, 3>>{{"--lacey-cell", "0.2", "[0.5, 100.0]"},
-                                               {"--lacey-fraction", "mass", "volume, count"},
-                                               {"--lacey-min-count", "0", "[1, 1000000]"},
-                                               {"--neighbours", "101", "[1, 100]"},
-                                               {"--mixing-classes", "mean", "median, y_classes"}}) {
+  for (const auto& [option, value, range] : std::vector<std::array<std::string, 3>>{
+           {"--lacey-cell", "0.2", "[0.5, 100.0]"},
+           {"--lacey-fraction", "mass", "volume, count"},
+           {"--lacey-min-count", "0", "[1, 1000000]"},
+           {"--neighbours", "101", "[1, 100]"},
+           {"--mixing-classes", "mean", "median, y_classes"},
+           {"--lacey-cell", "abc", "expected a number"},
+           {"--lacey-min-count", "2 analysis.lacey=false", "expected an integer"}}) {
     const Result bad = run_granmix({"analyze", "run.h5", option, value}, dir);
     EXPECT_EQ(bad.rc, 2) << option << ": " << bad.err;
     EXPECT_NE(bad.err.find(option), std::string::npos) << bad.err;

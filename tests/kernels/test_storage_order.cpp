@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <random>
+#include <limits>
 #include <set>
 
 using namespace granmix;
@@ -149,6 +150,17 @@ TEST(StorageOrder, EveryOrderGivesTheSameTrajectory) {
       EXPECT_GT(sim.sort_count(), 2) << static_cast<int>(order);
       EXPECT_TRUE(flatten(sim.host_state()) == expected) << static_cast<int>(order);
     }
+  });
+}
+
+TEST(StorageOrder, ResortDisorderOutsideZeroToOneIsRefused) {
+  on_backend([](auto space) {
+    using Space = decltype(space);
+    const HostParticles bed = falling_lattice();
+    for (const real bad : {real(-0.01), real(1.01), std::numeric_limits<real>::quiet_NaN()})
+      EXPECT_THROW(Simulation<Space>(ordered_config(StorageOrder::cells, bad), bed), std::invalid_argument) << bad;
+    for (const real good : {real(0), real(1)})
+      EXPECT_NO_THROW(Simulation<Space>(ordered_config(StorageOrder::cells, good), bed)) << good;
   });
 }
 
