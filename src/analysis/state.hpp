@@ -86,9 +86,10 @@ StateAnalysis analyze_state(const std::vector<double>& x, const std::vector<doub
 //! values, a series' columns and the /analysis writer all walk it, so a new measure is a member
 //! of StateAnalysis, its computation in analyze_state and one line of the list.
 struct StateMeasure {
+  using Member = double StateAnalysis::*;
   const char* name;
   const char* unit;
-  double StateAnalysis::*member;
+  Member member;
 };
 const std::vector<StateMeasure>& state_measures();
 
