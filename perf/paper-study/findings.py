@@ -84,6 +84,46 @@ def start_of(name, column):
     return None
 
 
+def members_of(name):
+    """The member runs of name's setting (their results copies are results/RUN.h5)."""
+    r = setting(name)
+    if r is None:
+        return []
+    return [k for k, v in rows.items() if v.get("setting") == r["setting"] and v.get("member") != "all"]
+
+
+def late_mean(name, column, t1, t2):
+    """(mean, standard error, members) over the setting's members of each member's time mean of
+    a /timeseries column over [t1, t2] s (the rows every 0.05 s, trapezoids); None when no
+    member has the window."""
+    means = []
+    for m in members_of(name):
+        f = study / "results" / f"{m}.h5"
+        if not f.exists():
+            continue
+        with h5py.File(f, "r") as h:
+            t = np.asarray(h["timeseries"]["t"])
+            y = np.asarray(h["timeseries"][column])
+        keep = (t >= t1 - 1e-9) & (t <= t2 + 1e-9)
+        if keep.sum() < 2 or t[keep][-1] < t2 - 1e-6:
+            continue
+        tk, yk = t[keep], y[keep]
+        means.append(float(np.sum(0.5 * (yk[1:] + yk[:-1]) * np.diff(tk)) / (tk[-1] - tk[0])))
+    if not means:
+        return None
+    v = np.array(means)
+    sem = v.std(ddof=1) / math.sqrt(len(v)) if len(v) > 1 else float("nan")
+    return float(v.mean()), float(sem), len(v)
+
+
+def highest_finished_mu():
+    """The highest friction of the sweep whose setting has finished members: 1.0 when it ran."""
+    for mu in ("1.0", "0.8", "0.65", "0.5"):
+        if value(f"mu_{mu}", "P_B_cm_s") is not None:
+            return mu
+    return "1.0"
+
+
 print("# The paper's study: the numbers\n")
 print(f"Made by `perf/paper-study/findings.py {study}` from summary.csv, strokes.csv and results/.")
 print("Each value is the mean over a setting's members ± the standard error of that mean.\n")
@@ -137,24 +177,35 @@ if len(done) >= 3:
     chi2 = float(np.sum(w * (y - design @ coef) ** 2))
     print(f"- linear? chi² of the weighted line = {chi2:.1f} for {len(x) - 2} degrees of freedom "
           f"(a straight line within the error bars gives about {len(x) - 2})")
-print(f"- mu = 0.2 against 1.0: {compare(value('mu_0.2', 'P_B_cm_s'), value('mu_1.0', 'P_B_cm_s'))} cm/s")
+top = highest_finished_mu()  # mu = 1.0 when its members finished, else the highest that did
+print(f"- mu = 0.2 against {top}: {compare(value('mu_0.2', 'P_B_cm_s'), value(f'mu_{top}', 'P_B_cm_s'))} cm/s")
 
 print("\n## More mixing, faster segregation\n")
-for column in ("Y_small_final", "Y_large_final", "Y_small_mean"):
-    print(f"- {column}: mu = 0.2 {show(value('mu_0.2', column))}, mu = 1.0 {show(value('mu_1.0', column))}; "
-          f"{compare(value('mu_0.2', column), value('mu_1.0', column), '1.0 - 0.2')}")
+for column in ("Y_small_final", "Y_large_final", "Y_small_mean", "Lacey_final", "NNM_final"):
+    print(f"- {column}: mu = 0.2 {show(value('mu_0.2', column))}, mu = {top} {show(value(f'mu_{top}', column))}; "
+          f"{compare(value('mu_0.2', column), value(f'mu_{top}', column), f'{top} - 0.2')}")
 
 print("\n## Density\n")
-for column in ("P_B_cm_s", "Y_small_final", "Y_large_final", "Y_all_final", "Y_small_mean", "Y_large_mean"):
+for column in ("P_B_cm_s", "Pi_mean_cm_s", "Y_small_final", "Y_large_final", "Y_all_final", "Y_small_mean",
+               "Y_large_mean", "Lacey_final", "NNM_final"):
     print(f"- {column}: 500 {show(value('rho_500.0', column))}, 700 {show(value('mu_0.5', column))}, "
           f"900 {show(value('rho_900.0', column))}; "
           f"{compare(value('rho_900.0', column), value('rho_500.0', column), '500 - 900')}")
+# The paper's late stage: where the large (and small) particles sit over the last 20 s, each
+# member's time mean of <Y> (less noisy than the one sample at 100 s).
+for column in ("Y_large", "Y_small"):
+    late = {rho: late_mean(name, column, 80.0, 100.0) for rho, name in (("500", "rho_500.0"), ("700", "mu_0.5"),
+                                                                         ("900", "rho_900.0"))}
+    print(f"- {column} over [80, 100] s: 500 {show(late['500'])}, 700 {show(late['700'])}, 900 {show(late['900'])}; "
+          f"{compare(late['900'], late['500'], '500 - 900')}")
 
 print("\n## Young's modulus\n")
-for e in ("E_6e06", "E_1e07", "E_1.4e07"):
-    print(f"- {e}: P_B = {show(value(e, 'P_B_cm_s'))} cm/s")
-print(f"- 0.6e7 -> 1.4e7 Pa: {relative(value('E_6e06', 'P_B_cm_s'), value('E_1.4e07', 'P_B_cm_s'))}; "
-      f"{compare(value('E_6e06', 'P_B_cm_s'), value('E_1.4e07', 'P_B_cm_s'), '1.4e7 - 0.6e7')} cm/s")
+# The paper: P_B and its x, y, z parts "decrease slightly as the values of E increase", within 2 %.
+for column in ("P_B_cm_s", "P_B_x_cm_s", "P_B_y_cm_s", "P_B_z_cm_s", "Pi_mean_cm_s", "Y_small_final",
+               "Y_large_final"):
+    lo, mid, hi = value("E_6e06", column), value("E_1e07", column), value("E_1.4e07", column)
+    print(f"- {column}: 0.6e7 {show(lo)}, 1e7 {show(mid)}, 1.4e7 {show(hi)}; 0.6e7 -> 1.4e7 {relative(lo, hi)}; "
+          f"{compare(lo, hi, '1.4e7 - 0.6e7')}")
 
 print("\n## Hooke against Hertz\n")
 for mu in ("0.5", "0.8"):
