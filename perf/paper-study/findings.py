@@ -192,8 +192,9 @@ for column in ("P_B_cm_s", "Pi_mean_cm_s", "Y_small_final", "Y_large_final", "Y_
           f"900 {show(value('rho_900.0', column))}; "
           f"{compare(value('rho_900.0', column), value('rho_500.0', column), '500 - 900')}")
 # The paper's late stage: where the large (and small) particles sit over the last 20 s, each
-# member's time mean of <Y> (less noisy than the one sample at 100 s).
-for column in ("Y_large", "Y_small"):
+# member's time mean of <Y> (less noisy than the one sample at 100 s), and the bed's height
+# H_PB [m] (the paper: "looser packing of the particles in the top layers").
+for column in ("Y_large", "Y_small", "H_PB"):
     late = {rho: late_mean(name, column, 80.0, 100.0) for rho, name in (("500", "rho_500.0"), ("700", "mu_0.5"),
                                                                          ("900", "rho_900.0"))}
     print(f"- {column} over [80, 100] s: 500 {show(late['500'])}, 700 {show(late['700'])}, 900 {show(late['900'])}; "
