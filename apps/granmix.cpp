@@ -105,8 +105,7 @@ struct AnalyzeCommand {
     if (*exclude_opt) o.exclude_stroke_ends = exclude_stroke_ends;
     for (std::size_t k = 0; k < mixing_index_opts.size(); ++k)
       if (*mixing_index_opts[k])
-        o.mixing_index_values.emplace_back(granmix::option_name(granmix::mixing_index_options()[k]),
-                                           mixing_index_values[k]);
+        o.mixing_index_values.emplace_back(&granmix::mixing_index_options()[k], mixing_index_values[k]);
     return o;
   }
 };

@@ -184,13 +184,10 @@ std::string option_name(const MixingIndexOption& option) {
 
 std::vector<std::pair<std::string, std::string>> analysis_overrides(const AnalyzeOptions& o) {
   std::vector<std::pair<std::string, std::string>> set;
-  for (const auto& [given, value] : o.mixing_index_values) {
-    const auto& options = mixing_index_options();
-    const auto option = std::find_if(options.begin(), options.end(),
-                                     [&given = given](const MixingIndexOption& m) { return option_name(m) == given; });
-    if (option == options.end()) throw InputError(given, "analyze: " + given + ": not a mixing-index option");
-    set.emplace_back(given, std::string(option->key) + "=" + (option->text ? scene_detail::quote(value) : value));
-    if (option->index_switch) set.emplace_back(given, std::string(option->index_switch) + "=true");
+  for (const auto& [option, value] : o.mixing_index_values) {
+    const std::string name = option_name(*option);
+    set.emplace_back(name, std::string(option->key) + "=" + (option->text ? scene_detail::quote(value) : value));
+    if (option->index_switch) set.emplace_back(name, std::string(option->index_switch) + "=true");
   }
   return set;
 }

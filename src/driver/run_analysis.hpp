@@ -52,17 +52,6 @@ std::optional<analysis::StrokeEndAverage> stroke_end_average(const std::string& 
 //! The run's own P_B, P_B_x, P_B_y, P_B_z, t1, t2 from /summary; nothing when absent or unreadable.
 std::optional<analysis::TimeAverage> read_run_summary(const std::string& path);
 
-struct AnalyzeOptions {
-  std::string file;
-  std::optional<std::array<double, 2>> window;  //!< --window T1 T2 [s]
-  std::optional<double> rv;                     //!< --rv R [m]
-  std::optional<double> exclude_stroke_ends;    //!< --exclude-stroke-ends H [s]
-  //! The mixing-index options given, (option, value as typed), in mixing_index_options()'s
-  //! order; each sets its key of the stored scene (its range is the key's) and turns its index
-  //! on where the run had it off.
-  std::vector<std::pair<std::string, std::string>> mixing_index_values;
-};
-
 //! One option of `granmix analyze` that sets a mixing-index key of the stored scene: the key
 //! ("analysis.lacey_cell"; the option is its last part with '-' for '_': "--lacey-cell"), the
 //! switch of the index it turns on (nullptr: a key of both Lacey and NNM), whether its value is
@@ -74,6 +63,18 @@ struct MixingIndexOption {
   const char* type_name;
   const char* help;
 };
+
+struct AnalyzeOptions {
+  std::string file;
+  std::optional<std::array<double, 2>> window;  //!< --window T1 T2 [s]
+  std::optional<double> rv;                     //!< --rv R [m]
+  std::optional<double> exclude_stroke_ends;    //!< --exclude-stroke-ends H [s]
+  //! The mixing-index options given, (its entry of mixing_index_options(), value as typed), in
+  //! that list's order; each sets its key of the stored scene (its range is the key's) and turns
+  //! its index on where the run had it off.
+  std::vector<std::pair<const MixingIndexOption*, std::string>> mixing_index_values;
+};
+
 //! Every mixing-index option of `granmix analyze`: the one list the command line, the
 //! overrides and the help are made from.
 const std::vector<MixingIndexOption>& mixing_index_options();

@@ -12,8 +12,8 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
-#include <random>
 #include <limits>
+#include <random>
 #include <set>
 
 using namespace granmix;
