@@ -259,6 +259,10 @@ for mu in ("0.2", "0.5", "1.0"):
         for s in strokes:
             if s["setting"] == limited:
                 stall.setdefault(int(s["stroke"]), []).append((float(s["bar_stalled"]), float(s["bar_travel_m"])))
+        travel = [1000 * b for v in stall.values() for _, b in v]
+        print(f"  - travel per stroke over all its members' strokes: {min(travel):.0f}-{max(travel):.0f} mm; "
+              f"<Y> small at the end, rigid {show(value(rigid, 'Y_small_final'))}, 400 N "
+              f"{show(value(limited, 'Y_small_final'))}")
         print("  - per stroke (mean over members: stood still, travel in mm): " + ", ".join(
             f"{100 * np.mean([a for a, _ in v]):.0f} % / {1000 * np.mean([b for _, b in v]):.0f}" for _, v in sorted(stall.items())))
 
