@@ -9,7 +9,7 @@
 # OUT defaults to perf/results/<UTC date>; PARTs (default: all but main): scaling, race, cli,
 # orders, threads, main. Approximate wall time on the 2-vCPU guest: scaling 15 min, race 20 min,
 # cli 10 min, orders 10 min, threads 5 min, main 50 min (OLD=old/build/apps/granmix: the main job
-# twice with the old binary interleaved, then perf/same_output.py on each pair).
+# twice, MAIN_ROUNDS=2, with the old binary interleaved, then perf/same_output.py on each pair).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
@@ -91,7 +91,7 @@ fi
 if want main; then
   : "${OLD:?OLD=path/to/the old granmix binary}"
   work=$(mktemp -d)
-  for round in 1 2; do
+  for round in $(seq 1 "${MAIN_ROUNDS:-2}"); do
     for which in new old; do
       exe=$([ $which = new ] && echo "$BUILD/apps/granmix" || echo "$OLD")
       /usr/bin/time -f "$which round $round: %e s wall, %U s user" "$exe" run -q --threads 2 -o "$work/$which.h5" \
