@@ -167,6 +167,9 @@ def labels(runs):
     keys = sorted(set().union(*flat))
     ignored = ("output.", "ensemble.member")  # where a run wrote, and which member it is
     differ = [k for k in keys if not k.startswith(ignored) and len({repr(f.get(k)) for f in flat}) > 1]
+    # Only the keys every file has, where there are such: a key that only newer runs write (a
+    # newer analysis option) says nothing of how the runs differ in what they simulate.
+    differ = [k for k in differ if all(k in f for f in flat)] or differ
     if not differ:
         return [r.path.stem for r in runs]
 
