@@ -16,6 +16,8 @@ import sys
 import h5py
 import numpy as np
 
+from study_outputs import relative_change
+
 study = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "perf/paper-study/study")
 rows = {r["run"]: r for r in csv.DictReader(open(study / "summary.csv"))}
 strokes = list(csv.DictReader(open(study / "strokes.csv"))) if (study / "strokes.csv").exists() else []
@@ -65,9 +67,7 @@ def relative(a, b):
     """(b - a) / a in % with its first-order error."""
     if a is None or b is None:
         return "–"
-    r = b[0] / a[0] - 1
-    e = (b[0] / a[0]) * math.hypot(a[1] / a[0], b[1] / b[0])
-    return f"{100 * r:+.1f} ± {100 * e:.1f} %" if math.isfinite(e) else f"{100 * r:+.1f} % (one member: no error bar)"
+    return relative_change(a, b, " (one member: no error bar)")
 
 
 def start_of(name, column):

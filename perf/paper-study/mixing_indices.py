@@ -12,17 +12,15 @@ perf/paper-study/mixing/mixing_indices.png and mixing_indices.md."""
 import csv
 import math
 import pathlib
-import shutil
-import subprocess
 import sys
-import tempfile
 
-import h5py
 import numpy as np
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from study_outputs import analysed_copy, mean_sem, member_outputs, show_mean_sem  # noqa: E402
 
 study = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "perf/paper-study/study")
 granmix = sys.argv[2] if len(sys.argv) > 2 else "build/apps/granmix"
@@ -35,19 +33,14 @@ rows = {r["run"]: r for r in csv.DictReader(open(study / "summary.csv"))}
 
 
 def analysed(path):
-    """/analysis of a run's output: granmix analyze of a copy (analyze writes /analysis and
-    /summary into the file it reads; the study's outputs stay as the runs wrote them)."""
-    with tempfile.TemporaryDirectory() as tmp:
-        copy = pathlib.Path(tmp) / "run.h5"
-        shutil.copy(path, copy)
-        subprocess.run([granmix, "analyze", str(copy)], check=True, stdout=subprocess.DEVNULL)
-        with h5py.File(copy, "r") as f:
-            a = f["analysis"]
-            return {k: a[k][()] for k in ["t"] + [i for i, _ in INDICES]}
+    """/analysis of a run's output, from granmix analyze of a copy."""
+    with analysed_copy(path, granmix) as f:
+        a = f["analysis"]
+        return {k: a[k][()] for k in ["t"] + [i for i, _ in INDICES]}
 
 
 def members(setting):
-    return sorted(study.glob(f"runs/{setting}_m[0-9].h5"))
+    return member_outputs(study, setting)
 
 
 def stopped_members(setting):
@@ -76,16 +69,6 @@ lines = ["# Mixing indices of the paper's runs", "",
          "| NNM, t = 100 s | NNM, mean | Doucet (radius), t = 100 s |", "|---|---|---|---|---|---|---|---|"]
 
 
-def stat(values):
-    v = np.array(values, float)
-    return v.mean(), (v.std(ddof=1) / math.sqrt(len(v)) if len(v) > 1 else float("nan"))
-
-
-def show(ms):
-    m, s = ms
-    return f"{m:.3f}" + (f" ± {s:.3f}" if math.isfinite(s) else "")
-
-
 def time_mean(t, v, t1=0.0, t2=100.0):
     keep = (t >= t1) & (t <= t2)
     return float(np.trapz(v[keep], t[keep]) / (t[keep][-1] - t[keep][0]))
@@ -99,12 +82,12 @@ for setting, label in SETTINGS:
     row = rows.get(setting, {})
     p_b = row.get("P_B_cm_s", "")
     sem = row.get("P_B_cm_s_sem", "")
-    at_end = {i: stat([d[i][np.argmin(abs(d["t"] - 100.0))] for d in data]) for i, _ in INDICES}
-    means = {i: stat([time_mean(d["t"], d[i]) for d in data]) for i, _ in INDICES}
+    at_end = {i: mean_sem([d[i][np.argmin(abs(d["t"] - 100.0))] for d in data]) for i, _ in INDICES}
+    means = {i: mean_sem([time_mean(d["t"], d[i]) for d in data]) for i, _ in INDICES}
     lines.append(f"| {label} | {len(data)} | {float(p_b):.3g} ± {float(sem):.2g} | " if p_b and sem else
                  f"| {label} | {len(data)} | {p_b} | ")
-    lines[-1] += (f"{show(at_end['Lacey'])} | {show(means['Lacey'])} | {show(at_end['NNM'])} | {show(means['NNM'])} | "
-                  f"{show(at_end['Doucet_radius'])} |")
+    lines[-1] += " | ".join(show_mean_sem(*v) for v in (at_end["Lacey"], means["Lacey"], at_end["NNM"], means["NNM"],
+                                                         at_end["Doucet_radius"])) + " |"
 
 fig, axes = plt.subplots(1, len(INDICES), figsize=(5 * len(INDICES), 3.8))
 for k, (setting, label) in enumerate(SETTINGS):
@@ -137,15 +120,10 @@ base = members("mu_0.5")
 if base:
     lines += ["", f"Lacey M against the sample cell ({base[0].stem}; by volume, median split):", "",
               "| cell [largest diameters] | t = 0 (settled) | t = 100 s |", "|---|---|---|"]
-    with tempfile.TemporaryDirectory() as tmp:
-        copy = pathlib.Path(tmp) / "run.h5"
-        shutil.copy(base[0], copy)
-        for cell in (1, 1.5, 2, 3, 4):
-            subprocess.run([granmix, "analyze", str(copy), "--lacey-cell", str(cell)], check=True,
-                           stdout=subprocess.DEVNULL)
-            with h5py.File(copy, "r") as f:
-                t, m = f["analysis"]["t"][()], f["analysis"]["Lacey"][()]
-            lines.append(f"| {cell} | {m[np.argmin(abs(t))]:.3f} | {m[np.argmin(abs(t - 100))]:.3f} |")
+    for cell in (1, 1.5, 2, 3, 4):
+        with analysed_copy(base[0], granmix, "--lacey-cell", str(cell)) as f:
+            t, m = f["analysis"]["t"][()], f["analysis"]["Lacey"][()]
+        lines.append(f"| {cell} | {m[np.argmin(abs(t))]:.3f} | {m[np.argmin(abs(t - 100))]:.3f} |")
 
 if stopped:
     ends = {name: ", ".join("%.0f" % d["t"][-1] for d in runs) for name, runs in stopped.items()}
