@@ -117,8 +117,11 @@ struct BuildNeighbors {
   //! links it to i's reverse entry.
   KOKKOS_INLINE_FUNCTION void operator()(TagSlots, const int i) const {
     const GlobalId gi = gid(i);
+    int first = i, last = i;
     for (int m = list.rev_start(i); m < list.rev_start(i + 1); ++m) {
       const int o = list.rev_owner(m);
+      if (o < first) first = o;
+      if (o > last) last = o;
       int lo = list.row_start(o), hi = list.row_start(o + 1) - 1;
       while (lo < hi) {
         const int mid = (lo + hi) / 2;
@@ -129,6 +132,8 @@ struct BuildNeighbors {
       }
       list.partner_slot(lo) = m;  // the pair is in the owner's row: the cutoff is symmetric
     }
+    list.first_owner(i) = first;
+    list.last_owner(i) = last;
   }
 };
 
@@ -164,6 +169,8 @@ void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::me
   if (static_cast<int>(list.row_start.extent(0)) < n + 1) {
     list.row_start = Kokkos::View<int*, mem>("granmix::neighbors::row_start", n + 1);
     list.rev_start = Kokkos::View<int*, mem>("granmix::neighbors::rev_start", n + 1);
+    list.first_owner = Kokkos::View<int*, mem>("granmix::neighbors::first_owner", n + 1);
+    list.last_owner = Kokkos::View<int*, mem>("granmix::neighbors::last_owner", n + 1);
   }
   K k{cells.grid, x, radius, mass, gid, cells.cell_of, cells.cell_start, cells.particles, list, list.skin};
   Kokkos::parallel_for("granmix::BuildNeighbors::count",
@@ -198,17 +205,19 @@ void build_neighbors(const ExecSpace& space, NeighborList<typename ExecSpace::me
   Kokkos::parallel_for("granmix::BuildNeighbors::slots",
                        Kokkos::RangePolicy<ExecSpace, typename K::TagSlots>(space, 0, n), k);
 
-  // The tail of the last batch: harmless contacts (particle 0 with itself, never touching
-  // since the batch masks lanes past `contacts`) whose partner writes go to the spare slot.
+  // The tail of the last batch: harmless contacts (the last particle with itself, never
+  // touching since the batch masks lanes past `contacts`) whose partner writes go to the spare
+  // slot. The last particle: the in-order step's last group, which computes the tail, finishes
+  // it after the tail's batch has read it.
   const int padded_end = (contacts + kContactAlign - 1) / kContactAlign * kContactAlign;
   if (padded_end > contacts) {
     const NeighborList<mem> l = list;
-    const int spare = list.rev_capacity - 1;
+    const int spare = list.rev_capacity - 1, last = n > 0 ? n - 1 : 0;
     Kokkos::parallel_for(
         "granmix::BuildNeighbors::pad", Kokkos::RangePolicy<ExecSpace>(space, contacts, padded_end),
         KOKKOS_LAMBDA(const int c) {
-          l.owner(c) = 0;
-          l.partner(c) = 0;
+          l.owner(c) = last;
+          l.partner(c) = last;
           l.partner_gid(c) = -1;
           l.partner_slot(c) = spare;
           l.r_eff(c) = 1;

@@ -53,14 +53,15 @@ void build_wall_list(const ExecSpace& space, WallList<typename ExecSpace::memory
           }
         }
       });
-  // The tail of the last batch: particle 0, slot 0, masked off by the kernel (lanes past
-  // `contacts` neither touch nor store).
+  // The tail of the last batch: the last particle, slot 0, masked off by the kernel (lanes past
+  // `contacts` neither touch nor store); the last particle, as the neighbor list's tail.
   const int padded_end = (contacts + kContactAlign - 1) / kContactAlign * kContactAlign;
   if (padded_end > contacts) {
+    const int last = n > 0 ? n - 1 : 0;
     Kokkos::parallel_for(
         "granmix::BuildWallList::pad", Kokkos::RangePolicy<ExecSpace>(space, contacts, padded_end),
         KOKKOS_LAMBDA(const int c) {
-          particle(c) = 0;
+          particle(c) = last;
           slot(c) = 0;
         });
   }

@@ -25,21 +25,30 @@ struct PairAndWallBatches {
   }
 };
 
+//! The contact batches of one step: particle pairs, then wall candidates.
+template <class ExecSpace, class Normal, class R = simd::PackFor<ExecSpace>>
+PairAndWallBatches<ContactForces<ExecSpace, Normal, R>, WallContacts<ExecSpace, Normal, R>> contact_batches(
+    const ParticleStore<typename ExecSpace::memory_space>& s,
+    const NeighborList<typename ExecSpace::memory_space>& list, const WallList<typename ExecSpace::memory_space>& walls,
+    const DeviceGuard<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
+  using Pairs = ContactForces<ExecSpace, Normal, R>;
+  using Walls = WallContacts<ExecSpace, Normal, R>;
+  static_assert(kContactAlign % Pairs::W == 0, "contact arrays are padded to a multiple of the pack width");
+  return {Pairs{s.x, s.v, s.w, s.radius, s.gid, list, guard, params.particle, params.dt},
+          Walls{s.x, s.v, s.w, s.radius, s.mass, s.gid, s.wall_history, walls, guard, params},
+          Pairs::batches(list.contacts)};
+}
+
 template <class ExecSpace, class Normal, class R = simd::PackFor<ExecSpace>>
 void all_contacts(const ExecSpace& space, const ParticleStore<typename ExecSpace::memory_space>& s,
                   const NeighborList<typename ExecSpace::memory_space>& list,
                   const WallList<typename ExecSpace::memory_space>& walls,
                   const DeviceGuard<typename ExecSpace::memory_space>& guard, const ForceParams& params) {
-  using Pairs = ContactForces<ExecSpace, Normal, R>;
-  using Walls = WallContacts<ExecSpace, Normal, R>;
-  static_assert(kContactAlign % Pairs::W == 0, "contact arrays are padded to a multiple of the pack width");
-  const int pair_batches = Pairs::batches(list.contacts), wall_batches = Walls::batches(walls.contacts);
-  if (pair_batches + wall_batches == 0) return;
-  Kokkos::parallel_for(
-      "granmix::Contacts", Kokkos::RangePolicy<ExecSpace>(space, 0, pair_batches + wall_batches),
-      PairAndWallBatches<Pairs, Walls>{
-          Pairs{s.x, s.v, s.w, s.radius, s.gid, list, guard, params.particle, params.dt},
-          Walls{s.x, s.v, s.w, s.radius, s.mass, s.gid, s.wall_history, walls, guard, params}, pair_batches});
+  const auto batches = contact_batches<ExecSpace, Normal, R>(s, list, walls, guard, params);
+  const int wall_batches = decltype(batches.walls)::batches(walls.contacts);
+  if (batches.pair_batches + wall_batches == 0) return;
+  Kokkos::parallel_for("granmix::Contacts",
+                       Kokkos::RangePolicy<ExecSpace>(space, 0, batches.pair_batches + wall_batches), batches);
 }
 
 //! The gather as a functor (force and torque are where its own pass stores; the fused corrector

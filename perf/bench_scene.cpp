@@ -4,7 +4,7 @@
 //                       [--threads T] [--steps S] [--warmup W] [--repeat R] [--bar moving|still]
 //                       [--format json|table] [--kernel-timers] [--cache-dir DIR]
 //                       [--write-bed FILE] [--settle-only] [--order kept|cells|morton|hilbert]
-//                       [--resort-disorder F]
+//                       [--resort-disorder F] [--step in-order|launches]
 //
 // Starts from the settled paper bed (settled once and cached, see bench_common.hpp), replicated
 // K times along z in a box K times as deep (the bar spans the full depth, so every copy is
@@ -51,6 +51,7 @@ struct Options {
   bool settle_only = false;
   std::string order = "cells";
   double resort_disorder = 0;
+  std::string step = "in-order";
 };
 
 std::string load_average() {
@@ -143,6 +144,7 @@ int run(const Options& o) {
   config.scheme = o.scheme == "verlet" ? TimeScheme::verlet : TimeScheme::gear6;
   config.storage_order = storage_order_named(o.order);
   config.resort_disorder = o.resort_disorder;
+  config.in_order_step = o.step == "in-order";
   Simulation<Exec> sim(config, w.bed);
   // A second rebuild allocates the old rows' carry too (a rebuild keeps the old list's ids
   // and histories), so the memory below is the steady state even if the warm-up has no rebuild.
@@ -196,7 +198,8 @@ int run(const Options& o) {
               << ", \"bar\": \"" << o.bar << "\", \"wall_s\": " << json_list(wall) << ", \"cpu_s\": " << json_list(cpu)
               << ", \"us_per_particle_step\": " << json_list(per)
               << ", \"median_us_per_particle_step\": " << median(per) << ", \"rebuilds\": " << json_list(rebuilds)
-              << ", \"order\": \"" << o.order << "\", \"resort_disorder\": " << o.resort_disorder
+              << ", \"order\": \"" << o.order << "\", \"resort_disorder\": " << o.resort_disorder << ", \"step\": \""
+              << o.step << "\""
               << ", \"sorts\": " << json_list(sorts) << ", \"partner_distance\": {\"mean_rows\": " << distance.mean_rows
               << ", \"within_16\": " << distance.within_16 << ", \"within_1024\": " << distance.within_1024 << "}"
               << ", \"neighbor_capacity\": " << sim.neighbor_capacity() << ", \"engine_view_bytes\": " << engine_bytes
@@ -288,6 +291,10 @@ int main(int argc, char** argv) {
   app.add_option("--resort-disorder", o.resort_disorder,
                  "re-sort at a list build when more than this fraction of the particles is out of order")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--step", o.step,
+                 "the step's passes on more than one CPU thread: in-order (each thread its particles' contacts "
+                 "and finish, one launch) or launches (whole-bed contacts, then the finish: the GPU's)")
+      ->check(CLI::IsMember({"in-order", "launches"}));
   CLI11_PARSE(app, argc, argv);
   if (o.backend == "serial" && o.threads != 1) {
     std::cerr << "--backend serial runs one thread\n";

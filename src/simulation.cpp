@@ -9,6 +9,7 @@
 #include <kernels/compute_forces.hpp>
 #include <kernels/gear_correct.hpp>
 #include <kernels/gear_predict.hpp>
+#include <kernels/in_order_step.hpp>
 #include <kernels/max_overlap.hpp>
 #include <kernels/permute_particles.hpp>
 #include <kernels/remap_history.hpp>
@@ -169,6 +170,13 @@ void Simulation<ExecSpace>::rebuild(const BarState& bar) {
   remap_history(space_, carry_, list_, old_row_, n);
   build_wall_list(space_, walls_, state_.x, state_.radius, config_.planes, bar, config_.has_bar, config_.skin, n);
   Kokkos::deep_copy(space_, x_at_build_, state_.x);
+  if constexpr (in_order_capable) {
+    if (in_order()) {
+      space_.fence();
+      in_order_ = make_in_order_plan<mem, simd::width<simd::PackFor<ExecSpace>>>(
+          list_, walls_, n, kStepChunk<ExecSpace>, in_order_groups());
+    }
+  }
   ++rebuilds_;
 }
 
@@ -201,25 +209,49 @@ void Simulation<ExecSpace>::advance_impl(std::int64_t n) {
     if (limited) drive_.step(config_.bar, t_next, bar_moving_, *config_.bar_max_force);
     const ForceParams params = force_params(t_next, config_.dt);
     if (config_.rebuild_every_step || max_disp2 > trigger || bar_left_list(params.bar)) rebuild(params.bar);
-    all_contacts<ExecSpace, Normal>(space_, state_, list_, walls_, guard_, params);
-    // Two launches per step: the integrator's pass gathers each particle's force itself.
     const auto forces = force_gather<ExecSpace>(state_, list_, walls_, force_, torque_, params);
     const bool last = k + 1 == n;
-    if (verlet) {
-      if (!last)
-        max_disp2 = verlet_finish_start(space_, state_, forces, x_at_build_, guard_, verlet_);
-      else
-        verlet_finish(space_, state_, forces, guard_, verlet_);
+    if (in_order()) {
+      max_disp2 = in_order_advance<Normal>(params, forces, last);
     } else {
-      if (!last)
-        max_disp2 = gear_correct_predict(space_, state_, forces, x_at_build_, guard_, gear_);
-      else
-        gear_correct(space_, state_, forces, guard_, gear_);
+      // Two launches per step: the integrator's pass gathers each particle's force itself.
+      all_contacts<ExecSpace, Normal>(space_, state_, list_, walls_, guard_, params);
+      if (verlet) {
+        if (!last)
+          max_disp2 = verlet_finish_start(space_, state_, forces, x_at_build_, guard_, verlet_);
+        else
+          verlet_finish(space_, state_, forces, guard_, verlet_);
+      } else {
+        if (!last)
+          max_disp2 = gear_correct_predict(space_, state_, forces, x_at_build_, guard_, gear_);
+        else
+          gear_correct(space_, state_, forces, guard_, gear_);
+      }
     }
     if (limited) drive_.force_x = bar_force_x();
     ++step_;
   }
   space_.fence();
+}
+
+template <class ExecSpace>
+template <class Normal, class Forces>
+real Simulation<ExecSpace>::in_order_advance(const ForceParams& params, const Forces& forces, const bool last) {
+  if constexpr (in_order_capable) {
+    const int n = state_.size();
+    const VecView<mem> x_built = last ? VecView<mem>() : x_at_build_;
+    auto step = [&](const auto& finish) {
+      return last ? in_order_step<ExecSpace, Normal, false>(space_, state_, list_, walls_, guard_, params, in_order_,
+                                                            finish)
+                  : in_order_step<ExecSpace, Normal, true>(space_, state_, list_, walls_, guard_, params, in_order_,
+                                                           finish);
+    };
+    if (config_.scheme == TimeScheme::verlet)
+      return step(VerletFinish<ExecSpace, Forces>{state_, forces, x_built, guard_, verlet_, n});
+    return step(GearCorrect<ExecSpace, Forces>{state_, forces, x_built, guard_, gear_, n});
+  } else {
+    return 0;
+  }
 }
 
 template <class ExecSpace>

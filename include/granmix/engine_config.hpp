@@ -40,6 +40,12 @@ struct EngineConfig {
   //! at every build that finds any particle out of order, 1 never after the first.
   StorageOrder storage_order = StorageOrder::cells;
   real resort_disorder = 0;
+  //! CPU backends with more than one thread: each thread computes its particles' contacts and
+  //! finishes them in storage order in one launch (kernels/in_order_step.hpp), bitwise the two
+  //! whole-bed launches' results (false: those launches, as on a GPU and on one thread, where
+  //! the in-order step gains nothing).
+  bool in_order_step = true;
+  int in_order_groups = 0;  //!< the in-order step's particle groups; 0: one per thread (tests set more)
   //! Stability guard (guard.hpp, which turns these into the kernels' GuardLimits; a limit that
   //! is not positive is off), checked on the device at every step: an overlap above this
   //! fraction of the reduced radius, or a particle farther than guard_margin outside the

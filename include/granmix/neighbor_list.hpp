@@ -25,6 +25,9 @@ struct NeighborList {
   // Per particle (n + 1 entries: the last is the total).
   Kokkos::View<int*, MemSpace> row_start;  //!< first contact of row i
   Kokkos::View<int*, MemSpace> rev_start;  //!< first reverse slot of particle i
+  //! The smallest and largest owner of the contacts that touch particle i (its own row and its
+  //! reverse row; i itself at least): the in-order step's schedule (kernels/in_order_step.hpp).
+  Kokkos::View<int*, MemSpace> first_owner, last_owner;
 
   // Per contact, in row order; arrays hold `capacity` entries, a multiple of the widest SIMD
   // pack, so that a batch never reads past them (the tail lanes are masked off).

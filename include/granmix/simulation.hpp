@@ -13,6 +13,7 @@
 #include <granmix/force_params.hpp>
 #include <granmix/gear.hpp>
 #include <granmix/guard.hpp>
+#include <granmix/in_order_plan.hpp>
 #include <granmix/neighbor_list.hpp>
 #include <granmix/pair_history.hpp>
 #include <granmix/particles.hpp>
@@ -94,6 +95,15 @@ class Simulation {
  private:
   template <class Normal>
   void advance_impl(std::int64_t n);
+  //! The CPU backends keep their data where the host reads it: the in-order step's plan is made there.
+  static constexpr bool in_order_capable = Kokkos::SpaceAccessibility<Kokkos::HostSpace, mem>::accessible;
+  int in_order_groups() const {
+    return config_.in_order_groups > 0 ? config_.in_order_groups : static_cast<int>(space_.concurrency());
+  }
+  bool in_order() const { return in_order_capable && config_.in_order_step && in_order_groups() > 1; }
+  //! One step's contacts and finish by the in-order step; returns what the finish reduces.
+  template <class Normal, class Forces>
+  real in_order_advance(const ForceParams& params, const Forces& forces, bool last);
   template <class Normal>
   void evaluate_forces(real t, real history_dt);
   //! Rebuilds the neighbor list and the wall candidates (bar: the bar where the next forces see it).
@@ -117,6 +127,7 @@ class Simulation {
   Kokkos::View<int*, mem> cell_rank_;         //!< each cell's rank along the storage curve (curves only)
   CellGrid cell_rank_grid_{};                 //!< the grid cell_rank_ was made for
   WallList<mem> walls_;
+  InOrderPlan<mem> in_order_;               //!< the in-order step's schedule for the current lists (CPU backends)
   mutable BarOrder<mem> bar_order_;         //!< the bar's candidates by gid, made on demand
   mutable std::int64_t bar_order_of_ = -1;  //!< the list build (rebuild count) bar_order_ was made for
   BarDrive drive_;
