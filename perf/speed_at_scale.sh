@@ -7,8 +7,8 @@
 #   bash perf/speed_at_scale.sh [OUT] [PART ...]
 #
 # OUT defaults to perf/results/<UTC date>; PARTs (default: all but main): scaling, race, cli,
-# orders, threads, main. Approximate wall time on the 2-vCPU guest: scaling 15 min, race 20 min,
-# cli 10 min, orders 10 min, threads 5 min, main 50 min (OLD=old/build/apps/granmix: the main job
+# orders, threads, steps, main. Approximate wall time on the 2-vCPU guest: scaling 15 min, race 20 min,
+# cli 10 min, orders 10 min, threads 5 min, steps 10 min, main 50 min (OLD=old/build/apps/granmix: the main job
 # twice, MAIN_ROUNDS=2, with the old binary interleaved, then perf/same_output.py on each pair).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,7 +16,7 @@ BUILD=${BUILD:-build}
 OUT=${1:-perf/results/$(date -u +%F)}
 shift || true
 parts=("$@")
-[ ${#parts[@]} -gt 0 ] || parts=(scaling race cli orders threads)
+[ ${#parts[@]} -gt 0 ] || parts=(scaling race cli orders threads steps)
 py=/usr/bin/python3
 bench="$BUILD/perf/granmix_bench_scene"
 mkdir -p "$OUT"
@@ -85,6 +85,35 @@ if want threads; then
     done
   done
   $py perf/summarize_jsonl.py "$OUT/threads.jsonl" --by particles,law --pairs threads > "$OUT/threads.md"
+fi
+
+# The step on 2 threads, in-order against the two launches, with the 1-thread control (which
+# runs the launches), interleaved, 1.6k to 1.6M.
+if want steps; then
+  bench_step() {
+    OMP_PROC_BIND=false "$bench" --backend openmp --threads "$1" --step "$2" --n-replicas "$3" --steps "$4" \
+      --warmup "$5" --law "$6" --format json >> "$OUT/steps.jsonl"
+  }
+  for round in 1 2 3 4 5; do
+    for r in 1 10; do
+      steps=$([ $r = 1 ] && echo 3000 || echo 500)
+      for law in hooke hertz; do
+        bench_step 1 launches $r $steps 300 $law
+        bench_step 2 launches $r $steps 300 $law
+        bench_step 2 in-order $r $steps 300 $law
+      done
+    done
+  done
+  for round in 1 2 3; do
+    for r in 100 1000; do
+      steps=$([ $r = 100 ] && echo 100 || echo 20)
+      bench_step 1 launches $r $steps 10 hooke
+      bench_step 2 launches $r $steps 10 hooke
+      bench_step 2 in-order $r $steps 10 hooke
+    done
+  done
+  $py perf/summarize_jsonl.py "$OUT/steps.jsonl" --by particles,law,threads,step --control threads=1 \
+    --same particles,law > "$OUT/steps.md"
 fi
 
 # The main job (README command 1) on 2 threads, twice, the old binary interleaved.
