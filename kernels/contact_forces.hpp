@@ -28,7 +28,7 @@ struct ContactForces {
 
   static int batches(int contacts) { return (contacts + W - 1) / W; }
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int batch) const {
+  KOKKOS_INLINE_FUNCTION GRANMIX_FLATTEN void operator()(const int batch) const {
     const int c0 = batch * W;
     const int* own = &list.owner(c0);
     const int* par = &list.partner(c0);

@@ -24,123 +24,94 @@
 
 #include <algorithm>
 #include <string>
-#include <vector>
 
 namespace granmix {
 
-namespace detail {
-
-//! Splits particles 0 .. n - 1 into `groups` runs of whole chunks of about equal work, a
-//! particle's work counted as two contacts (the two passes' costs per particle and per contact
-//! on one core, perf/RESULTS.md's per-kernel table).
-template <class Mem>
-std::vector<int> balanced_chunk_bounds(const NeighborList<Mem>& list, const int n, const int chunk_size,
-                                       const int groups) {
+//! Makes or renews `plan` for `groups` threads over the n particles of `list` and `walls`
+//! (host-accessible memory: the CPU backends), for contact batches of Width lanes, at each list
+//! build; needs the list's first_owner and last_owner (build_neighbors). Its Views are kept
+//! from build to build (made anew only when the group or chunk count grows): a settling bed
+//! rebuilds every few steps.
+template <class Mem, int Width>
+void renew_in_order_plan(InOrderPlan<Mem>& plan, const NeighborList<Mem>& list, const WallList<Mem>& walls, const int n,
+                         const int chunk_size, const int groups) {
+  static_assert(Kokkos::SpaceAccessibility<Kokkos::HostSpace, Mem>::accessible, "the in-order step is CPU only");
+  using Ints = Kokkos::View<int*, Mem>;
   const int chunks = (n + chunk_size - 1) / chunk_size;
+  if (plan.groups != groups) {
+    auto make = [](const char* label, const int size) {
+      return Ints(Kokkos::view_alloc(std::string("granmix::InOrderPlan::") + label, Kokkos::WithoutInitializing), size);
+    };
+    plan.groups = groups;
+    plan.chunk_begin = make("chunk_begin", groups + 1);
+    plan.pair_begin = make("pair_begin", groups), plan.pair_end = make("pair_end", groups);
+    plan.wall_begin = make("wall_begin", groups), plan.wall_end = make("wall_end", groups);
+    plan.inner_lo = make("inner_lo", groups), plan.inner_hi = make("inner_hi", groups);
+    plan.shared_pairs = make("shared_pairs", groups), plan.shared_walls = make("shared_walls", groups);
+  }
+  if (static_cast<int>(plan.deferred_chunks.extent(0)) < chunks)
+    plan.deferred_chunks = Ints(
+        Kokkos::view_alloc(std::string("granmix::InOrderPlan::deferred_chunks"), Kokkos::WithoutInitializing), chunks);
+
+  // Groups of whole chunks of about equal work, a particle counted as two contacts (the two
+  // passes' costs per particle and per contact on one core, perf/RESULTS.md's per-kernel table).
+  auto first_particle = [&](const int chunk) { return chunk * chunk_size < n ? chunk * chunk_size : n; };
   auto work = [&](const int chunk) {
-    const int p = chunk * chunk_size < n ? chunk * chunk_size : n;
+    const int p = first_particle(chunk);
     return static_cast<double>(list.row_start(p)) + 2.0 * p;
   };
-  std::vector<int> bounds(groups + 1, chunks);
-  bounds[0] = 0;
-  int k = 0;
-  for (int g = 1; g < groups; ++g) {
+  plan.chunk_begin(0) = 0;
+  plan.chunk_begin(groups) = chunks;
+  for (int g = 1, k = 0; g < groups; ++g) {
     const double target = work(chunks) * g / groups;
     while (k < chunks && work(k) < target) ++k;
-    bounds[g] = k;
+    plan.chunk_begin(g) = k;
   }
-  return bounds;
-}
 
-//! For each boundary between groups (element offset `at` of rows in a flat batched array of
-//! width W): the batch it cuts, or -1; the full batches of group g are then
-//! [ceil(at_g / W), floor(at_{g+1} / W)), the last group's up to `batches`.
-struct BatchSplit {
-  std::vector<int> begin, end, shared;
-};
-inline BatchSplit split_batches(const std::vector<int>& at, const int width, const int batches) {
-  const int groups = static_cast<int>(at.size()) - 1;
-  BatchSplit b;
-  for (int g = 0; g < groups; ++g) {
-    const int lo = (at[g] + width - 1) / width;
-    const int hi = g + 1 == groups ? batches : at[g + 1] / width;
-    b.begin.push_back(lo);
-    b.end.push_back(hi > lo ? hi : lo);
-    if (g > 0 && at[g] % width != 0 && (b.shared.empty() || b.shared.back() != at[g] / width))
-      b.shared.push_back(at[g] / width);
-  }
-  return b;
-}
-
-template <class Mem>
-Kokkos::View<int*, Mem> to_view(const char* label, const std::vector<int>& v) {
-  Kokkos::View<int*, Mem> out(Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing), v.size());
-  for (std::size_t k = 0; k < v.size(); ++k) out(k) = v[k];
-  return out;
-}
-
-}  // namespace detail
-
-//! The plan for `groups` threads over the n particles of `list` and `walls` (host-accessible
-//! memory: the CPU backends), for contact batches of Width lanes. Needs the list's first_owner and last_owner
-//! (build_neighbors).
-template <class Mem, int Width>
-InOrderPlan<Mem> make_in_order_plan(const NeighborList<Mem>& list, const WallList<Mem>& walls, const int n,
-                                    const int chunk_size, const int groups) {
-  static_assert(Kokkos::SpaceAccessibility<Kokkos::HostSpace, Mem>::accessible, "the in-order step is CPU only");
-  InOrderPlan<Mem> plan;
-  plan.groups = groups;
-  const std::vector<int> bounds = detail::balanced_chunk_bounds(list, n, chunk_size, groups);
-  std::vector<int> first(groups + 1), pair_at(groups + 1), wall_at(groups + 1);
-  for (int g = 0; g <= groups; ++g) {
-    first[g] = bounds[g] * chunk_size < n ? bounds[g] * chunk_size : n;
-    pair_at[g] = list.row_start(first[g]);
-    wall_at[g] = walls.row_start(first[g]);
-  }
-  const detail::BatchSplit pairs = detail::split_batches(pair_at, Width, (list.contacts + Width - 1) / Width);
-  const detail::BatchSplit wall = detail::split_batches(wall_at, Width, (walls.contacts + Width - 1) / Width);
-  // A group's own particles start past the owners of the batch it shares with the group
-  // below and end before those of the batch it shares with the group above.
-  std::vector<int> lo(groups), hi(groups);
-  for (int g = 0; g < groups; ++g) {
-    lo[g] = first[g];
-    hi[g] = first[g + 1];
-    if (g > 0 && pair_at[g] % Width != 0) {
-      const int last = pair_at[g] / Width * Width + Width - 1;
-      lo[g] = std::max(lo[g], list.owner(std::min(last, list.contacts - 1)) + 1);
+  // Per group the batches wholly inside its particles' rows ([ceil(at_g / W), floor(at_g+1 / W)),
+  // the last group's to the padded end); a batch cut by a boundary is shared, and the group's
+  // own particles start past the owners of the batch it shares below and end before those of
+  // the batch it shares above.
+  auto split = [&](const Kokkos::View<int*, Mem>& row_start, const Kokkos::View<int*, Mem>& who, const int contacts,
+                   const Ints& begin, const Ints& end, const Ints& shared) {
+    const int batches = (contacts + Width - 1) / Width;
+    int count = 0;
+    for (int g = 0; g < groups; ++g) {
+      const int at = row_start(first_particle(plan.chunk_begin(g)));
+      const int at_next = row_start(first_particle(plan.chunk_begin(g + 1)));
+      const int lo = (at + Width - 1) / Width, hi = g + 1 == groups ? batches : at_next / Width;
+      begin(g) = lo;
+      end(g) = hi > lo ? hi : lo;
+      if (g > 0 && at % Width != 0) {
+        const int cut = at / Width;
+        if (count == 0 || shared(count - 1) != cut) shared(count++) = cut;
+        const int above = who(std::min(cut * Width + Width - 1, contacts - 1)) + 1;
+        const int below = who(cut * Width);
+        plan.inner_lo(g) = std::max(plan.inner_lo(g), above);
+        plan.inner_hi(g - 1) = std::min(plan.inner_hi(g - 1), below);
+      }
     }
-    if (g > 0 && wall_at[g] % Width != 0) {
-      const int last = wall_at[g] / Width * Width + Width - 1;
-      lo[g] = std::max(lo[g], walls.particle(std::min(last, walls.contacts - 1)) + 1);
-    }
-    if (g + 1 < groups && pair_at[g + 1] % Width != 0)
-      hi[g] = std::min(hi[g], list.owner(pair_at[g + 1] / Width * Width));
-    if (g + 1 < groups && wall_at[g + 1] % Width != 0)
-      hi[g] = std::min(hi[g], walls.particle(wall_at[g + 1] / Width * Width));
+    return count;
+  };
+  for (int g = 0; g < groups; ++g) {
+    plan.inner_lo(g) = first_particle(plan.chunk_begin(g));
+    plan.inner_hi(g) = first_particle(plan.chunk_begin(g + 1));
   }
-  std::vector<int> deferred;
-  if (groups > 1)
-    for (int g = 0; g < groups; ++g)
-      for (int k = bounds[g]; k < bounds[g + 1]; ++k)
-        for (int p = k * chunk_size; p < std::min(n, (k + 1) * chunk_size); ++p)
-          if (list.first_owner(p) < lo[g] || list.last_owner(p) >= hi[g]) {
-            deferred.push_back(k);
-            break;
-          }
-  plan.chunk_begin = detail::to_view<Mem>("granmix::InOrderPlan::chunk_begin", bounds);
-  plan.pair_begin = detail::to_view<Mem>("granmix::InOrderPlan::pair_begin", pairs.begin);
-  plan.pair_end = detail::to_view<Mem>("granmix::InOrderPlan::pair_end", pairs.end);
-  plan.wall_begin = detail::to_view<Mem>("granmix::InOrderPlan::wall_begin", wall.begin);
-  plan.wall_end = detail::to_view<Mem>("granmix::InOrderPlan::wall_end", wall.end);
-  plan.inner_lo = detail::to_view<Mem>("granmix::InOrderPlan::inner_lo", lo);
-  plan.inner_hi = detail::to_view<Mem>("granmix::InOrderPlan::inner_hi", hi);
-  plan.shared_pairs = detail::to_view<Mem>("granmix::InOrderPlan::shared_pairs", pairs.shared);
-  plan.shared_walls = detail::to_view<Mem>("granmix::InOrderPlan::shared_walls", wall.shared);
-  plan.deferred_chunks = detail::to_view<Mem>("granmix::InOrderPlan::deferred_chunks", deferred);
-  plan.n_shared_pairs = static_cast<int>(pairs.shared.size());
-  plan.n_shared_walls = static_cast<int>(wall.shared.size());
-  plan.n_deferred = static_cast<int>(deferred.size());
-  return plan;
+  plan.n_shared_pairs =
+      split(list.row_start, list.owner, list.contacts, plan.pair_begin, plan.pair_end, plan.shared_pairs);
+  plan.n_shared_walls =
+      split(walls.row_start, walls.particle, walls.contacts, plan.wall_begin, plan.wall_end, plan.shared_walls);
+
+  // The chunks with a particle that another group's contacts or a shared batch touch.
+  int deferred = 0;
+  for (int g = 0; g < groups && groups > 1; ++g)
+    for (int k = plan.chunk_begin(g); k < plan.chunk_begin(g + 1); ++k)
+      for (int p = first_particle(k); p < first_particle(k + 1); ++p)
+        if (list.first_owner(p) < plan.inner_lo(g) || list.last_owner(p) >= plan.inner_hi(g)) {
+          plan.deferred_chunks(deferred++) = k;
+          break;
+        }
+  plan.n_deferred = deferred;
 }
 
 //! The first launch: group g's contacts and the chunks it finishes (Finish: GearCorrect or
@@ -227,7 +198,7 @@ struct InOrderDeferred {
   }
 };
 
-//! One step's contacts and finish in storage order (plan: make_in_order_plan for the current
+//! One step's contacts and finish in storage order (plan: renew_in_order_plan for the current
 //! lists); returns, with StartNext, the largest squared displacement since the list build after
 //! the next step's start (else 0).
 template <class ExecSpace, class Normal, bool StartNext, class Finish, class R = simd::PackFor<ExecSpace>>

@@ -29,7 +29,7 @@ struct WallContacts {
 
   static int batches(int contacts) { return (contacts + W - 1) / W; }
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int batch) const {
+  KOKKOS_INLINE_FUNCTION GRANMIX_FLATTEN void operator()(const int batch) const {
     const int c0 = batch * W;
     const int live = list.contacts - c0;  // lanes at or past it are the padded tail
     // Geometry lane by lane: overlap, normal, body velocity (zero for the planes).

@@ -173,8 +173,8 @@ void Simulation<ExecSpace>::rebuild(const BarState& bar) {
   if constexpr (in_order_capable) {
     if (in_order()) {
       space_.fence();
-      in_order_ = make_in_order_plan<mem, simd::width<simd::PackFor<ExecSpace>>>(
-          list_, walls_, n, kStepChunk<ExecSpace>, in_order_groups());
+      renew_in_order_plan<mem, simd::width<simd::PackFor<ExecSpace>>>(in_order_, list_, walls_, n,
+                                                                      kStepChunk<ExecSpace>, in_order_groups());
     }
   }
   ++rebuilds_;

@@ -4,7 +4,7 @@
 
 namespace granmix {
 
-//! What the in-order step's threads do between two list builds (make_in_order_plan): per group
+//! What the in-order step's threads do between two list builds (renew_in_order_plan): per group
 //! its chunks, the contact batches wholly inside its particles' rows, and the owner range
 //! [inner_lo, inner_hi) within which a chunk's touching owners must lie for the group to
 //! finish it; the batches two groups share and the chunks left to the second launch.

@@ -41,6 +41,18 @@
 #include <utility>
 #endif
 
+//! On a batch kernel's body (one batch of contacts): every call in it is inlined, the lanes'
+//! generator lambdas of Ops::make and gather among them. Left to its heuristics, GCC 12 calls
+//! those lambdas out of line (a call per lane and component) in some builds and not in others,
+//! depending on how many other callers the batch function has in the translation unit: the
+//! contact launch ran 34 or 60 ns per particle-step on the same source (one core, 1.6k), and
+//! 28-29 ns flattened in both builds (perf/RESULTS.md). A GPU's device code is inlined anyway.
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__CUDA_ARCH__)
+#define GRANMIX_FLATTEN __attribute__((flatten))
+#else
+#define GRANMIX_FLATTEN
+#endif
+
 namespace granmix::simd {
 
 //! The operations on one pack type R beyond its arithmetic and comparisons.
