@@ -4,7 +4,7 @@
 //                       [--threads T] [--steps S] [--warmup W] [--repeat R] [--bar moving|still]
 //                       [--format json|table] [--kernel-timers] [--cache-dir DIR]
 //                       [--write-bed FILE] [--settle-only] [--order kept|cells|morton|hilbert]
-//                       [--resort-disorder F] [--step in-order|launches]
+//                       [--resort-disorder F] [--step in-order|launches] [--groups G]
 //
 // Starts from the settled paper bed (settled once and cached, see bench_common.hpp), replicated
 // K times along z in a box K times as deep (the bar spans the full depth, so every copy is
@@ -52,6 +52,7 @@ struct Options {
   std::string order = "cells";
   double resort_disorder = 0;
   std::string step = "in-order";
+  int groups = 0;
 };
 
 std::string load_average() {
@@ -145,6 +146,7 @@ int run(const Options& o) {
   config.storage_order = storage_order_named(o.order);
   config.resort_disorder = o.resort_disorder;
   config.in_order_step = o.step == "in-order";
+  config.in_order_groups = o.groups;
   Simulation<Exec> sim(config, w.bed);
   // A second rebuild allocates the old rows' carry too (a rebuild keeps the old list's ids
   // and histories), so the memory below is the steady state even if the warm-up has no rebuild.
@@ -199,8 +201,8 @@ int run(const Options& o) {
               << ", \"us_per_particle_step\": " << json_list(per)
               << ", \"median_us_per_particle_step\": " << median(per) << ", \"rebuilds\": " << json_list(rebuilds)
               << ", \"order\": \"" << o.order << "\", \"resort_disorder\": " << o.resort_disorder << ", \"step\": \""
-              << o.step << "\""
-              << ", \"sorts\": " << json_list(sorts) << ", \"partner_distance\": {\"mean_rows\": " << distance.mean_rows
+              << o.step << "\", \"groups\": " << o.groups << ", \"sorts\": " << json_list(sorts)
+              << ", \"partner_distance\": {\"mean_rows\": " << distance.mean_rows
               << ", \"within_16\": " << distance.within_16 << ", \"within_1024\": " << distance.within_1024 << "}"
               << ", \"neighbor_capacity\": " << sim.neighbor_capacity() << ", \"engine_view_bytes\": " << engine_bytes
               << ", \"engine_view_bytes_per_particle\": " << static_cast<double>(engine_bytes) / n
@@ -295,6 +297,10 @@ int main(int argc, char** argv) {
                  "the step's passes on more than one CPU thread: in-order (each thread its particles' contacts "
                  "and finish, one launch) or launches (whole-bed contacts, then the finish: the GPU's)")
       ->check(CLI::IsMember({"in-order", "launches"}));
+  app.add_option("--groups", o.groups,
+                 "the in-order step's particle groups (0: one per thread, none on one thread; a count runs it "
+                 "on any thread count)")
+      ->check(CLI::Range(0, 4096));
   CLI11_PARSE(app, argc, argv);
   if (o.backend == "serial" && o.threads != 1) {
     std::cerr << "--backend serial runs one thread\n";

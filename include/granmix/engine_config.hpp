@@ -45,7 +45,9 @@ struct EngineConfig {
   //! whole-bed launches' results (false: those launches, as on a GPU and on one thread, where
   //! the in-order step gains nothing).
   bool in_order_step = true;
-  int in_order_groups = 0;  //!< the in-order step's particle groups; 0: one per thread (tests set more)
+  //! The in-order step's particle groups; 0: one per thread, and none on one thread (tests and
+  //! benchmarks set a count, which runs it on any thread count).
+  int in_order_groups = 0;
   //! Stability guard (guard.hpp, which turns these into the kernels' GuardLimits; a limit that
   //! is not positive is off), checked on the device at every step: an overlap above this
   //! fraction of the reduced radius, or a particle farther than guard_margin outside the

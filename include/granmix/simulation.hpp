@@ -100,7 +100,10 @@ class Simulation {
   int in_order_groups() const {
     return config_.in_order_groups > 0 ? config_.in_order_groups : static_cast<int>(space_.concurrency());
   }
-  bool in_order() const { return in_order_capable && config_.in_order_step && in_order_groups() > 1; }
+  //! By default on more than one thread; a given group count (tests, benchmarks) on any.
+  bool in_order() const {
+    return in_order_capable && config_.in_order_step && (config_.in_order_groups > 0 || in_order_groups() > 1);
+  }
   //! One step's contacts and finish by the in-order step; returns what the finish reduces.
   template <class Normal, class Forces>
   real in_order_advance(const ForceParams& params, const Forces& forces, bool last);

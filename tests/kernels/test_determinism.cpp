@@ -61,9 +61,10 @@ TEST(Determinism, BitwiseEqualToSerialAfter1000Steps) {
   });
 }
 
-// Many groups: boundaries that cut contact and wall batches, groups of a few chunks whose
-// particles are nearly all deferred, both integrators; on Serial the groups run one after the
-// other (a chunk finished before another group's contacts read it would show), on OpenMP at once.
+// One group (the step in storage order, nothing deferred) and many: boundaries that cut contact
+// and wall batches, groups of a few chunks whose particles are nearly all deferred, both
+// integrators; on Serial the groups run one after the other (a chunk finished before another
+// group's contacts read it would show), on OpenMP at once.
 TEST(Determinism, TheInOrderStepWithManyGroupsIsBitwiseTheTwoLaunches) {
   const StirredBed bed = stirred_bed();
   for (const TimeScheme scheme : {TimeScheme::gear6, TimeScheme::verlet}) {
@@ -71,7 +72,7 @@ TEST(Determinism, TheInOrderStepWithManyGroupsIsBitwiseTheTwoLaunches) {
     launches.scheme = scheme;
     launches.in_order_step = false;
     const Flat expected = state_after<Kokkos::Serial>(launches, bed.initial, 300);
-    for (const int groups : {2, 3, 7, 40}) {
+    for (const int groups : {1, 2, 3, 7, 40}) {
       EngineConfig in_order = launches;
       in_order.in_order_step = true;
       in_order.in_order_groups = groups;
