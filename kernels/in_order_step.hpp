@@ -6,9 +6,10 @@
 //! every contact that touches the tile is computed. A thread so finishes the particles whose
 //! contacts it computed, while their results are in its core's caches, where in the two
 //! whole-bed launches (contacts, then finish) the threads split the contacts and the particles
-//! each evenly, and a particle's results are often another core's (2 threads: 7 % faster at
-//! 1.6k, 19 % at 16k than the two launches, perf/RESULTS.md). On one core the same order gains
-//! nothing over the launches (measured up to 160k), so one thread runs the launches.
+//! each evenly, and a particle's results are often another core's (2 threads: the step's time
+//! 6-10 % lower at 1.6k, 24-27 % at 16k, 12-14 % at 160k and 1.6M than with the two launches,
+//! perf/RESULTS.md). On one core the same order gains nothing over the launches (measured at
+//! 1.6k and 160k), so one thread runs the launches unless a group count is given.
 //!
 //! Each batch and each chunk runs once, with the same operations as in the two launches: a
 //! contact reads its particles' state before either is finished (a chunk waits for the
