@@ -50,9 +50,13 @@ void renew_in_order_plan(InOrderPlan<Mem>& plan, const NeighborList<Mem>& list, 
     plan.inner_lo = make("inner_lo", groups), plan.inner_hi = make("inner_hi", groups);
     plan.shared_pairs = make("shared_pairs", groups), plan.shared_walls = make("shared_walls", groups);
   }
-  if (static_cast<int>(plan.deferred_chunks.extent(0)) < chunks)
-    plan.deferred_chunks = Ints(
-        Kokkos::view_alloc(std::string("granmix::InOrderPlan::deferred_chunks"), Kokkos::WithoutInitializing), chunks);
+  if (static_cast<int>(plan.deferred_chunks.extent(0)) < chunks) {
+    auto make = [](const char* label, const int size) {
+      return Ints(Kokkos::view_alloc(std::string("granmix::InOrderPlan::") + label, Kokkos::WithoutInitializing), size);
+    };
+    plan.deferred_chunks = make("deferred_chunks", chunks);
+    plan.chunk_reach = make("chunk_reach", chunks);
+  }
 
   // Groups of whole chunks of about equal work, a particle counted as two contacts (the two
   // passes' costs per particle and per contact on one core, perf/RESULTS.md's per-kernel table).
@@ -103,15 +107,22 @@ void renew_in_order_plan(InOrderPlan<Mem>& plan, const NeighborList<Mem>& list, 
   plan.n_shared_walls =
       split(walls.row_start, walls.particle, walls.contacts, plan.wall_begin, plan.wall_end, plan.shared_walls);
 
-  // The chunks with a particle that another group's contacts or a shared batch touch.
+  // Each chunk's reach, and the chunks with a particle that another group's contacts or a
+  // shared batch touch (one group: none).
   int deferred = 0;
-  for (int g = 0; g < groups && groups > 1; ++g)
-    for (int k = plan.chunk_begin(g); k < plan.chunk_begin(g + 1); ++k)
-      for (int p = first_particle(k); p < first_particle(k + 1); ++p)
-        if (list.first_owner(p) < plan.inner_lo(g) || list.last_owner(p) >= plan.inner_hi(g)) {
-          plan.deferred_chunks(deferred++) = k;
+  for (int g = 0; g < groups; ++g)
+    for (int k = plan.chunk_begin(g); k < plan.chunk_begin(g + 1); ++k) {
+      int reach = -1;
+      for (int p = first_particle(k); p < first_particle(k + 1); ++p) {
+        if (groups > 1 && (list.first_owner(p) < plan.inner_lo(g) || list.last_owner(p) >= plan.inner_hi(g))) {
+          reach = -1;
           break;
         }
+        reach = std::max(reach, list.last_owner(p));
+      }
+      plan.chunk_reach(k) = reach;
+      if (reach < 0) plan.deferred_chunks(deferred++) = k;
+    }
   plan.n_deferred = deferred;
 }
 
@@ -124,7 +135,7 @@ struct InOrderGroups {
   Walls walls;
   Finish finish;
   InOrderPlan<mem> plan;
-  Kokkos::View<int*, mem> row_start, wall_row_start, first_owner, last_owner;
+  Kokkos::View<int*, mem> row_start, wall_row_start;
   int n;
 
   //! Chunks per tile: a tile's contacts run, then its chunks' finishes. 256 particles' state,
@@ -132,28 +143,21 @@ struct InOrderGroups {
   //! passes' streams alternate too finely (one chunk per tile: 26 % slower at 160k on one core
   //! than 32, 8 chunks: 10 %; 128 chunks: as 32, measured).
   static constexpr int kTile = 32;
-  KOKKOS_INLINE_FUNCTION bool own_chunk(const int p0, const int p1, const int lo, const int hi) const {
-    for (int p = p0; p < p1; ++p)
-      if (first_owner(p) < lo || last_owner(p) >= hi) return false;
-    return true;
-  }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int g, real& worst) const {
     constexpr int C = kStepChunk<ExecSpace>;
     int next_pair = plan.pair_begin(g), next_wall = plan.wall_begin(g);
     const int pair_stop = plan.pair_end(g), wall_stop = plan.wall_end(g);
-    const int lo = plan.inner_lo(g), hi = plan.inner_hi(g);
-    int reach = -1;  // every contact of the owners up to `reach` is wanted before the chunk runs
+    int reach = -1;  // every contact of the owners up to `reach` is wanted before the tile's chunks run
     const int k_end = plan.chunk_begin(g + 1);
     for (int t0 = plan.chunk_begin(g); t0 < k_end; t0 += kTile) {
       const int t1 = t0 + kTile < k_end ? t0 + kTile : k_end;
       int last_p = -1;
       for (int k = t0; k < t1; ++k) {
-        const int p0 = k * C, p1 = p0 + C < n ? p0 + C : n;
-        if (!own_chunk(p0, p1, lo, hi)) continue;
-        for (int p = p0; p < p1; ++p)
-          if (last_owner(p) > reach) reach = last_owner(p);
-        last_p = p1;
+        const int chunk_reach = plan.chunk_reach(k);
+        if (chunk_reach < 0) continue;
+        if (chunk_reach > reach) reach = chunk_reach;
+        last_p = (k + 1) * C < n ? (k + 1) * C : n;
       }
       if (last_p < 0) continue;
       const int pair_want = (row_start(reach + 1) + Pairs::W - 1) / Pairs::W;
@@ -161,8 +165,7 @@ struct InOrderGroups {
       const int wall_want = (wall_row_start(last_p) + Walls::W - 1) / Walls::W;
       for (; next_wall < wall_want && next_wall < wall_stop; ++next_wall) walls(next_wall);
       for (int k = t0; k < t1; ++k) {
-        const int p0 = k * C, p1 = p0 + C < n ? p0 + C : n;
-        if (!own_chunk(p0, p1, lo, hi)) continue;  // the second launch finishes it
+        if (plan.chunk_reach(k) < 0) continue;  // the second launch finishes it
         const real disp2 = finish.template step<StartNext>(k);
         if (disp2 > worst) worst = disp2;
       }
@@ -214,8 +217,7 @@ real in_order_step(const ExecSpace& space, const ParticleStore<typename ExecSpac
   real worst = 0, deferred_worst = 0;
   Kokkos::parallel_reduce("granmix::InOrderStep", Kokkos::RangePolicy<ExecSpace>(space, 0, plan.groups),
                           InOrderGroups<ExecSpace, Pairs, Walls, Finish, StartNext>{
-                              batches.pairs, batches.walls, finish, plan, list.row_start, walls.row_start,
-                              list.first_owner, list.last_owner, s.size()},
+                              batches.pairs, batches.walls, finish, plan, list.row_start, walls.row_start, s.size()},
                           Kokkos::Max<real>(worst));
   if (plan.n_shared_pairs + plan.n_shared_walls > 0)
     Kokkos::parallel_for("granmix::InOrderStep::shared",

@@ -48,7 +48,7 @@ struct IdentityRows {
 
 template <class ExecSpace>
 Simulation<ExecSpace>::Simulation(const EngineConfig& config, const HostParticles& initial, StartMode mode)
-    : config_(config) {
+    : config_(config), in_order_groups_(in_order_groups_for(config, space_)) {
   if (!(config.dt > 0)) throw std::invalid_argument("granmix::Simulation: dt must be positive");
   if (!(config.skin >= 0)) throw std::invalid_argument("granmix::Simulation: skin must be non-negative");
   if (!(config.resort_disorder >= 0 && config.resort_disorder <= 1))
@@ -174,7 +174,7 @@ void Simulation<ExecSpace>::rebuild(const BarState& bar) {
     if (in_order()) {
       space_.fence();
       renew_in_order_plan<mem, simd::width<simd::PackFor<ExecSpace>>>(in_order_, list_, walls_, n,
-                                                                      kStepChunk<ExecSpace>, in_order_groups());
+                                                                      kStepChunk<ExecSpace>, in_order_groups_);
     }
   }
   ++rebuilds_;

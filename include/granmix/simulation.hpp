@@ -97,13 +97,15 @@ class Simulation {
   void advance_impl(std::int64_t n);
   //! The CPU backends keep their data where the host reads it: the in-order step's plan is made there.
   static constexpr bool in_order_capable = Kokkos::SpaceAccessibility<Kokkos::HostSpace, mem>::accessible;
-  int in_order_groups() const {
-    return config_.in_order_groups > 0 ? config_.in_order_groups : static_cast<int>(space_.concurrency());
+  //! The in-order step's groups, 0 for the two launches: by default one per thread on more than
+  //! one thread; a given group count (tests, benchmarks) on any. Fixed at construction.
+  static int in_order_groups_for(const EngineConfig& config, const ExecSpace& space) {
+    if (!in_order_capable || !config.in_order_step) return 0;
+    if (config.in_order_groups > 0) return config.in_order_groups;
+    const int threads = static_cast<int>(space.concurrency());
+    return threads > 1 ? threads : 0;
   }
-  //! By default on more than one thread; a given group count (tests, benchmarks) on any.
-  bool in_order() const {
-    return in_order_capable && config_.in_order_step && (config_.in_order_groups > 0 || in_order_groups() > 1);
-  }
+  bool in_order() const { return in_order_groups_ > 0; }
   //! One step's contacts and finish by the in-order step; returns what the finish reduces.
   template <class Normal, class Forces>
   real in_order_advance(const ForceParams& params, const Forces& forces, bool last);
@@ -131,6 +133,7 @@ class Simulation {
   CellGrid cell_rank_grid_{};                 //!< the grid cell_rank_ was made for
   WallList<mem> walls_;
   InOrderPlan<mem> in_order_;               //!< the in-order step's schedule for the current lists (CPU backends)
+  int in_order_groups_ = 0;                 //!< in_order_groups_for(config_, space_)
   mutable BarOrder<mem> bar_order_;         //!< the bar's candidates by gid, made on demand
   mutable std::int64_t bar_order_of_ = -1;  //!< the list build (rebuild count) bar_order_ was made for
   BarDrive drive_;
