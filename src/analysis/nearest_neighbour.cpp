@@ -8,15 +8,23 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <utility>
 
 namespace granmix::analysis {
 
 namespace {
 
-//! A cell edge that puts about k points in a cell of the points' bounding box (in the
-//! dimensions the points span), so that the k nearest usually lie in the 3 x 3 x 3 block: only
-//! the search's cost depends on it, the result does not.
+//! Points per search cell, as a fraction of k. At a uniform density with m points per cell of
+//! edge e the k nearest lie within e (3 k / (4 pi m))^(1/3), and every point within e of a
+//! point lies in its 3 x 3 x 3 block, so m above 3 k / (4 pi), about k / 4, keeps the search
+//! to that block nearly always (the bed is denser in places and sparser at its surface); fewer
+//! points per cell scan the 5 x 5 x 5 block more often, more scan more candidates in each
+//! block (27 m). Measured on the settled paper bed (k = 12, perf/bench_analysis.cpp): 0.3, 0.5
+//! and 1.0 of k give 2.44, 2.00 and 2.29 ms at 1.6k particles. Only the search's cost depends
+//! on it, the result does not.
+constexpr double kPointsPerCellPerNeighbour = 0.5;
+
+//! A cell edge that puts about kPointsPerCellPerNeighbour k points in a cell of the points'
+//! bounding box (in the dimensions the points span).
 double search_edge(const std::vector<double>& x, int k) {
   const std::size_t n = x.size() / 3;
   double volume = 1;
@@ -33,7 +41,7 @@ double search_edge(const std::vector<double>& x, int k) {
     }
   }
   if (dims == 0) return 1.0;  // every point in one place: one cell
-  return std::pow(volume * k / static_cast<double>(n), 1.0 / dims);
+  return std::pow(volume * kPointsPerCellPerNeighbour * k / static_cast<double>(n), 1.0 / dims);
 }
 
 }  // namespace
@@ -60,28 +68,60 @@ double nearest_neighbour_index(const std::vector<double>& x, const std::vector<s
 
   const RadiusSearchGrid grid(pos, search_edge(pos, k));
   const auto kk = static_cast<std::size_t>(k);
-  std::vector<std::pair<double, std::size_t>> near;  // (squared distance, index): ties by index, i.e. by id
+  // The positions in the grid's order: a block's candidates are read in a few contiguous runs.
+  std::vector<double> gx(n), gy(n), gz(n);
+  std::vector<std::size_t> gj(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::size_t j = grid.point_at(s);
+    gx[s] = pos[3 * j], gy[s] = pos[3 * j + 1], gz[s] = pos[3 * j + 2], gj[s] = j;
+  }
+  // The k nearest found so far, nearest first, by (squared distance, index): ties by index,
+  // i.e. by id. Kept sorted by insertion; most candidates are farther than the k-th and cost
+  // one comparison.
+  struct Near {
+    double d2;
+    std::size_t j;
+    bool operator<(const Near& o) const { return d2 < o.d2 || (d2 == o.d2 && j < o.j); }
+  };
+  std::vector<Near> near(kk);
+  std::vector<double> run_d2;
   std::uint64_t other = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double* xi = &pos[3 * i];
-    const std::array<int, 3> c = grid.coords(xi);
+    const double xi = pos[3 * i], yi = pos[3 * i + 1], zi = pos[3 * i + 2];
+    const std::array<int, 3> c = grid.coords(&pos[3 * i]);
+    std::size_t found = 0;
+    const auto scan = [&](const std::size_t begin, const std::size_t end) {
+      run_d2.resize(end - begin);
+      for (std::size_t s = begin; s < end; ++s) {
+        const double dx = gx[s] - xi, dy = gy[s] - yi, dz = gz[s] - zi;
+        run_d2[s - begin] = dx * dx + dy * dy + dz * dz;
+      }
+      for (std::size_t s = begin; s < end; ++s) {
+        const Near candidate{run_d2[s - begin], gj[s]};
+        if (candidate.j == i) continue;
+        std::size_t at = found;
+        if (found < kk)
+          ++found;
+        else if (candidate < near[kk - 1])
+          at = kk - 1;
+        else
+          continue;
+        for (; at > 0 && candidate < near[at - 1]; --at) near[at] = near[at - 1];
+        near[at] = candidate;
+      }
+    };
     for (int reach = 1;; ++reach) {
-      near.clear();
-      grid.for_each_in_block(c, reach, [&](std::size_t j) {
-        if (j == i) return;
-        const double dx = pos[3 * j] - xi[0], dy = pos[3 * j + 1] - xi[1], dz = pos[3 * j + 2] - xi[2];
-        near.emplace_back(dx * dx + dy * dy + dz * dz, j);
-      });
+      found = 0;
+      grid.for_each_run(c, reach, scan);
       const double covered = grid.covered_distance(c, reach);
-      if (near.size() < kk && covered != HUGE_VAL) continue;
-      std::nth_element(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(kk - 1), near.end());
+      if (found < kk && covered != HUGE_VAL) continue;
       // Every point outside the block is farther than `covered` (the margin covers the rounding
       // of the cell index): the k found are the k nearest of all.
       const double bound = covered * (1 - 1e-9);
-      if (covered == HUGE_VAL || near[kk - 1].first <= bound * bound) break;
+      if (covered == HUGE_VAL || near[kk - 1].d2 <= bound * bound) break;
     }
     for (std::size_t m = 0; m < kk; ++m)
-      if (cls[near[m].second] != cls[i]) ++other;
+      if (cls[near[m].j] != cls[i]) ++other;
   }
   const double mean_other = static_cast<double>(other) / (static_cast<double>(kk) * static_cast<double>(n));
   const double random_mean = 2.0 * static_cast<double>(small) * static_cast<double>(n - small) /

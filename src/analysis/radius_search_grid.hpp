@@ -45,6 +45,21 @@ class RadiusSearchGrid {
     }
   }
 
+  //! The points in the grid's order: slot s holds point point_at(s), cell after cell (in z, then
+  //! y, then x order), each cell's points in increasing index order.
+  std::size_t point_at(std::size_t slot) const { return order_[slot]; }
+
+  //! Calls f(begin, end) for each range of slots that together hold the block of `reach` around
+  //! c: one per z and y of the block, whose cells along x are consecutive. The slots come in the
+  //! order for_each_in_block visits the points.
+  template <class F>
+  void for_each_run(const std::array<int, 3>& c, int reach, F&& f) const {
+    const int x0 = std::max(0, c[0] - reach), x1 = std::min(n_[0] - 1, c[0] + reach);
+    for (int cz = std::max(0, c[2] - reach); cz <= std::min(n_[2] - 1, c[2] + reach); ++cz)
+      for (int cy = std::max(0, c[1] - reach); cy <= std::min(n_[1] - 1, c[1] + reach); ++cy)
+        f(start_[linear({x0, cy, cz})], start_[linear({x1, cy, cz}) + 1]);
+  }
+
   //! Every point closer than this to a point of cell c lies in the block of `reach` around c:
   //! reach times the edge of each axis along which the block stops short of the grid's end
   //! (the smallest of them), HUGE_VAL where the block is the whole grid. Up to the rounding of
