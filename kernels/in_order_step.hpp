@@ -16,8 +16,11 @@
 //! contacts of every owner up to its particles' largest touching owner, and a batch after that
 //! holds only larger owners, whose partners' chunks have not run), so the results are bitwise
 //! those of the two launches. A particle that another group's contacts touch, or that a batch
-//! shared by two groups touches, is finished in a second launch (the shared batches first,
-//! then the deferred chunks).
+//! shared by two groups touches, is finished in a second launch. The shared batches (at most
+//! one of pairs and one of walls per group boundary) run in the first launch, by the last group
+//! before it finishes anything: every particle they touch is deferred, and their padded tail
+//! lanes read only the last particle, the last group's own; so they need no launch of their
+//! own (which cost 2.5 µs of a 60 µs step at 1.6k with 2 threads, kernel timers).
 //! CPU only: a GPU runs the two launches, where a thread is a contact or a particle.
 #include <granmix/in_order_plan.hpp>
 #include <kernels/compute_forces.hpp>
@@ -127,7 +130,8 @@ void renew_in_order_plan(InOrderPlan<Mem>& plan, const NeighborList<Mem>& list, 
 }
 
 //! The first launch: group g's contacts and the chunks it finishes (Finish: GearCorrect or
-//! VerletFinish, with its step<StartNext>(chunk)).
+//! VerletFinish, with its step<StartNext>(chunk)); the last group first computes the shared
+//! batches.
 template <class ExecSpace, class Pairs, class Walls, class Finish, bool StartNext>
 struct InOrderGroups {
   using mem = typename ExecSpace::memory_space;
@@ -148,6 +152,10 @@ struct InOrderGroups {
     constexpr int C = kStepChunk<ExecSpace>;
     int next_pair = plan.pair_begin(g), next_wall = plan.wall_begin(g);
     const int pair_stop = plan.pair_end(g), wall_stop = plan.wall_end(g);
+    if (g + 1 == plan.groups) {
+      for (int b = 0; b < plan.n_shared_pairs; ++b) pairs(plan.shared_pairs(b));
+      for (int b = 0; b < plan.n_shared_walls; ++b) walls(plan.shared_walls(b));
+    }
     int reach = -1;  // every contact of the owners up to `reach` is wanted before the tile's chunks run
     const int k_end = plan.chunk_begin(g + 1);
     for (int t0 = plan.chunk_begin(g); t0 < k_end; t0 += kTile) {
@@ -165,7 +173,7 @@ struct InOrderGroups {
       const int wall_want = (wall_row_start(last_p) + Walls::W - 1) / Walls::W;
       for (; next_wall < wall_want && next_wall < wall_stop; ++next_wall) walls(next_wall);
       for (int k = t0; k < t1; ++k) {
-        if (plan.chunk_reach(k) < 0) continue;  // the second launch finishes it
+        if (plan.chunk_reach(k) < 0) continue;  // deferred: the second launch finishes it
         const real disp2 = finish.template step<StartNext>(k);
         if (disp2 > worst) worst = disp2;
       }
@@ -175,22 +183,7 @@ struct InOrderGroups {
   }
 };
 
-//! The second launch's first part: the batches two groups share.
-template <class ExecSpace, class Pairs, class Walls>
-struct InOrderSharedBatches {
-  using mem = typename ExecSpace::memory_space;
-  Pairs pairs;
-  Walls walls;
-  InOrderPlan<mem> plan;
-  KOKKOS_INLINE_FUNCTION void operator()(const int b) const {
-    if (b < plan.n_shared_pairs)
-      pairs(plan.shared_pairs(b));
-    else
-      walls(plan.shared_walls(b - plan.n_shared_pairs));
-  }
-};
-
-//! Its second part: the deferred chunks.
+//! The second launch: the deferred chunks.
 template <class ExecSpace, class Finish, bool StartNext>
 struct InOrderDeferred {
   using mem = typename ExecSpace::memory_space;
@@ -219,10 +212,6 @@ real in_order_step(const ExecSpace& space, const ParticleStore<typename ExecSpac
                           InOrderGroups<ExecSpace, Pairs, Walls, Finish, StartNext>{
                               batches.pairs, batches.walls, finish, plan, list.row_start, walls.row_start, s.size()},
                           Kokkos::Max<real>(worst));
-  if (plan.n_shared_pairs + plan.n_shared_walls > 0)
-    Kokkos::parallel_for("granmix::InOrderStep::shared",
-                         Kokkos::RangePolicy<ExecSpace>(space, 0, plan.n_shared_pairs + plan.n_shared_walls),
-                         InOrderSharedBatches<ExecSpace, Pairs, Walls>{batches.pairs, batches.walls, plan});
   if (plan.n_deferred > 0)
     Kokkos::parallel_reduce("granmix::InOrderStep::deferred", Kokkos::RangePolicy<ExecSpace>(space, 0, plan.n_deferred),
                             InOrderDeferred<ExecSpace, Finish, StartNext>{finish, plan.deferred_chunks},
