@@ -135,11 +135,15 @@ void renew_in_order_plan(InOrderPlan<Mem>& plan, const NeighborList<Mem>& list, 
 template <class ExecSpace, class Pairs, class Walls, class Finish, bool StartNext>
 struct InOrderGroups {
   using mem = typename ExecSpace::memory_space;
-  Pairs pairs;
-  Walls walls;
-  Finish finish;
-  InOrderPlan<mem> plan;
-  Kokkos::View<int*, mem> row_start, wall_row_start;
+  // By address: the launch runs on the host's threads within in_order_step's frame, where these
+  // live; held by value, each step's copies would count up and down the reference counts of
+  // some 130 Views (the host's work between two launches, while the other threads wait).
+  const Pairs* pairs;
+  const Walls* walls;
+  const Finish* finish;
+  const InOrderPlan<mem>* plan;
+  const int* row_start;
+  const int* wall_row_start;
   int n;
 
   //! Chunks per tile: a tile's contacts run, then its chunks' finishes. 256 particles' state,
@@ -150,47 +154,46 @@ struct InOrderGroups {
 
   KOKKOS_INLINE_FUNCTION void operator()(const int g, real& worst) const {
     constexpr int C = kStepChunk<ExecSpace>;
-    int next_pair = plan.pair_begin(g), next_wall = plan.wall_begin(g);
-    const int pair_stop = plan.pair_end(g), wall_stop = plan.wall_end(g);
-    if (g + 1 == plan.groups) {
-      for (int b = 0; b < plan.n_shared_pairs; ++b) pairs(plan.shared_pairs(b));
-      for (int b = 0; b < plan.n_shared_walls; ++b) walls(plan.shared_walls(b));
+    int next_pair = plan->pair_begin(g), next_wall = plan->wall_begin(g);
+    const int pair_stop = plan->pair_end(g), wall_stop = plan->wall_end(g);
+    if (g + 1 == plan->groups) {
+      for (int b = 0; b < plan->n_shared_pairs; ++b) (*pairs)(plan->shared_pairs(b));
+      for (int b = 0; b < plan->n_shared_walls; ++b) (*walls)(plan->shared_walls(b));
     }
     int reach = -1;  // every contact of the owners up to `reach` is wanted before the tile's chunks run
-    const int k_end = plan.chunk_begin(g + 1);
-    for (int t0 = plan.chunk_begin(g); t0 < k_end; t0 += kTile) {
+    const int k_end = plan->chunk_begin(g + 1);
+    for (int t0 = plan->chunk_begin(g); t0 < k_end; t0 += kTile) {
       const int t1 = t0 + kTile < k_end ? t0 + kTile : k_end;
       int last_p = -1;
       for (int k = t0; k < t1; ++k) {
-        const int chunk_reach = plan.chunk_reach(k);
+        const int chunk_reach = plan->chunk_reach(k);
         if (chunk_reach < 0) continue;
         if (chunk_reach > reach) reach = chunk_reach;
         last_p = (k + 1) * C < n ? (k + 1) * C : n;
       }
       if (last_p < 0) continue;
-      const int pair_want = (row_start(reach + 1) + Pairs::W - 1) / Pairs::W;
-      for (; next_pair < pair_want && next_pair < pair_stop; ++next_pair) pairs(next_pair);
-      const int wall_want = (wall_row_start(last_p) + Walls::W - 1) / Walls::W;
-      for (; next_wall < wall_want && next_wall < wall_stop; ++next_wall) walls(next_wall);
+      const int pair_want = (row_start[reach + 1] + Pairs::W - 1) / Pairs::W;
+      for (; next_pair < pair_want && next_pair < pair_stop; ++next_pair) (*pairs)(next_pair);
+      const int wall_want = (wall_row_start[last_p] + Walls::W - 1) / Walls::W;
+      for (; next_wall < wall_want && next_wall < wall_stop; ++next_wall) (*walls)(next_wall);
       for (int k = t0; k < t1; ++k) {
-        if (plan.chunk_reach(k) < 0) continue;  // deferred: the second launch finishes it
-        const real disp2 = finish.template step<StartNext>(k);
+        if (plan->chunk_reach(k) < 0) continue;  // deferred: the second launch finishes it
+        const real disp2 = finish->template step<StartNext>(k);
         if (disp2 > worst) worst = disp2;
       }
     }
-    for (; next_pair < pair_stop; ++next_pair) pairs(next_pair);
-    for (; next_wall < wall_stop; ++next_wall) walls(next_wall);
+    for (; next_pair < pair_stop; ++next_pair) (*pairs)(next_pair);
+    for (; next_wall < wall_stop; ++next_wall) (*walls)(next_wall);
   }
 };
 
 //! The second launch: the deferred chunks.
 template <class ExecSpace, class Finish, bool StartNext>
 struct InOrderDeferred {
-  using mem = typename ExecSpace::memory_space;
-  Finish finish;
-  Kokkos::View<int*, mem> chunks;
+  const Finish* finish;  // by address, as in InOrderGroups
+  const int* chunks;
   KOKKOS_INLINE_FUNCTION void operator()(const int k, real& worst) const {
-    const real disp2 = finish.template step<StartNext>(chunks(k));
+    const real disp2 = finish->template step<StartNext>(chunks[k]);
     if (disp2 > worst) worst = disp2;
   }
 };
@@ -208,13 +211,14 @@ real in_order_step(const ExecSpace& space, const ParticleStore<typename ExecSpac
   using Pairs = decltype(batches.pairs);
   using Walls = decltype(batches.walls);
   real worst = 0, deferred_worst = 0;
-  Kokkos::parallel_reduce("granmix::InOrderStep", Kokkos::RangePolicy<ExecSpace>(space, 0, plan.groups),
-                          InOrderGroups<ExecSpace, Pairs, Walls, Finish, StartNext>{
-                              batches.pairs, batches.walls, finish, plan, list.row_start, walls.row_start, s.size()},
-                          Kokkos::Max<real>(worst));
+  Kokkos::parallel_reduce(
+      "granmix::InOrderStep", Kokkos::RangePolicy<ExecSpace>(space, 0, plan.groups),
+      InOrderGroups<ExecSpace, Pairs, Walls, Finish, StartNext>{
+          &batches.pairs, &batches.walls, &finish, &plan, list.row_start.data(), walls.row_start.data(), s.size()},
+      Kokkos::Max<real>(worst));
   if (plan.n_deferred > 0)
     Kokkos::parallel_reduce("granmix::InOrderStep::deferred", Kokkos::RangePolicy<ExecSpace>(space, 0, plan.n_deferred),
-                            InOrderDeferred<ExecSpace, Finish, StartNext>{finish, plan.deferred_chunks},
+                            InOrderDeferred<ExecSpace, Finish, StartNext>{&finish, plan.deferred_chunks.data()},
                             Kokkos::Max<real>(deferred_worst));
   return worst > deferred_worst ? worst : deferred_worst;
 }
