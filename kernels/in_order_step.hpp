@@ -7,9 +7,10 @@
 //! contacts it computed, while their results are in its core's caches, where in the two
 //! whole-bed launches (contacts, then finish) the threads split the contacts and the particles
 //! each evenly, and a particle's results are often another core's (2 threads: the step's time
-//! 6-10 % lower at 1.6k, 24-27 % at 16k, 12-14 % at 160k and 1.6M than with the two launches,
-//! perf/RESULTS.md). On one core the same order gains nothing over the launches (measured at
-//! 1.6k and 160k), so one thread runs the launches unless a group count is given.
+//! 12-15 % lower at 160k and 1.6M than with the two launches; at 1.6k and 16k 6-27 % lower in
+//! one series and the same in another, in a half hour when moving data between the cores cost
+//! less, perf/RESULTS.md). On one core the same order gains nothing over the launches
+//! (measured at 1.6k and 160k), so one thread runs the launches unless a group count is given.
 //!
 //! Each batch and each chunk runs once, with the same operations as in the two launches: a
 //! contact reads its particles' state before either is finished (a chunk waits for the
