@@ -43,10 +43,10 @@ void renew_in_order_plan(InOrderPlan<Mem>& plan, const NeighborList<Mem>& list, 
   static_assert(Kokkos::SpaceAccessibility<Kokkos::HostSpace, Mem>::accessible, "the in-order step is CPU only");
   using Ints = Kokkos::View<int*, Mem>;
   const int chunks = (n + chunk_size - 1) / chunk_size;
+  auto make = [](const char* label, const int size) {
+    return Ints(Kokkos::view_alloc(std::string("granmix::InOrderPlan::") + label, Kokkos::WithoutInitializing), size);
+  };
   if (plan.groups != groups) {
-    auto make = [](const char* label, const int size) {
-      return Ints(Kokkos::view_alloc(std::string("granmix::InOrderPlan::") + label, Kokkos::WithoutInitializing), size);
-    };
     plan.groups = groups;
     plan.chunk_begin = make("chunk_begin", groups + 1);
     plan.pair_begin = make("pair_begin", groups), plan.pair_end = make("pair_end", groups);
@@ -55,9 +55,6 @@ void renew_in_order_plan(InOrderPlan<Mem>& plan, const NeighborList<Mem>& list, 
     plan.shared_pairs = make("shared_pairs", groups), plan.shared_walls = make("shared_walls", groups);
   }
   if (static_cast<int>(plan.deferred_chunks.extent(0)) < chunks) {
-    auto make = [](const char* label, const int size) {
-      return Ints(Kokkos::view_alloc(std::string("granmix::InOrderPlan::") + label, Kokkos::WithoutInitializing), size);
-    };
     plan.deferred_chunks = make("deferred_chunks", chunks);
     plan.chunk_reach = make("chunk_reach", chunks);
   }
